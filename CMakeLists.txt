@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.25)
+project(dexplan VERSION 0.1.0 DESCRIPTION "Dexterous manipulation planning by hierarchical contact exploration" LANGUAGES CXX)
+
+option(DEXPLAN_BUILD_TESTS "Build the unit, cross-module and conformance tests" ON)
+option(DEXPLAN_BUILD_PLUGINS "Build the plugins shipped with dexplan" ON)
+option(DEXPLAN_BUILD_VIEWER "Build the HTML plan viewer" OFF)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/plugin-sdk/cmake)
+include(DexplanRequire)
+
+# Every dependency comes from a Debian 12 package; a missing one stops here with the package to install.
+dexplan_require(Eigen3 3.3 DEBIAN libeigen3-dev)
+dexplan_require(fcl 0.7 DEBIAN libfcl-dev)
+dexplan_require(assimp DEBIAN libassimp-dev)
+dexplan_require(urdfdom DEBIAN liburdfdom-dev)
+dexplan_require(Boost 1.74 DEBIAN "libboost1.74-dev libboost-filesystem1.74-dev libboost-system1.74-dev"
+                COMPONENTS filesystem system)
+dexplan_require(Ceres DEBIAN libceres-dev)
+dexplan_require(yaml-cpp DEBIAN libyaml-cpp-dev)
+dexplan_require(CLI11 DEBIAN libcli11-dev)
+dexplan_require(spdlog DEBIAN "libspdlog-dev libfmt-dev")
+dexplan_require(nlohmann_json 3 DEBIAN nlohmann-json3-dev)
+# GoogleTest is needed for the plugin conformance checker, which every build ships, not only for the tests.
+dexplan_require(GTest DEBIAN "libgtest-dev libgmock-dev")
+
+# The build tree mirrors the install tree, so the host finds plugins the same way in both.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(DEXPLAN_PLUGIN_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/dexplan/plugins)
+set(DEXPLAN_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/dexplan/plugins)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
+
+# Warnings for our own code only (targets opt in with dexplan_warnings()).
+function(dexplan_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
+                                           -Woverloaded-virtual -Wnull-dereference -Wformat=2)
+endfunction()
+
+if(DEXPLAN_BUILD_TESTS)
+  enable_testing()
+  include(GoogleTest)
+  # Tests that read ../shared (the original planner's task folders and reference data) skip when it is absent.
+  get_filename_component(DEXPLAN_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
+endif()
+
+add_subdirectory(plugin-sdk)
+add_subdirectory(framework)
+if(DEXPLAN_BUILD_PLUGINS)
+  add_subdirectory(plugins)
+endif()
+add_subdirectory(templates)
+if(DEXPLAN_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

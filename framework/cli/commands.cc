@@ -1,0 +1,228 @@
+#include "cli/commands.h"
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "config/task_file.h"
+#include "dexplan/sdk/errors.h"
+#include "plugin_host/plugin_host.h"
+#include "plugin_host/task_plugins.h"
+
+extern char** environ;
+
+namespace dexplan::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string Pad(const std::string& s, std::size_t width) {
+  return s.size() >= width ? s + " " : s + std::string(width - s.size(), ' ');
+}
+
+std::string Num(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+std::string PoseText(const Pose& p) {
+  const Vector7 v = p.ToVector();
+  std::ostringstream s;
+  s << "position (" << v[0] << ", " << v[1] << ", " << v[2] << "), quaternion (" << v[3] << ", " << v[4] << ", "
+    << v[5] << ", " << v[6] << ")";
+  return s.str();
+}
+
+void PrintParameters(const ParameterSchema& schema, const std::string& indent) {
+  if (schema.empty()) {
+    std::cout << indent << "(no parameters)\n";
+    return;
+  }
+  std::size_t width = 0;
+  for (const auto& p : schema.parameters()) width = std::max(width, p.name.size());
+  for (const auto& p : schema.parameters()) {
+    std::cout << indent << Pad(p.name, width + 2) << p.Describe() << "\n"
+              << indent << std::string(width + 2, ' ') << p.doc << "\n";
+  }
+}
+
+std::string Describe(const Plugin& plugin, const PluginHost& host) {
+  std::string library;
+  for (const auto& e : host.index()) {
+    if (e.id == plugin.plugin_id()) library = e.library_path;
+  }
+  return plugin.plugin_id() + "  " + plugin.config().ToString() + "\n                (" + library + ")";
+}
+
+}  // namespace
+
+int RunPlugins(const PluginsOptions& options) {
+  std::vector<PluginSearchPath> first;
+  for (const auto& p : options.paths) first.push_back({p, "--path"});
+  PluginHost host(std::move(first));
+  const auto libraries = host.LoadAll();
+
+  struct Row {
+    std::string kind, id, version, library;
+    const ParameterSchema* schema;
+    PluginPtr<Plugin> object;
+  };
+  std::vector<Row> rows;
+  std::vector<std::string> errors;
+  std::map<std::string, std::vector<std::string>> libraries_of_id;
+  for (const auto& status : libraries) {
+    if (!status.library) {
+      errors.push_back(status.error);
+      continue;
+    }
+    for (const auto& info : status.library->plugins()) {
+      libraries_of_id[info.id].push_back(info.library_path);
+      Row row{info.kind, info.id, info.version, info.library_path, nullptr, nullptr};
+      if (options.verbose) {
+        try {
+          row.object = status.library->Create(info.id);
+          row.schema = &row.object->Schema();
+        } catch (const Error& e) {
+          errors.push_back(e.what());
+        }
+      }
+      rows.push_back(std::move(row));
+    }
+  }
+  std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) {
+    const auto& kinds = PluginKinds();
+    const auto ka = std::find(kinds.begin(), kinds.end(), a.kind) - kinds.begin();
+    const auto kb = std::find(kinds.begin(), kinds.end(), b.kind) - kinds.begin();
+    return ka != kb ? ka < kb : a.id < b.id;
+  });
+
+  std::cout << "dexplan " << DEXPLAN_VERSION << " (plugin SDK " << DEXPLAN_SDK_VERSION_STRING << "): " << rows.size()
+            << " plugin" << (rows.size() == 1 ? "" : "s") << " in " << (libraries.size() - errors.size() > 0 ? libraries.size() : 0)
+            << " librar" << (libraries.size() == 1 ? "y" : "ies") << "\n";
+  if (!rows.empty()) {
+    std::size_t wid = 2, wver = 7;
+    for (const auto& r : rows) {
+      wid = std::max(wid, r.id.size());
+      wver = std::max(wver, r.version.size());
+    }
+    std::cout << "\n" << Pad("KIND", 11) << Pad("ID", wid + 2) << Pad("VERSION", wver + 2) << "LIBRARY\n";
+    for (const auto& r : rows) {
+      std::cout << Pad(r.kind, 11) << Pad(r.id, wid + 2) << Pad(r.version, wver + 2) << r.library << "\n";
+      if (options.verbose && r.schema != nullptr) {
+        PrintParameters(*r.schema, "    ");
+        std::cout << "\n";
+      }
+    }
+  }
+  std::cout << "\nSearched:";
+  for (const auto& p : host.search_paths()) {
+    std::error_code ec;
+    std::cout << "\n  " << p.path << " (" << p.origin << ")" << (fs::exists(p.path, ec) ? "" : " [does not exist]");
+  }
+  std::cout << "\n";
+  for (const auto& w : host.warnings()) std::cerr << "dexplan: warning: " << w << "\n";
+  for (const auto& p : host.index_problems()) std::cerr << "dexplan: warning: skipped " << p << "\n";
+  int status = 0;
+  for (const auto& [id, libs] : libraries_of_id) {
+    if (libs.size() > 1) {
+      std::cerr << "dexplan: duplicate plugin: id '" << id << "' is offered by " << libs.size()
+                << " libraries: " << JoinNames(libs) << "; task files naming it will fail until one is removed\n";
+      status = 3;
+    }
+  }
+  for (const auto& e : errors) {
+    std::cerr << "dexplan: plugin error: " << e << "\n";
+    status = 3;
+  }
+  return status;
+}
+
+int RunPlan(const PlanOptions& options) {
+  const TaskSpec task = LoadTaskFile(options.task);
+  const TaskPlugins plugins = CreateTaskPlugins(task);
+
+  std::cout << "task         " << task.file << "\n";
+  std::cout << "object       " << DescribeGeometry(task.object.geometry) << ", mass " << Num(task.object.mass) << ", "
+            << (task.object.surface_points_file.empty()
+                    ? Num(task.object.surface_points) + " surface points sampled on the shape"
+                    : "surface points from " + task.object.surface_points_file + " (at most " +
+                          Num(task.object.surface_points) + ")")
+            << "\n";
+  std::cout << "environment  " << task.environment.size() << " bod" << (task.environment.size() == 1 ? "y" : "ies");
+  for (const auto& b : task.environment) {
+    std::cout << "\n               " << DescribeGeometry(b.geometry) << " at (" << Num(b.pose.position.x()) << ", "
+              << Num(b.pose.position.y()) << ", " << Num(b.pose.position.z()) << ")";
+  }
+  std::cout << "\n";
+  std::cout << "physics      friction robot " << Num(task.physics.robot_friction) << ", environment "
+            << Num(task.physics.environment_friction) << "; weight [" << task.physics.weight.transpose() << "]\n";
+  std::cout << "robot        " << Describe(*plugins.robot, *plugins.host) << "\n";
+  std::cout << "mechanics    " << Describe(*plugins.mechanics, *plugins.host) << "\n";
+  std::cout << "task         " << Describe(*plugins.task, *plugins.host) << "\n";
+  std::cout << "optimizer    " << (plugins.optimizer ? Describe(*plugins.optimizer, *plugins.host) : "none") << "\n";
+  std::cout << "start        " << PoseText(task.start) << "\n";
+  std::cout << "goal         " << PoseText(task.goal) << "\n";
+  const auto& rrt = task.search.rrt;
+  const auto& mcts = task.search.mcts;
+  std::cout << "search       seed " << task.search.seed << ", time budget " << Num(task.search.time_budget_s) << " s\n"
+            << "  rrt        " << rrt.max_samples << " samples, goal bias " << Num(rrt.goal_bias) << ", goal threshold "
+            << Num(rrt.goal_threshold) << ", extend " << Num(rrt.extend_translation) << " / "
+            << Num(rrt.extend_rotation_deg) << " deg, rotation "
+            << (rrt.rotation_axis ? "about an axis" : "on SO(3)") << ", "
+            << (rrt.feasibility == RrtSpec::Feasibility::kKeepContacts ? "keep contacts" : "any contacts") << "\n"
+            << "  mcts       eta1 " << Num(mcts.eta1) << ", eta2 " << Num(mcts.eta2) << ", level 1 "
+            << mcts.level1_first_iterations << "/" << mcts.level1_iterations << ", level 2 "
+            << mcts.level2_first_iterations << "/" << mcts.level2_iterations << ", final level 2 "
+            << mcts.final_level2_first_iterations << "/" << mcts.final_level2_iterations << " iterations\n";
+  for (const auto& w : plugins.host->warnings()) std::cerr << "dexplan: warning: " << w << "\n";
+  std::cout << "\nThe task and its plugins are valid.";
+  if (!options.dry_run) {
+    std::cout << " This dexplan " << DEXPLAN_VERSION
+              << " checks tasks and plugins; the search arrives in a later version.";
+  }
+  std::cout << "\n";
+  return 0;
+}
+
+namespace {
+std::string TemplatesDir() {
+  // Installed: <prefix>/bin/dexplan and <prefix>/share/dexplan/templates; from the build tree: the source tree.
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path installed = exe.parent_path().parent_path() / DEXPLAN_INSTALL_TEMPLATES_SUBDIR;
+    if (fs::exists(installed / "new_plugin.cmake", ec)) return installed.string();
+  }
+  if (fs::exists(fs::path(DEXPLAN_SOURCE_TEMPLATES_DIR) / "new_plugin.cmake", ec)) return DEXPLAN_SOURCE_TEMPLATES_DIR;
+  throw InputError("cannot find dexplan's plugin templates (looked in <prefix>/" DEXPLAN_INSTALL_TEMPLATES_SUBDIR
+                   " and " DEXPLAN_SOURCE_TEMPLATES_DIR ")");
+}
+}  // namespace
+
+int RunNewPlugin(const NewPluginOptions& options) {
+  const std::string script = (fs::path(TemplatesDir()) / "new_plugin.cmake").string();
+  const std::string dest = options.destination.empty() ? "." : options.destination;
+  std::vector<std::string> args = {"cmake", "-DKIND=" + options.kind, "-DNAME=" + options.name, "-DDEST=" + dest, "-P",
+                                   script};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawnp(&pid, "cmake", nullptr, nullptr, argv.data(), environ) != 0) {
+    throw InputError("cannot run cmake (needed to instantiate the template); install cmake");
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? 0 : 2;
+}
+
+}  // namespace dexplan::cli

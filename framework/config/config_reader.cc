@@ -1,0 +1,131 @@
+#include "config/config_reader.h"
+
+#include <algorithm>
+
+#include "dexplan/sdk/errors.h"
+
+namespace dexplan {
+
+MapReader::MapReader(const Config& node, std::string context, std::vector<std::string> keys)
+    : node_(node), context_(std::move(context)), keys_(std::move(keys)) {
+  if (node_.IsNull()) {
+    empty_ = Config::Map({}, node_.location());
+    return;
+  }
+  if (!node_.IsMap()) {
+    throw ConfigError(node_.location(), context_ + " must be a map with keys " + JoinNames(keys_) + ", got " +
+                                            node_.TypeName() + (node_.IsList() ? "" : " " + node_.ToString()));
+  }
+  for (const auto& [key, value] : node_.Entries()) {
+    (void)value;
+    if (std::find(keys_.begin(), keys_.end(), key) != keys_.end()) continue;
+    const std::string near = SuggestNearest(key, keys_);
+    throw ConfigError(node_.KeyLocation(key), "unknown key '" + key + "' in " + context_ +
+                                                  (near.empty() ? "." : "; did you mean '" + near + "'?") +
+                                                  " Valid keys: " + JoinNames(keys_));
+  }
+}
+
+void MapReader::CheckDeclared(const std::string& key) const {
+  if (std::find(keys_.begin(), keys_.end(), key) == keys_.end()) {
+    throw ContractError("MapReader: key '" + key + "' of " + context_ + " read but not declared");
+  }
+}
+
+bool MapReader::Has(const std::string& key) const { return Optional(key) != nullptr; }
+
+const Config* MapReader::Optional(const std::string& key) const {
+  CheckDeclared(key);
+  const Config& map = node_.IsNull() ? empty_ : node_;
+  const Config* v = map.Find(key);
+  return v != nullptr && !v->IsNull() ? v : nullptr;
+}
+
+const Config& MapReader::Required(const std::string& key) const {
+  const Config* v = Optional(key);
+  if (v == nullptr) throw ConfigError(location(), "missing required key '" + key + "' in " + context_);
+  return *v;
+}
+
+std::string MapReader::OneOf(const std::vector<std::string>& keys) const {
+  std::vector<std::string> present;
+  for (const auto& k : keys) {
+    if (Has(k)) present.push_back(k);
+  }
+  if (present.size() == 1) return present.front();
+  if (present.empty()) {
+    throw ConfigError(location(), context_ + " needs one of: " + JoinNames(keys));
+  }
+  throw ConfigError(node_.KeyLocation(present[1]),
+                    context_ + " takes only one of " + JoinNames(keys) + ", got both '" + present[0] + "' and '" +
+                        present[1] + "'");
+}
+
+Config MapReader::Check(const std::string& key, const Parameter& p) const {
+  return p.Check(Required(key), context_);
+}
+
+namespace {
+Parameter Param(const std::string& key, ParameterType type, double lo, double hi, int size = -1) {
+  Parameter p;
+  p.name = key;
+  p.type = type;
+  p.minimum = lo;
+  p.maximum = hi;
+  p.size = size;
+  return p;
+}
+}  // namespace
+
+double MapReader::Number(const std::string& key, double default_value, double lo, double hi) const {
+  if (!Has(key)) return default_value;
+  return RequiredNumber(key, lo, hi);
+}
+
+double MapReader::RequiredNumber(const std::string& key, double lo, double hi) const {
+  return Check(key, Param(key, ParameterType::kDouble, lo, hi)).AsDouble();
+}
+
+std::int64_t MapReader::Integer(const std::string& key, std::int64_t default_value, double lo, double hi) const {
+  if (!Has(key)) return default_value;
+  return Check(key, Param(key, ParameterType::kInt, lo, hi)).AsInt();
+}
+
+bool MapReader::Bool(const std::string& key, bool default_value) const {
+  if (!Has(key)) return default_value;
+  return Check(key, Param(key, ParameterType::kBool, -kInf, kInf)).AsBool();
+}
+
+std::string MapReader::String(const std::string& key, const std::string& default_value,
+                              const std::vector<std::string>& choices) const {
+  if (!Has(key)) return default_value;
+  return RequiredString(key, choices);
+}
+
+std::string MapReader::RequiredString(const std::string& key, const std::vector<std::string>& choices) const {
+  Parameter p = Param(key, ParameterType::kString, -kInf, kInf);
+  p.choices = choices;
+  return Check(key, p).AsString();
+}
+
+Eigen::VectorXd MapReader::Vector(const std::string& key, const Eigen::VectorXd& default_value, int size, double lo,
+                                  double hi) const {
+  if (!Has(key)) return default_value;
+  return RequiredVector(key, size, lo, hi);
+}
+
+Eigen::VectorXd MapReader::RequiredVector(const std::string& key, int size, double lo, double hi) const {
+  return Check(key, Param(key, ParameterType::kVector, lo, hi, size)).AsVector();
+}
+
+std::vector<Eigen::VectorXd> MapReader::VectorList(const std::string& key, int size) const {
+  if (!Has(key)) return {};
+  return Check(key, Param(key, ParameterType::kVectorList, -kInf, kInf, size)).AsVectorList();
+}
+
+std::vector<std::string> MapReader::StringList(const std::string& key) const {
+  if (!Has(key)) return {};
+  return Check(key, Param(key, ParameterType::kStringList, -kInf, kInf)).AsStringList();
+}
+
+}  // namespace dexplan

@@ -1,0 +1,242 @@
+#include <functional>
+#include <initializer_list>
+#include <typeinfo>
+
+#include <gtest/gtest.h>
+
+#include "conformance.h"
+#include "dexplan/sdk/mechanics.h"
+#include "dexplan/sdk/optimizer.h"
+#include "dexplan/sdk/robot.h"
+#include "dexplan/sdk/task.h"
+
+namespace dexplan::conformance {
+
+namespace {
+
+class FunctionTest : public testing::Test {
+ public:
+  explicit FunctionTest(std::function<void()> body) : body_(std::move(body)) {}
+  void TestBody() override { body_(); }
+
+ private:
+  std::function<void()> body_;
+};
+
+void Register(const std::string& suite, const std::string& name, std::function<void()> body) {
+  testing::RegisterTest(suite.c_str(), name.c_str(), nullptr, nullptr, __FILE__, __LINE__,
+                        [body]() -> testing::Test* { return new FunctionTest(body); });
+}
+
+std::string KindList(std::initializer_list<ErrorKind> kinds) {
+  std::string s;
+  for (ErrorKind k : kinds) s += (s.empty() ? "" : " or ") + std::string(ErrorKindName(k));
+  return s;
+}
+
+// f must throw a dexplan error of one of `kinds`; a foreign exception, another kind or no exception fails.
+void ExpectError(const std::function<void()>& f, std::initializer_list<ErrorKind> kinds, const std::string& what) {
+  try {
+    f();
+  } catch (const Error& e) {
+    if (e.kind() == ErrorKind::kPluginFailure) {
+      ADD_FAILURE() << what << ": a non-dexplan exception escaped the plugin: " << e.what();
+      return;
+    }
+    for (ErrorKind k : kinds) {
+      if (e.kind() == k) return;
+    }
+    ADD_FAILURE() << what << ": expected a " << KindList(kinds) << ", got a " << ErrorKindName(e.kind()) << ": "
+                  << e.what();
+    return;
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << what << ": a non-dexplan exception escaped: " << typeid(e).name() << ": " << e.what();
+    return;
+  } catch (...) {
+    ADD_FAILURE() << what << ": a non-standard exception escaped";
+    return;
+  }
+  ADD_FAILURE() << what << ": expected a " << KindList(kinds) << ", but nothing was thrown";
+}
+
+// f must not throw; a dexplan error is reported with its message, anything else as an escape.
+void ExpectNoError(const std::function<void()>& f, const std::string& what) {
+  try {
+    f();
+  } catch (const Error& e) {
+    ADD_FAILURE() << what << " failed: " << ErrorKindName(e.kind()) << ": " << e.what();
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << what << ": a non-dexplan exception escaped: " << typeid(e).name() << ": " << e.what();
+  } catch (...) {
+    ADD_FAILURE() << what << ": a non-standard exception escaped";
+  }
+}
+
+// A value of the wrong type for a parameter.
+Config WrongType(const Parameter& p) {
+  switch (p.type) {
+    case ParameterType::kBool: return Config::String("not a bool");
+    case ParameterType::kInt: return Config::Double(0.5);
+    case ParameterType::kDouble: return Config::String("not a number");
+    case ParameterType::kString: return Config::List({Config::Int(1)});
+    case ParameterType::kVector: return Config::String("not a list");
+    case ParameterType::kVectorList: return Config::List({Config::Double(1.0)});
+    case ParameterType::kStringList: return Config::Int(1);
+  }
+  return Config();
+}
+
+// Values just outside a parameter's range (none when unbounded).
+std::vector<Config> OutOfRange(const Parameter& p) {
+  std::vector<Config> out;
+  auto number = [&](double v) {
+    if (p.type == ParameterType::kInt) {
+      if (v > 9e18 || v < -9e18) return;
+      out.push_back(Config::Int(static_cast<std::int64_t>(v)));
+    } else {
+      out.push_back(Config::Double(v));
+    }
+  };
+  const bool scalar = p.type == ParameterType::kInt || p.type == ParameterType::kDouble;
+  if (scalar) {
+    if (std::isfinite(p.minimum)) number(p.type == ParameterType::kInt ? std::floor(p.minimum) - 1 : p.minimum - 1.0 - std::abs(p.minimum));
+    if (std::isfinite(p.maximum)) number(p.type == ParameterType::kInt ? std::ceil(p.maximum) + 1 : p.maximum + 1.0 + std::abs(p.maximum));
+  }
+  if (p.type == ParameterType::kString && !p.choices.empty()) out.push_back(Config::String("not_one_of_the_choices"));
+  if (p.type == ParameterType::kVector && p.size >= 0) {
+    out.push_back(Config::Vector(Eigen::VectorXd::Zero(p.size + 1)));
+  }
+  return out;
+}
+
+// A call that must be rejected before Configure, per interface.
+void CallBeforeConfigure(Plugin& plugin) {
+  if (auto* robot = dynamic_cast<Robot*>(&plugin)) {
+    robot->NumFingers();
+  } else if (auto* mechanics = dynamic_cast<Mechanics*>(&plugin)) {
+    mechanics->CheckStep(MechanicsQuery{}, ObjectProperties{});
+  } else if (auto* task = dynamic_cast<Task*>(&plugin)) {
+    task->ModeProbabilities(1, -1);
+  } else if (auto* optimizer = dynamic_cast<Optimizer*>(&plugin)) {
+    optimizer->Optimize(OptimizationProblem{}, Deadline::Never());
+  }
+}
+
+}  // namespace
+
+void RegisterLoadTier(const std::shared_ptr<const PluginLibrary>& library, const PluginInfo& plugin) {
+  const std::string suite = "Load/" + plugin.id;
+  const std::string id = plugin.id;
+  Register(suite, "Handshake", [library, id] {
+    const PluginInfo* info = library->Find(id);
+    ASSERT_NE(info, nullptr);
+    EXPECT_TRUE(IsValidPluginId(info->id)) << "id '" << info->id << "' is not [a-z][a-z0-9_]*";
+    EXPECT_FALSE(info->kind.empty());
+    EXPECT_EQ(info->interface_name, InterfaceNameOfKind(info->kind));
+    EXPECT_FALSE(info->version.empty()) << "the plugin version string is empty";
+    EXPECT_FALSE(info->class_name.empty());
+  });
+  Register(suite, "IdentifiesItself", [library, id] {
+    ExpectNoError(
+        [&] {
+          auto object = library->Create(id);
+          ASSERT_NE(object, nullptr);
+          EXPECT_EQ(object->plugin_id(), id);
+          EXPECT_EQ(object->interface_name(), library->Find(id)->interface_name);
+        },
+        "creating '" + id + "'");
+  });
+}
+
+void RegisterLifecycleTier(const std::shared_ptr<const PluginLibrary>& library, const PluginInfo& plugin) {
+  const std::string suite = "Lifecycle/" + plugin.id;
+  const std::string id = plugin.id;
+
+  Register(suite, "CreateDestroy100Times", [library, id] {
+    for (int i = 0; i < 100; ++i) {
+      ExpectNoError([&] { auto object = library->Create(id); ASSERT_NE(object, nullptr); }, "create #" + std::to_string(i));
+      if (testing::Test::HasFailure()) return;
+    }
+  });
+
+  Register(suite, "SchemaIsDocumentedAndConsistent", [library, id] {
+    ExpectNoError(
+        [&] {
+          auto a = library->Create(id);
+          auto b = library->Create(id);
+          a->Schema().Validate(a->Describe());
+          EXPECT_EQ(a->Schema().Names(), b->Schema().Names()) << "two objects declare different parameters";
+          for (const auto& p : a->Schema().parameters()) {
+            const bool numeric = p.type == ParameterType::kInt || p.type == ParameterType::kDouble ||
+                                 p.type == ParameterType::kVector || p.type == ParameterType::kVectorList;
+            if (numeric) {
+              EXPECT_FALSE(p.unit.empty()) << "numeric parameter '" << p.name << "' has no unit (use \"1\" for none)";
+            }
+          }
+        },
+        "declaring the parameters");
+  });
+
+  Register(suite, "ConfiguresWithDefaults", [library, id] {
+    ExpectNoError(
+        [&] {
+          auto object = library->Create(id);
+          object->Configure(Config());
+          EXPECT_TRUE(object->IsConfigured());
+          for (const auto& p : object->Schema().parameters()) {
+            EXPECT_TRUE(object->config().Has(p.name)) << "the configured config lacks '" << p.name << "'";
+          }
+          ExpectError([&] { object->Configure(Config()); }, {ErrorKind::kContract}, "configuring twice");
+        },
+        "Configure with every default");
+  });
+
+  Register(suite, "RejectsUnknownKeys", [library, id] {
+    auto object = library->Create(id);
+    Config config = Config::Map();
+    config.Set("dexplan_conformance_unknown_key", Config::Int(1));
+    ExpectError([&] { object->Configure(config); }, {ErrorKind::kConfig}, "an unknown key");
+    const auto names = library->Create(id)->Schema().Names();
+    if (!names.empty()) {
+      // A one-letter slip of a real parameter must be rejected and answered with the real name.
+      auto second = library->Create(id);
+      std::string slip = names.front();
+      slip.insert(slip.begin() + 1, 'x');
+      Config misspelled = Config::Map();
+      misspelled.Set(slip, second->Schema().parameters().front().default_value.IsNull()
+                               ? Config::Int(1)
+                               : second->Schema().parameters().front().default_value);
+      try {
+        second->Configure(misspelled);
+        ADD_FAILURE() << "the misspelled key '" << slip << "' was accepted";
+      } catch (const ConfigError& e) {
+        EXPECT_NE(std::string(e.what()).find("'" + names.front() + "'"), std::string::npos)
+            << "the message does not suggest '" << names.front() << "': " << e.what();
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << "the misspelled key '" << slip << "' gave a " << typeid(e).name() << ": " << e.what();
+      }
+    }
+  });
+
+  Register(suite, "RejectsBadValues", [library, id] {
+    const auto schema_owner = library->Create(id);
+    for (const auto& p : schema_owner->Schema().parameters()) {
+      std::vector<Config> bad = OutOfRange(p);
+      bad.insert(bad.begin(), WrongType(p));
+      for (const auto& value : bad) {
+        auto object = library->Create(id);
+        Config config = Config::Map();
+        config.Set(p.name, value);
+        ExpectError([&] { object->Configure(config); }, {ErrorKind::kConfig},
+                    "parameter '" + p.name + "' = " + value.ToString());
+      }
+    }
+  });
+
+  Register(suite, "RejectsCallsBeforeConfigure", [library, id] {
+    auto object = library->Create(id);
+    ExpectError([&] { CallBeforeConfigure(*object); }, {ErrorKind::kContract}, "a call before Configure");
+  });
+}
+
+}  // namespace dexplan::conformance

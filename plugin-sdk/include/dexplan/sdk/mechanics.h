@@ -1,0 +1,65 @@
+#pragma once
+/// @file
+/// The task-mechanics interface (appendix I-C.1 and II-A.2): is one step of object motion physically possible
+/// with the given environment contacts (in their contact mode) and robot contacts, and with which contact forces.
+/// Examples: quasi-static force balance (equation 2), quasi-dynamic motion (equation 3), force closure.
+
+#include <string>
+#include <vector>
+
+#include "dexplan/sdk/plugin.h"
+#include "dexplan/sdk/types.h"
+
+DEXPLAN_SDK_NAMESPACE_BEGIN
+
+/// One step to check. Contact points are in the object frame with normals into the object; robot contacts are the
+/// point contacts of Robot::PointContacts and are always sticking.
+struct DEXPLAN_SDK_API MechanicsQuery {
+  Pose object_pose;
+  /// The object's body twist over the step (object frame); zero when the object holds still.
+  Twist object_twist = Twist::Zero();
+  std::vector<ContactPoint> environment_contacts;
+  /// One state per environment contact; sliding directions too, or CS-only (taken as sticking where contacting).
+  ContactMode environment_mode;
+  std::vector<ContactPoint> robot_contacts;
+  /// The step's duration h (quasi-dynamic models integrate M v / h); positive.
+  double timestep = 1.0;
+};
+
+/// The verdict on a step, with the contact forces that make it possible.
+struct DEXPLAN_SDK_API MechanicsResult {
+  bool feasible = false;
+  /// Contact forces (object frame), one per environment contact and one per robot contact; empty if infeasible.
+  std::vector<Vector3> environment_forces;
+  std::vector<Vector3> robot_forces;
+  /// The object twist the model predicts (quasi-dynamic), else the query's twist.
+  Twist resulting_twist = Twist::Zero();
+};
+
+class DEXPLAN_SDK_API Mechanics : public Plugin {
+ public:
+  static constexpr const char* kInterfaceName = "dexplan::Mechanics";
+  static constexpr std::uint32_t kInterfaceVersion = 1;
+
+  ~Mechanics() override;
+
+  /// Is the step feasible? @pre environment_mode.size() == environment_contacts.size(), valid pose and contacts,
+  /// positive timestep, finite twist.
+  MechanicsResult CheckStep(const MechanicsQuery& query, const ObjectProperties& object) const;
+
+  /// The relocation check (appendix II-A.3): can the contacts in the query (the fingers that stay, plus the
+  /// environment contacts, all sticking) hold the object still while the other fingers move?
+  MechanicsResult CheckRelocation(const MechanicsQuery& query, const ObjectProperties& object) const;
+
+ protected:
+  Mechanics();
+  virtual MechanicsResult DoCheckStep(const MechanicsQuery& query, const ObjectProperties& object) const = 0;
+  /// Default: CheckStep with zero twist and every environment contact contacting and sticking.
+  virtual MechanicsResult DoCheckRelocation(const MechanicsQuery& query, const ObjectProperties& object) const;
+
+ private:
+  void CheckQuery(const char* method, const MechanicsQuery& query, const ObjectProperties& object) const;
+  void CheckResult(const char* method, const MechanicsQuery& query, const MechanicsResult& result) const;
+};
+
+DEXPLAN_SDK_NAMESPACE_END

@@ -1,0 +1,54 @@
+#pragma once
+/// @file
+/// The Level-3 optimiser interface: given the plan found by Levels 1 and 2, produce a refined plan (robot joint
+/// trajectory, contact forces, timing) or say clearly why it cannot, within a deadline.
+
+#include <string>
+#include <vector>
+
+#include "dexplan/sdk/mechanics.h"
+#include "dexplan/sdk/plugin.h"
+#include "dexplan/sdk/robot.h"
+#include "dexplan/sdk/termination.h"
+#include "dexplan/sdk/types.h"
+#include "dexplan/sdk/world.h"
+
+DEXPLAN_SDK_NAMESPACE_BEGIN
+
+/// The plan to refine and what the optimiser may use to check it. The pointers are never null.
+struct DEXPLAN_SDK_API OptimizationProblem {
+  std::vector<PlanStep> steps;
+  ObjectProperties object;
+  const Robot* robot = nullptr;
+  const Mechanics* mechanics = nullptr;
+  const WorldView* world = nullptr;
+};
+
+struct DEXPLAN_SDK_API OptimizationResult {
+  bool success = false;
+  /// Why it failed, or a one-line summary of what it did.
+  std::string message;
+  /// The refined steps (same length as the input unless the optimiser retimes the plan).
+  std::vector<PlanStep> steps;
+  /// Joint values per step, where the robot has joints.
+  JointTrajectory joints;
+  /// The time of each step in seconds from the start, non-decreasing.
+  std::vector<double> times;
+};
+
+class DEXPLAN_SDK_API Optimizer : public Plugin {
+ public:
+  static constexpr const char* kInterfaceName = "dexplan::Optimizer";
+  static constexpr std::uint32_t kInterfaceVersion = 1;
+
+  ~Optimizer() override;
+
+  /// @pre problem.steps is non-empty, robot, mechanics and world are set.
+  OptimizationResult Optimize(const OptimizationProblem& problem, const Deadline& deadline) const;
+
+ protected:
+  Optimizer();
+  virtual OptimizationResult DoOptimize(const OptimizationProblem& problem, const Deadline& deadline) const = 0;
+};
+
+DEXPLAN_SDK_NAMESPACE_END

@@ -1,0 +1,139 @@
+#pragma once
+/// @file
+/// The robot interface (appendix I-B): fingertips, their contact force model, kinematics, collision, and the
+/// optional relocation planner, contact sampler and joint-trajectory export.
+///
+/// A robot manipulates the object only with its fingertips. Where the fingertips are is given as RobotContacts:
+/// for each finger, a point on the object surface (object frame) or nothing. The robot decides whether it can reach
+/// those contacts (inverse kinematics or a workspace test), whether it collides with the world there, and which
+/// point contacts model the force each fingertip can apply (point, patch or line).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dexplan/sdk/plugin.h"
+#include "dexplan/sdk/random.h"
+#include "dexplan/sdk/termination.h"
+#include "dexplan/sdk/types.h"
+#include "dexplan/sdk/world.h"
+
+DEXPLAN_SDK_NAMESPACE_BEGIN
+
+/// How a fingertip's contact force is modelled (appendix I-B.1).
+enum class ContactModel : std::uint8_t {
+  kPoint,  ///< the fingertip point itself, with friction
+  kPatch,  ///< 3 points on an equilateral triangle of the patch radius, perpendicular to the normal
+  kLine,   ///< 2 points at the ends of a line segment (a rod fingertip)
+};
+DEXPLAN_SDK_API const char* ContactModelName(ContactModel model);
+
+/// A request to move fingers from one set of contacts to another while the object holds still.
+struct DEXPLAN_SDK_API RelocationRequest {
+  Pose object_pose;
+  RobotContacts from;
+  RobotContacts to;
+};
+
+/// A relocation path: for each finger, its fingertip positions (world frame) from the old contact to the new one
+/// (empty for fingers that do not move), and the joint values along it where the robot has joints.
+struct DEXPLAN_SDK_API RelocationPath {
+  bool found = false;
+  std::string failure;  ///< why no path was found
+  std::vector<std::vector<Vector3>> fingertip_waypoints;
+  std::vector<VectorX> joint_waypoints;
+};
+
+/// One step of a plan, as the joint-trajectory export sees it.
+struct DEXPLAN_SDK_API ExecutionStep {
+  Pose object_pose;
+  RobotContacts contacts;
+};
+
+class DEXPLAN_SDK_API Robot : public Plugin {
+ public:
+  static constexpr const char* kInterfaceName = "dexplan::Robot";
+  static constexpr std::uint32_t kInterfaceVersion = 1;
+
+  /// Which optional parts a robot provides.
+  struct Capabilities {
+    bool relocation_planner = false;  ///< PlanRelocation
+    bool contact_sampler = false;     ///< SampleContacts (for hands whose fingers are not independent)
+    bool joint_export = false;        ///< ExportJointTrajectory
+  };
+
+  ~Robot() override;
+
+  /// Number of fingertips.
+  int NumFingers() const;
+  /// Number of joints (the size of InverseKinematics' result and ForwardKinematics' input).
+  int NumJoints() const;
+  std::vector<std::string> JointNames() const;
+  Capabilities GetCapabilities() const;
+  /// The contact force model of one finger.
+  ContactModel FingerContactModel(int finger) const;
+
+  /// The point contacts (object frame, normals into the object) that model the forces of the active fingers at
+  /// these contacts, in finger order. Inactive fingers contribute nothing.
+  /// @pre contacts.size() == NumFingers(), every active contact has a unit normal, object_pose is valid.
+  std::vector<ContactPoint> PointContacts(const RobotContacts& contacts, const Pose& object_pose) const;
+
+  /// Joint values that put every active fingertip on its contact with the object at object_pose, or nothing when
+  /// the contacts cannot be reached. Inactive fingers take a rest posture.
+  std::optional<VectorX> InverseKinematics(const RobotContacts& contacts, const Pose& object_pose) const;
+  /// World positions of every fingertip for these joint values. @pre joints.size() == NumJoints().
+  std::vector<Vector3> ForwardKinematics(const VectorX& joints) const;
+  /// True when the robot can hold these contacts at object_pose (IK exists, or the fingertips are inside their
+  /// workspaces, including any constraint between fingers).
+  bool IsReachable(const RobotContacts& contacts, const Pose& object_pose) const;
+  /// True when the robot, holding these contacts, intersects the environment (or the object, for robots whose
+  /// links can hit it).
+  bool InCollision(const RobotContacts& contacts, const Pose& object_pose, const WorldView& world) const;
+  /// The indices of the surface points that `finger` alone can reach at object_pose.
+  std::vector<int> ReachableSurfacePoints(int finger, const Pose& object_pose,
+                                          const std::vector<ContactPoint>& surface_points) const;
+
+  /// Optional (Capabilities::relocation_planner): a collision-free path for the fingers that change contact.
+  /// @throws ContractError when the robot has no relocation planner.
+  RelocationPath PlanRelocation(const RelocationRequest& request, const WorldView& world,
+                                const Deadline& deadline) const;
+  /// Optional (Capabilities::contact_sampler): a random set of reachable contacts drawn from surface_points,
+  /// keeping some of `current` where it can, or nothing after a bounded number of attempts.
+  std::optional<RobotContacts> SampleContacts(const Pose& object_pose, const std::vector<ContactPoint>& surface_points,
+                                              const RobotContacts& current, Rng& rng) const;
+  /// Optional (Capabilities::joint_export): the joint trajectory that executes these steps, including the
+  /// contact-force offset of appendix equation 7 (desired force / stiffness along the contact normal).
+  JointTrajectory ExportJointTrajectory(const std::vector<ExecutionStep>& steps) const;
+
+ protected:
+  Robot();
+
+  virtual int DoNumFingers() const = 0;
+  virtual int DoNumJoints() const = 0;
+  /// Default: "joint_0", "joint_1", ...
+  virtual std::vector<std::string> DoJointNames() const;
+  /// Default: nothing optional.
+  virtual Capabilities DoGetCapabilities() const;
+  virtual ContactModel DoFingerContactModel(int finger) const = 0;
+  virtual std::vector<ContactPoint> DoPointContacts(const RobotContacts& contacts, const Pose& object_pose) const = 0;
+  virtual std::optional<VectorX> DoInverseKinematics(const RobotContacts& contacts, const Pose& object_pose) const = 0;
+  virtual std::vector<Vector3> DoForwardKinematics(const VectorX& joints) const = 0;
+  /// Default: InverseKinematics succeeds.
+  virtual bool DoIsReachable(const RobotContacts& contacts, const Pose& object_pose) const;
+  virtual bool DoInCollision(const RobotContacts& contacts, const Pose& object_pose, const WorldView& world) const = 0;
+  /// Default: every point where the finger alone (the others inactive) is reachable.
+  virtual std::vector<int> DoReachableSurfacePoints(int finger, const Pose& object_pose,
+                                                    const std::vector<ContactPoint>& surface_points) const;
+  virtual RelocationPath DoPlanRelocation(const RelocationRequest& request, const WorldView& world,
+                                          const Deadline& deadline) const;
+  virtual std::optional<RobotContacts> DoSampleContacts(const Pose& object_pose,
+                                                        const std::vector<ContactPoint>& surface_points,
+                                                        const RobotContacts& current, Rng& rng) const;
+  virtual JointTrajectory DoExportJointTrajectory(const std::vector<ExecutionStep>& steps) const;
+
+ private:
+  void CheckContacts(const char* method, const RobotContacts& contacts) const;
+  void CheckFinger(const char* method, int finger) const;
+};
+
+DEXPLAN_SDK_NAMESPACE_END

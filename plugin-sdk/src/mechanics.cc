@@ -1,0 +1,76 @@
+#include "dexplan/sdk/mechanics.h"
+
+#include <cmath>
+
+DEXPLAN_SDK_NAMESPACE_BEGIN
+
+Mechanics::Mechanics() = default;
+Mechanics::~Mechanics() = default;
+
+void Mechanics::CheckQuery(const char* method, const MechanicsQuery& q, const ObjectProperties& object) const {
+  RequireConfigured(method);
+  if (!q.object_pose.IsValid()) ContractViolation(method, "invalid object pose");
+  if (!q.object_twist.allFinite()) ContractViolation(method, "the object twist is not finite");
+  if (q.environment_mode.size() != q.environment_contacts.size()) {
+    ContractViolation(method, "the contact mode has " + std::to_string(q.environment_mode.size()) + " entries for " +
+                                  std::to_string(q.environment_contacts.size()) + " environment contacts");
+  }
+  if (!q.environment_mode.IsCsOnly() && q.environment_mode.sliding.size() != q.environment_contacts.size()) {
+    ContractViolation(method, "the contact mode's sliding directions do not match the environment contacts");
+  }
+  for (const auto& c : q.environment_contacts) {
+    if (!c.IsValid(1e-6)) ContractViolation(method, "an environment contact is not finite or has a non-unit normal");
+  }
+  for (const auto& c : q.robot_contacts) {
+    if (!c.IsValid(1e-6)) ContractViolation(method, "a robot contact is not finite or has a non-unit normal");
+  }
+  if (!(q.timestep > 0.0) || !std::isfinite(q.timestep)) {
+    ContractViolation(method, "the timestep must be positive and finite, got " + std::to_string(q.timestep));
+  }
+  if (!(object.mass > 0.0) || !object.inertia.allFinite() || !object.external_wrench_world.allFinite() ||
+      !(object.robot_friction >= 0.0) || !(object.environment_friction >= 0.0)) {
+    ContractViolation(method, "invalid object properties (mass must be positive, friction non-negative, all finite)");
+  }
+}
+
+void Mechanics::CheckResult(const char* method, const MechanicsQuery& q, const MechanicsResult& r) const {
+  if (!r.resulting_twist.allFinite()) ContractViolation(method, "the resulting twist is not finite");
+  if (!r.feasible) return;
+  if (!r.environment_forces.empty() && r.environment_forces.size() != q.environment_contacts.size()) {
+    ContractViolation(method, "returned " + std::to_string(r.environment_forces.size()) + " environment forces for " +
+                                  std::to_string(q.environment_contacts.size()) + " contacts");
+  }
+  if (!r.robot_forces.empty() && r.robot_forces.size() != q.robot_contacts.size()) {
+    ContractViolation(method, "returned " + std::to_string(r.robot_forces.size()) + " robot forces for " +
+                                  std::to_string(q.robot_contacts.size()) + " contacts");
+  }
+  for (const auto& f : r.environment_forces) {
+    if (!f.allFinite()) ContractViolation(method, "returned a non-finite environment force");
+  }
+  for (const auto& f : r.robot_forces) {
+    if (!f.allFinite()) ContractViolation(method, "returned a non-finite robot force");
+  }
+}
+
+MechanicsResult Mechanics::CheckStep(const MechanicsQuery& query, const ObjectProperties& object) const {
+  CheckQuery("CheckStep", query, object);
+  MechanicsResult r = Guarded("DoCheckStep", [&] { return DoCheckStep(query, object); });
+  CheckResult("CheckStep", query, r);
+  return r;
+}
+
+MechanicsResult Mechanics::CheckRelocation(const MechanicsQuery& query, const ObjectProperties& object) const {
+  CheckQuery("CheckRelocation", query, object);
+  MechanicsResult r = Guarded("DoCheckRelocation", [&] { return DoCheckRelocation(query, object); });
+  CheckResult("CheckRelocation", query, r);
+  return r;
+}
+
+MechanicsResult Mechanics::DoCheckRelocation(const MechanicsQuery& query, const ObjectProperties& object) const {
+  MechanicsQuery still = query;
+  still.object_twist.setZero();
+  still.environment_mode = ContactMode::AllSticking(query.environment_contacts.size());
+  return DoCheckStep(still, object);
+}
+
+DEXPLAN_SDK_NAMESPACE_END

@@ -1,0 +1,243 @@
+#include "dexplan/sdk/robot.h"
+
+#include <cmath>
+
+DEXPLAN_SDK_NAMESPACE_BEGIN
+
+const char* ContactModelName(ContactModel model) {
+  switch (model) {
+    case ContactModel::kPoint: return "point";
+    case ContactModel::kPatch: return "patch";
+    case ContactModel::kLine: return "line";
+  }
+  return "?";
+}
+
+namespace {
+std::string PoseText(const Pose& p) {
+  const Vector7 v = p.ToVector();
+  std::string s = "[";
+  for (int i = 0; i < 7; ++i) s += (i ? ", " : "") + std::to_string(v[i]);
+  return s + "]";
+}
+}  // namespace
+
+Robot::Robot() = default;
+Robot::~Robot() = default;
+
+void Robot::CheckContacts(const char* method, const RobotContacts& contacts) const {
+  RequireConfigured(method);
+  const int n = NumFingers();
+  if (contacts.size() != static_cast<std::size_t>(n)) {
+    ContractViolation(method, "got contacts for " + std::to_string(contacts.size()) + " fingers, the robot has " +
+                                  std::to_string(n));
+  }
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    if (contacts.fingers[i] && !contacts.fingers[i]->IsValid(1e-6)) {
+      ContractViolation(method, "the contact of finger " + std::to_string(i) +
+                                    " is not finite or its normal is not a unit vector");
+    }
+  }
+}
+
+void Robot::CheckFinger(const char* method, int finger) const {
+  RequireConfigured(method);
+  if (finger < 0 || finger >= NumFingers()) {
+    ContractViolation(method, "finger " + std::to_string(finger) + " does not exist (the robot has " +
+                                  std::to_string(NumFingers()) + " fingers)");
+  }
+}
+
+int Robot::NumFingers() const {
+  RequireConfigured("NumFingers");
+  const int n = Guarded("DoNumFingers", [&] { return DoNumFingers(); });
+  if (n < 1) ContractViolation("NumFingers", "DoNumFingers returned " + std::to_string(n) + "; a robot has at least one finger");
+  return n;
+}
+
+int Robot::NumJoints() const {
+  RequireConfigured("NumJoints");
+  const int n = Guarded("DoNumJoints", [&] { return DoNumJoints(); });
+  if (n < 0) ContractViolation("NumJoints", "DoNumJoints returned " + std::to_string(n));
+  return n;
+}
+
+std::vector<std::string> Robot::JointNames() const {
+  RequireConfigured("JointNames");
+  auto names = Guarded("DoJointNames", [&] { return DoJointNames(); });
+  if (names.size() != static_cast<std::size_t>(NumJoints())) {
+    ContractViolation("JointNames", "DoJointNames returned " + std::to_string(names.size()) + " names for " +
+                                        std::to_string(NumJoints()) + " joints");
+  }
+  return names;
+}
+
+Robot::Capabilities Robot::GetCapabilities() const {
+  RequireConfigured("GetCapabilities");
+  return Guarded("DoGetCapabilities", [&] { return DoGetCapabilities(); });
+}
+
+ContactModel Robot::FingerContactModel(int finger) const {
+  CheckFinger("FingerContactModel", finger);
+  return Guarded("DoFingerContactModel", [&] { return DoFingerContactModel(finger); });
+}
+
+std::vector<ContactPoint> Robot::PointContacts(const RobotContacts& contacts, const Pose& object_pose) const {
+  CheckContacts("PointContacts", contacts);
+  if (!object_pose.IsValid()) ContractViolation("PointContacts", "invalid object pose " + PoseText(object_pose));
+  auto points = Guarded("DoPointContacts", [&] { return DoPointContacts(contacts, object_pose); });
+  if (contacts.NumActive() > 0 && points.empty()) {
+    ContractViolation("PointContacts", "DoPointContacts returned no point contacts for " +
+                                           std::to_string(contacts.NumActive()) + " active fingers");
+  }
+  if (contacts.NumActive() == 0 && !points.empty()) {
+    ContractViolation("PointContacts", "DoPointContacts returned point contacts for a robot with no active finger");
+  }
+  for (const auto& p : points) {
+    if (!p.IsValid(1e-6)) ContractViolation("PointContacts", "DoPointContacts returned a non-finite or non-unit contact");
+  }
+  return points;
+}
+
+std::optional<VectorX> Robot::InverseKinematics(const RobotContacts& contacts, const Pose& object_pose) const {
+  CheckContacts("InverseKinematics", contacts);
+  if (!object_pose.IsValid()) ContractViolation("InverseKinematics", "invalid object pose " + PoseText(object_pose));
+  auto q = Guarded("DoInverseKinematics", [&] { return DoInverseKinematics(contacts, object_pose); });
+  if (q) {
+    if (q->size() != NumJoints()) {
+      ContractViolation("InverseKinematics", "DoInverseKinematics returned " + std::to_string(q->size()) +
+                                                 " joint values for " + std::to_string(NumJoints()) + " joints");
+    }
+    if (!q->allFinite()) ContractViolation("InverseKinematics", "DoInverseKinematics returned non-finite joint values");
+  }
+  return q;
+}
+
+std::vector<Vector3> Robot::ForwardKinematics(const VectorX& joints) const {
+  RequireConfigured("ForwardKinematics");
+  if (joints.size() != NumJoints()) {
+    ContractViolation("ForwardKinematics", "got " + std::to_string(joints.size()) + " joint values for " +
+                                               std::to_string(NumJoints()) + " joints");
+  }
+  if (!joints.allFinite()) ContractViolation("ForwardKinematics", "got non-finite joint values");
+  auto tips = Guarded("DoForwardKinematics", [&] { return DoForwardKinematics(joints); });
+  if (tips.size() != static_cast<std::size_t>(NumFingers())) {
+    ContractViolation("ForwardKinematics", "DoForwardKinematics returned " + std::to_string(tips.size()) +
+                                               " fingertips for " + std::to_string(NumFingers()) + " fingers");
+  }
+  for (const auto& t : tips) {
+    if (!t.allFinite()) ContractViolation("ForwardKinematics", "DoForwardKinematics returned a non-finite fingertip");
+  }
+  return tips;
+}
+
+bool Robot::IsReachable(const RobotContacts& contacts, const Pose& object_pose) const {
+  CheckContacts("IsReachable", contacts);
+  if (!object_pose.IsValid()) ContractViolation("IsReachable", "invalid object pose " + PoseText(object_pose));
+  return Guarded("DoIsReachable", [&] { return DoIsReachable(contacts, object_pose); });
+}
+
+bool Robot::InCollision(const RobotContacts& contacts, const Pose& object_pose, const WorldView& world) const {
+  CheckContacts("InCollision", contacts);
+  if (!object_pose.IsValid()) ContractViolation("InCollision", "invalid object pose " + PoseText(object_pose));
+  return Guarded("DoInCollision", [&] { return DoInCollision(contacts, object_pose, world); });
+}
+
+std::vector<int> Robot::ReachableSurfacePoints(int finger, const Pose& object_pose,
+                                               const std::vector<ContactPoint>& surface_points) const {
+  CheckFinger("ReachableSurfacePoints", finger);
+  if (!object_pose.IsValid()) {
+    ContractViolation("ReachableSurfacePoints", "invalid object pose " + PoseText(object_pose));
+  }
+  auto indices = Guarded("DoReachableSurfacePoints",
+                         [&] { return DoReachableSurfacePoints(finger, object_pose, surface_points); });
+  for (int i : indices) {
+    if (i < 0 || static_cast<std::size_t>(i) >= surface_points.size()) {
+      ContractViolation("ReachableSurfacePoints", "DoReachableSurfacePoints returned index " + std::to_string(i) +
+                                                      " for " + std::to_string(surface_points.size()) + " points");
+    }
+  }
+  return indices;
+}
+
+RelocationPath Robot::PlanRelocation(const RelocationRequest& request, const WorldView& world,
+                                     const Deadline& deadline) const {
+  CheckContacts("PlanRelocation", request.from);
+  CheckContacts("PlanRelocation", request.to);
+  if (!GetCapabilities().relocation_planner) ContractViolation("PlanRelocation", "this robot has no relocation planner");
+  auto path = Guarded("DoPlanRelocation", [&] { return DoPlanRelocation(request, world, deadline); });
+  if (path.found && path.fingertip_waypoints.size() != static_cast<std::size_t>(NumFingers())) {
+    ContractViolation("PlanRelocation", "DoPlanRelocation returned waypoints for " +
+                                            std::to_string(path.fingertip_waypoints.size()) + " fingers");
+  }
+  if (!path.found && path.failure.empty()) {
+    ContractViolation("PlanRelocation", "DoPlanRelocation found no path but gave no reason");
+  }
+  return path;
+}
+
+std::optional<RobotContacts> Robot::SampleContacts(const Pose& object_pose,
+                                                   const std::vector<ContactPoint>& surface_points,
+                                                   const RobotContacts& current, Rng& rng) const {
+  CheckContacts("SampleContacts", current);
+  if (!GetCapabilities().contact_sampler) ContractViolation("SampleContacts", "this robot has no contact sampler");
+  auto sample = Guarded("DoSampleContacts", [&] { return DoSampleContacts(object_pose, surface_points, current, rng); });
+  if (sample) CheckContacts("SampleContacts (result)", *sample);
+  return sample;
+}
+
+JointTrajectory Robot::ExportJointTrajectory(const std::vector<ExecutionStep>& steps) const {
+  RequireConfigured("ExportJointTrajectory");
+  if (!GetCapabilities().joint_export) ContractViolation("ExportJointTrajectory", "this robot has no joint export");
+  for (const auto& s : steps) CheckContacts("ExportJointTrajectory", s.contacts);
+  auto trajectory = Guarded("DoExportJointTrajectory", [&] { return DoExportJointTrajectory(steps); });
+  if (trajectory.positions.size() != steps.size()) {
+    ContractViolation("ExportJointTrajectory", "DoExportJointTrajectory returned " +
+                                                   std::to_string(trajectory.positions.size()) + " rows for " +
+                                                   std::to_string(steps.size()) + " steps");
+  }
+  for (const auto& row : trajectory.positions) {
+    if (row.size() != static_cast<Eigen::Index>(trajectory.joint_names.size()) || !row.allFinite()) {
+      ContractViolation("ExportJointTrajectory", "a row does not match the joint names or is not finite");
+    }
+  }
+  return trajectory;
+}
+
+std::vector<std::string> Robot::DoJointNames() const {
+  std::vector<std::string> names;
+  for (int i = 0; i < DoNumJoints(); ++i) names.push_back("joint_" + std::to_string(i));
+  return names;
+}
+
+Robot::Capabilities Robot::DoGetCapabilities() const { return {}; }
+
+bool Robot::DoIsReachable(const RobotContacts& contacts, const Pose& object_pose) const {
+  return DoInverseKinematics(contacts, object_pose).has_value();
+}
+
+std::vector<int> Robot::DoReachableSurfacePoints(int finger, const Pose& object_pose,
+                                                 const std::vector<ContactPoint>& surface_points) const {
+  std::vector<int> reachable;
+  RobotContacts single(static_cast<std::size_t>(DoNumFingers()));
+  for (std::size_t i = 0; i < surface_points.size(); ++i) {
+    single.fingers[static_cast<std::size_t>(finger)] = surface_points[i];
+    if (DoIsReachable(single, object_pose)) reachable.push_back(static_cast<int>(i));
+  }
+  return reachable;
+}
+
+RelocationPath Robot::DoPlanRelocation(const RelocationRequest&, const WorldView&, const Deadline&) const {
+  ContractViolation("PlanRelocation", "declares a relocation planner but does not override DoPlanRelocation");
+}
+
+std::optional<RobotContacts> Robot::DoSampleContacts(const Pose&, const std::vector<ContactPoint>&,
+                                                     const RobotContacts&, Rng&) const {
+  ContractViolation("SampleContacts", "declares a contact sampler but does not override DoSampleContacts");
+}
+
+JointTrajectory Robot::DoExportJointTrajectory(const std::vector<ExecutionStep>&) const {
+  ContractViolation("ExportJointTrajectory", "declares a joint export but does not override DoExportJointTrajectory");
+}
+
+DEXPLAN_SDK_NAMESPACE_END

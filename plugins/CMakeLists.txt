@@ -1,0 +1,1 @@
+# The plugins shipped with dexplan, each built with dexplan_add_plugin() against the SDK only.
