@@ -8,6 +8,8 @@ configure_file(include/dexplan/sdk/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/incl
 
 add_library(dexplan_sdk SHARED
   src/config.cc
+  src/contact.cc
+  src/solvers.cc
   src/errors.cc
   src/mechanics.cc
   src/optimizer.cc

@@ -371,7 +371,7 @@ std::string Parameter::Describe() const {
   if ((type == ParameterType::kVector || type == ParameterType::kVectorList) && size >= 0) {
     s += "(" + std::to_string(size) + ")";
   }
-  if (!unit.empty()) s += " [" + unit + "]";
+  if (!unit.empty() && unit != "1") s += " [" + unit + "]";
   if (HasRange(*this)) s += " in " + RangeText(*this);
   if (!choices.empty()) s += " one of {" + JoinNames(choices) + "}";
   s += IsRequired() ? ", required" : ", default " + default_value.ToString();

@@ -1,0 +1,48 @@
+#include "dexplan/sdk/contact.h"
+
+#include <cmath>
+
+#include <Eigen/Geometry>
+
+DEXPLAN_SDK_NAMESPACE_BEGIN
+
+Matrix3 ContactFrameRotation(const Vector3& normal) {
+  const Vector3 z = normal.normalized();
+  // The rotation taking e_z to z about the axis e_z x z; for z = -e_z, a half turn about x.
+  const Vector3 axis = Vector3::UnitZ().cross(z);
+  const double s = axis.norm();
+  const double c = z.z();
+  if (s < 1e-12) {
+    return c > 0 ? Matrix3::Identity() : Matrix3(Eigen::AngleAxisd(M_PI, Vector3::UnitX()));
+  }
+  return Matrix3(Eigen::AngleAxisd(std::atan2(s, c), axis / s));
+}
+
+Eigen::Matrix3Xd FrictionConeEdges(double mu, int edges) {
+  Eigen::Matrix3Xd e(3, edges);
+  for (int k = 0; k < edges; ++k) {
+    const double a = 2.0 * M_PI * k / edges;
+    e.col(k) << mu * std::cos(a), mu * std::sin(a), 1.0;
+  }
+  return e;
+}
+
+Eigen::Matrix<double, 6, Eigen::Dynamic> ContactWrenchGenerators(const ContactPoint& contact, double mu, int edges) {
+  const Matrix3 r = ContactFrameRotation(contact.normal);
+  const Eigen::Matrix3Xd f = mu > 0 ? FrictionConeEdges(mu, edges) : Eigen::Matrix3Xd(Vector3::UnitZ());
+  Eigen::Matrix<double, 6, Eigen::Dynamic> w(6, f.cols());
+  for (Eigen::Index k = 0; k < f.cols(); ++k) {
+    const Vector3 force = r * f.col(k);
+    w.col(k) << force, contact.position.cross(force);
+  }
+  return w;
+}
+
+Wrench WorldWrenchInObjectFrame(const Wrench& world, const Pose& object_pose) {
+  const Matrix3 rt = object_pose.Rotation().transpose();
+  Wrench w;
+  w << rt * world.head<3>(), rt * world.tail<3>();
+  return w;
+}
+
+DEXPLAN_SDK_NAMESPACE_END
