@@ -1,1 +1,55 @@
+# Cross-module tests: the plugin host against real good and bad plugin libraries, the command line, the
+# conformance checker, and the SDK exported and used out of tree.
+set(DEXPLAN_TEST_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/plugins)
+set(DEXPLAN_BAD_PLUGIN_DIR ${DEXPLAN_TEST_PLUGIN_DIR}/bad)
+set(DEXPLAN_GOOD_PLUGIN_DIR ${DEXPLAN_TEST_PLUGIN_DIR}/good)
 
+add_subdirectory(bad_plugins)
+
+# Good plugins: every template, instantiated in the build tree as `template_<kind>`.
+set(good_targets "")
+foreach(kind robot mechanics task optimizer)
+  set(NAME template_${kind})
+  string(SUBSTRING ${kind} 0 1 first)
+  string(TOUPPER ${first} first)
+  string(SUBSTRING ${kind} 1 -1 rest)
+  set(CLASS Template${first}${rest})
+  configure_file(${PROJECT_SOURCE_DIR}/templates/${kind}/plugin.cc ${CMAKE_CURRENT_BINARY_DIR}/templates/${NAME}.cc @ONLY)
+  dexplan_add_plugin(test_${NAME} KIND ${kind} SOURCES ${CMAKE_CURRENT_BINARY_DIR}/templates/${NAME}.cc
+                     PLUGINS ${NAME} OUTPUT_DIRECTORY ${DEXPLAN_GOOD_PLUGIN_DIR} NO_INSTALL)
+  dexplan_warnings(test_${NAME})
+  list(APPEND good_targets test_${NAME})
+  # The conformance checker passes every template as it is.
+  add_test(NAME conformance.template_${kind}
+           COMMAND dexplan_plugin_check ${DEXPLAN_GOOD_PLUGIN_DIR}/libtest_${NAME}.so --kind ${kind})
+endforeach()
+
+# The checker fails a plugin that lets a foreign exception escape, and says why.
+add_test(NAME conformance.rejects_foreign_exceptions
+         COMMAND dexplan_plugin_check ${DEXPLAN_BAD_PLUGIN_DIR}/throws_foreign/libbad_throws_foreign.so)
+set_tests_properties(conformance.rejects_foreign_exceptions PROPERTIES WILL_FAIL TRUE)
+add_test(NAME conformance.names_the_foreign_exception
+         COMMAND dexplan_plugin_check ${DEXPLAN_BAD_PLUGIN_DIR}/throws_foreign/libbad_throws_foreign.so
+                 --gtest_filter=*ConfiguresWithDefaults*)
+set_tests_properties(conformance.names_the_foreign_exception PROPERTIES
+  PASS_REGULAR_EXPRESSION "a non-dexplan exception escaped the plugin: robot 'throws_foreign' threw std::invalid_argument from DoConfigure: cannot open calibration file ''")
+# ... and reports a library it cannot load as a failed handshake.
+add_test(NAME conformance.reports_load_failures
+         COMMAND dexplan_plugin_check ${DEXPLAN_BAD_PLUGIN_DIR}/no_entry_point/libbad_no_entry_point.so)
+set_tests_properties(conformance.reports_load_failures PROPERTIES WILL_FAIL TRUE)
+
+add_executable(dexplan_cross_tests plugin_host_test.cc cli_test.cc)
+target_link_libraries(dexplan_cross_tests PRIVATE dexplan_framework GTest::gtest GTest::gtest_main)
+target_compile_definitions(dexplan_cross_tests PRIVATE
+  DEXPLAN_GOOD_PLUGIN_DIR="${DEXPLAN_GOOD_PLUGIN_DIR}"
+  DEXPLAN_BAD_PLUGIN_DIR="${DEXPLAN_BAD_PLUGIN_DIR}"
+  DEXPLAN_EXE="$<TARGET_FILE:dexplan>")
+add_dependencies(dexplan_cross_tests dexplan dexplan_bad_plugins ${good_targets})
+dexplan_warnings(dexplan_cross_tests)
+gtest_discover_tests(dexplan_cross_tests DISCOVERY_TIMEOUT 60)
+
+# The SDK installed into a temporary prefix; every template instantiated out of tree, built against it, checked
+# with the installed dexplan-plugin-check, and loaded by name from a task file by the installed dexplan.
+add_test(NAME sdk_export.templates_build_and_load_out_of_tree
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sdk_export/run.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sdk_export)
+set_tests_properties(sdk_export.templates_build_and_load_out_of_tree PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)

@@ -13,8 +13,6 @@
 # beside the library, which the host reads to find plugins by id without loading every library.
 include_guard(GLOBAL)
 
-set(_DEXPLAN_PLUGIN_KINDS robot mechanics task optimizer)
-
 # Writes the index file <dir>/<target>.dexplan.json for a plugin library target.
 function(dexplan_write_plugin_index target kind dir)
   set(ids ${ARGN})
@@ -34,8 +32,9 @@ function(dexplan_add_plugin target)
   if(ARG_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "dexplan_add_plugin(${target}): unknown arguments ${ARG_UNPARSED_ARGUMENTS}")
   endif()
-  if(NOT ARG_KIND IN_LIST _DEXPLAN_PLUGIN_KINDS)
-    message(FATAL_ERROR "dexplan_add_plugin(${target}): KIND must be one of ${_DEXPLAN_PLUGIN_KINDS}, got '${ARG_KIND}'")
+  set(kinds robot mechanics task optimizer)
+  if(NOT ARG_KIND IN_LIST kinds)
+    message(FATAL_ERROR "dexplan_add_plugin(${target}): KIND must be one of ${kinds}, got '${ARG_KIND}'")
   endif()
   if(NOT ARG_SOURCES)
     message(FATAL_ERROR "dexplan_add_plugin(${target}): SOURCES is empty")

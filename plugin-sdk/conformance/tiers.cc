@@ -64,6 +64,10 @@ void ExpectNoError(const std::function<void()>& f, const std::string& what) {
   try {
     f();
   } catch (const Error& e) {
+    if (e.kind() == ErrorKind::kPluginFailure) {
+      ADD_FAILURE() << what << ": a non-dexplan exception escaped the plugin: " << e.what();
+      return;
+    }
     ADD_FAILURE() << what << " failed: " << ErrorKindName(e.kind()) << ": " << e.what();
   } catch (const std::exception& e) {
     ADD_FAILURE() << what << ": a non-dexplan exception escaped: " << typeid(e).name() << ": " << e.what();

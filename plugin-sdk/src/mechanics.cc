@@ -4,7 +4,7 @@
 
 DEXPLAN_SDK_NAMESPACE_BEGIN
 
-Mechanics::Mechanics() = default;
+Mechanics::Mechanics() : Plugin(kInterfaceName) {}
 Mechanics::~Mechanics() = default;
 
 void Mechanics::CheckQuery(const char* method, const MechanicsQuery& q, const ObjectProperties& object) const {

@@ -2,7 +2,7 @@
 
 DEXPLAN_SDK_NAMESPACE_BEGIN
 
-Optimizer::Optimizer() = default;
+Optimizer::Optimizer() : Plugin(kInterfaceName) {}
 Optimizer::~Optimizer() = default;
 
 OptimizationResult Optimizer::Optimize(const OptimizationProblem& problem, const Deadline& deadline) const {

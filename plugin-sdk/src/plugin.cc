@@ -55,13 +55,10 @@ bool IsValidPluginId(const std::string& id) {
 }
 
 namespace internal {
-void SetPluginIdentity(Plugin& plugin, const char* id, const char* interface_name) {
-  plugin.id_ = id != nullptr ? id : "";
-  plugin.interface_name_ = interface_name != nullptr ? interface_name : "";
-}
+void SetPluginIdentity(Plugin& plugin, const char* id) { plugin.id_ = id != nullptr ? id : ""; }
 }  // namespace internal
 
-Plugin::Plugin() = default;
+Plugin::Plugin(const char* interface_name) : interface_name_(interface_name) {}
 Plugin::~Plugin() = default;
 
 std::string Plugin::Describe() const {

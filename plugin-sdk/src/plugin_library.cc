@@ -39,6 +39,12 @@ std::string VersionText(std::uint32_t v) {
   return std::to_string(v / 10000) + "." + std::to_string((v / 100) % 100) + "." + std::to_string(v % 100);
 }
 
+// BOOST_VERSION is major * 100000 + minor * 100 + patch.
+std::string BoostVersionText(std::uint32_t v) {
+  if (v == 0) return "not used";
+  return std::to_string(v / 100000) + "." + std::to_string((v / 100) % 1000) + "." + std::to_string(v % 100);
+}
+
 std::string StdlibText(std::uint32_t stdlib, std::uint32_t abi) {
   switch (stdlib) {
     case 1: return abi ? "libstdc++ (C++11 ABI)" : "libstdc++ (old ABI)";
@@ -89,8 +95,7 @@ std::vector<Row> FingerprintRows(const DexplanBuildFingerprint& p, const Dexplan
        std::to_string(h.eigen_max_static_align_bytes), true},
       {"compiler", std::string(p.compiler ? p.compiler : "?") + " " + VersionText(p.compiler_version),
        std::string(h.compiler ? h.compiler : "?") + " " + VersionText(h.compiler_version), false},
-      {"Boost version", p.boost_version ? VersionText(p.boost_version) : "not used",
-       h.boost_version ? VersionText(h.boost_version) : "not used", false},
+      {"Boost version", BoostVersionText(p.boost_version), BoostVersionText(h.boost_version), false},
   };
 }
 

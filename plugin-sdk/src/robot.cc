@@ -22,7 +22,7 @@ std::string PoseText(const Pose& p) {
 }
 }  // namespace
 
-Robot::Robot() = default;
+Robot::Robot() : Plugin(kInterfaceName) {}
 Robot::~Robot() = default;
 
 void Robot::CheckContacts(const char* method, const RobotContacts& contacts) const {

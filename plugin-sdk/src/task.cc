@@ -13,7 +13,7 @@ double FeatureValue(const Features& features, const std::string& name) {
   throw ContractError("feature '" + name + "' is missing (features: " + JoinNames(names) + ")");
 }
 
-Task::Task() = default;
+Task::Task() : Plugin(kInterfaceName) {}
 Task::~Task() = default;
 
 void Task::CheckProbabilities(const char* method, const std::vector<double>& p, std::size_t expected_size,

@@ -68,9 +68,9 @@ class @CLASS@ : public dexplan::Task {
   // Equation 6: weights of relocating at timesteps current+1 .. t_max+1; the last (relocate only when the
   // contacts stop working) gets an extra half.
   std::vector<double> DoRelocationTimestepWeights(int current, int t_max) const override {
-    const int n = t_max + 1 - current;
-    std::vector<double> w(static_cast<std::size_t>(n), 0.5 / n);
-    w.back() += 0.5;
+    const std::size_t n = static_cast<std::size_t>(t_max + 1 - current);  // at least 1
+    std::vector<double> w(n, 0.5 / static_cast<double>(n));
+    w[n - 1] += 0.5;
     return w;
   }
 

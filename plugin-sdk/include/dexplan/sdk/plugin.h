@@ -138,7 +138,7 @@ DEXPLAN_SDK_API bool IsValidPluginId(const std::string& id);
 
 class Plugin;
 namespace internal {
-DEXPLAN_SDK_API void SetPluginIdentity(Plugin& plugin, const char* id, const char* interface_name);
+DEXPLAN_SDK_API void SetPluginIdentity(Plugin& plugin, const char* id);
 }  // namespace internal
 
 /// The base of every plugin interface: identity, parameter schema and configuration.
@@ -170,7 +170,8 @@ class DEXPLAN_SDK_API Plugin {
   const Config& config() const { return config_; }
 
  protected:
-  Plugin();
+  /// Called by the interface classes with their kInterfaceName.
+  explicit Plugin(const char* interface_name);
 
   /// Declare every parameter with its type, default, unit, range and documentation.
   virtual void DoDeclareParameters(ParameterSchema& schema) const;
@@ -196,7 +197,7 @@ class DEXPLAN_SDK_API Plugin {
   }
 
  private:
-  friend void internal::SetPluginIdentity(Plugin&, const char*, const char*);
+  friend void internal::SetPluginIdentity(Plugin&, const char*);
   std::string id_;
   std::string interface_name_;
   mutable std::unique_ptr<ParameterSchema> schema_;
@@ -221,7 +222,7 @@ DEXPLAN_SDK_NAMESPACE_END
   namespace {                                                                                                  \
   ::dexplan::Plugin* dexplan_create_##id() {                                                                   \
     Class* object = new Class();                                                                               \
-    ::dexplan::internal::SetPluginIdentity(*object, #id, Interface::kInterfaceName);                          \
+    ::dexplan::internal::SetPluginIdentity(*object, #id);                                                      \
     return object;                                                                                             \
   }                                                                                                            \
   void dexplan_destroy_##id(::dexplan::Plugin* object) { delete object; }                                     \

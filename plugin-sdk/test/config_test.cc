@@ -1,0 +1,135 @@
+#include "dexplan/sdk/config.h"
+
+#include <gtest/gtest.h>
+
+namespace dexplan {
+namespace {
+
+SourceLocation At(int line, int column) { return SourceLocation{"t.yaml", line, column}; }
+
+std::string ErrorOf(const ParameterSchema& schema, const Config& config) {
+  try {
+    schema.Apply(config, "robot 'r' config");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+ParameterSchema Example() {
+  ParameterSchema s;
+  s.AddInt("fingers", 3, "number of fingers").Range(1, 10);
+  s.AddDouble("radius", 0.15, "fingertip radius").Unit("m").Min(0);
+  s.AddString("contact", "patch", "contact model").Choices({"point", "patch"});
+  s.AddVector("offset", Eigen::Vector3d::Zero(), "offset").Unit("m").Size(3);
+  s.AddVectorList("workspaces", {}, "one box per finger").Unit("m").Size(6);
+  s.AddBool("enabled", true, "whether it is on");
+  return s;
+}
+
+TEST(Config, TypedAccessAndLocations) {
+  Config map = Config::Map({}, At(1, 1));
+  map.Set("a", Config::Int(3, At(2, 4)), At(2, 1));
+  map.Set("b", Config::Double(0.5, At(3, 4)));
+  map.Set("v", Config::Vector(Eigen::Vector3d(1, 2, 3), At(4, 4)));
+  EXPECT_EQ(map.GetInt("a"), 3);
+  EXPECT_DOUBLE_EQ(map.GetDouble("a"), 3.0);  // integers read as doubles
+  EXPECT_EQ(map.GetVector("v"), Eigen::Vector3d(1, 2, 3));
+  EXPECT_EQ(map.KeyLocation("a").column, 1);
+  EXPECT_EQ(map.KeyLocation("b").column, 4);  // falls back to the value's location
+  EXPECT_EQ(map.Keys(), (std::vector<std::string>{"a", "b", "v"}));
+  EXPECT_EQ(map.ToString(), "{a: 3, b: 0.5, v: [1.0, 2.0, 3.0]}");
+  try {
+    map.At("b").AsString();
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "t.yaml:3:4: expected a string, got number 0.5");
+  }
+  try {
+    map.At("missing");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "t.yaml:1:1: missing key 'missing' (keys here: a, b, v)");
+  }
+  map.Set("a", Config::Bool(true));
+  EXPECT_TRUE(map.GetBool("a"));
+  EXPECT_EQ(map.size(), 3u);
+}
+
+TEST(ParameterSchema, AppliesDefaultsAndConverts) {
+  Config user = Config::Map();
+  user.Set("radius", Config::Int(1));
+  const Config c = Example().Apply(user, "ctx");
+  EXPECT_EQ(c.Keys(), (std::vector<std::string>{"fingers", "radius", "contact", "offset", "workspaces", "enabled"}));
+  EXPECT_TRUE(c.At("radius").IsNumber());
+  EXPECT_EQ(c.At("radius").type(), Config::Type::kDouble);
+  EXPECT_EQ(c.GetInt("fingers"), 3);
+  EXPECT_EQ(c.GetString("contact"), "patch");
+  EXPECT_EQ(Example().Apply(Config(), "ctx").GetInt("fingers"), 3);  // null = all defaults
+}
+
+TEST(ParameterSchema, RejectsUnknownKeysWithTheNearestValidOne) {
+  Config user = Config::Map({}, At(1, 1));
+  user.Set("radiu", Config::Double(0.1, At(2, 9)), At(2, 2));
+  EXPECT_EQ(ErrorOf(Example(), user),
+            "t.yaml:2:2: unknown key 'radiu' in robot 'r' config; did you mean 'radius'? Valid keys: fingers, radius, "
+            "contact, offset, workspaces, enabled");
+  ParameterSchema empty;
+  EXPECT_EQ(ErrorOf(empty, user), "t.yaml:2:2: unknown key 'radiu' in robot 'r' config, which takes no parameters");
+}
+
+TEST(ParameterSchema, RejectsWrongTypesAndRanges) {
+  auto with = [](const std::string& key, Config value) {
+    Config user = Config::Map();
+    user.Set(key, std::move(value));
+    return ErrorOf(Example(), user);
+  };
+  EXPECT_EQ(with("fingers", Config::Double(2.5, At(3, 10))),
+            "t.yaml:3:10: 'fingers' in robot 'r' config must be an integer, got number 2.5");
+  EXPECT_EQ(with("fingers", Config::Int(11, At(3, 10))),
+            "t.yaml:3:10: 'fingers' in robot 'r' config = 11 is out of range: it must be in [1, 10]");
+  EXPECT_EQ(with("radius", Config::Double(-1, At(4, 9))),
+            "t.yaml:4:9: 'radius' in robot 'r' config = -1 is out of range: it must be in [0, inf) m");
+  EXPECT_EQ(with("contact", Config::String("pacth", At(5, 10))),
+            "t.yaml:5:10: 'contact' in robot 'r' config = \"pacth\" is not one of point, patch; did you mean 'patch'?");
+  EXPECT_EQ(with("offset", Config::Vector(Eigen::Vector2d(1, 2), At(6, 9))),
+            "t.yaml:6:9: 'offset' in robot 'r' config must have 3 numbers, got 2");
+  Config list = Config::List({Config::Int(1, At(7, 14)), Config::String("x", At(7, 17))}, At(7, 13));
+  EXPECT_EQ(with("offset", list), "t.yaml:7:17: 'offset' in robot 'r' config[1] must be a number, got string \"x\"");
+  EXPECT_EQ(with("workspaces", Config::Vector(Eigen::Vector2d(1, 2), At(8, 13))),
+            "t.yaml:8:13: 'workspaces' in robot 'r' config[0] must be a list of numbers, got number");
+  EXPECT_EQ(with("enabled", Config::String("yes", At(9, 10))),
+            "t.yaml:9:10: 'enabled' in robot 'r' config must be true or false, got string \"yes\"");
+}
+
+TEST(ParameterSchema, RequiredParametersMustBeGiven) {
+  ParameterSchema s;
+  s.AddString("urdf", "", "the robot model").Required();
+  EXPECT_EQ(ErrorOf(s, Config::Map({}, At(1, 1))),
+            "t.yaml:1:1: missing required parameter 'urdf' in robot 'r' config (string, required: the robot model)");
+}
+
+TEST(ParameterSchema, ValidatesItsOwnDeclarations) {
+  ParameterSchema s;
+  s.AddDouble("gain", -1, "a gain").Min(0);
+  EXPECT_THROW(s.Validate("p"), ContractError);
+  ParameterSchema undocumented;
+  undocumented.AddBool("x", true, "");
+  EXPECT_THROW(undocumented.Validate("p"), ContractError);
+  ParameterSchema twice;
+  twice.AddBool("x", true, "doc");
+  EXPECT_THROW(twice.AddBool("x", true, "doc"), ContractError);
+  EXPECT_THROW(twice.AddBool("Bad-Name", true, "doc"), ContractError);
+  EXPECT_NO_THROW(Example().Validate("p"));
+}
+
+TEST(Parameter, DescribesItself) {
+  const ParameterSchema s = Example();
+  EXPECT_EQ(s.Find("radius")->Describe(), "double [m] in [0, inf), default 0.15");
+  EXPECT_EQ(s.Find("fingers")->Describe(), "int in [1, 10], default 3");
+  EXPECT_EQ(s.Find("contact")->Describe(), "string one of {point, patch}, default \"patch\"");
+  EXPECT_EQ(s.Find("offset")->Describe(), "vector(3) [m], default [0.0, 0.0, 0.0]");
+}
+
+}  // namespace
+}  // namespace dexplan

@@ -1,0 +1,34 @@
+# Real plugin libraries, each broken in one way, in a folder of its own under ${DEXPLAN_BAD_PLUGIN_DIR}, so that a
+# test or task file can search exactly one of them. tests/plugin_host_test.cc checks the message each one gets.
+set(root ${DEXPLAN_BAD_PLUGIN_DIR})
+
+# Built with the SDK's helper, as a plugin author would.
+function(bad_plugin name folder kind id)
+  dexplan_add_plugin(bad_${name} KIND ${kind} SOURCES ${ARGN} PLUGINS ${id} OUTPUT_DIRECTORY ${root}/${folder} NO_INSTALL)
+endfunction()
+
+# Built by hand (no generated entry point; the source brings its own or none), with an index file so the host
+# finds it by id.
+function(bad_plugin_by_hand name kind id)
+  add_library(bad_${name} MODULE ${ARGN})
+  target_link_libraries(bad_${name} PRIVATE dexplan::sdk)
+  set_target_properties(bad_${name} PROPERTIES CXX_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY ${root}/${name})
+  dexplan_write_plugin_index(bad_${name} ${kind} ${root}/${name} ${id})
+endfunction()
+
+bad_plugin_by_hand(wrong_sdk_major robot wrong_major wrong_sdk_major.cc)
+bad_plugin(misaligned misaligned robot misaligned misaligned.cc)
+target_compile_definitions(bad_misaligned PRIVATE EIGEN_MAX_STATIC_ALIGN_BYTES=0)
+bad_plugin_by_hand(no_entry_point robot no_entry no_entry_point.cc)
+bad_plugin(twin_a twins robot twin twin_a.cc)
+bad_plugin(twin_b twins robot twin twin_b.cc)
+bad_plugin_by_hand(null_factory robot null_factory null_factory.cc)
+bad_plugin_by_hand(returns_null robot returns_null returns_null.cc)
+bad_plugin(throwing_constructor throwing_constructor robot throwing_ctor throwing_constructor.cc)
+bad_plugin_by_hand(unresolved_symbol robot unresolved unresolved_symbol.cc unresolved_entry.cc)
+bad_plugin(throws_foreign throws_foreign robot throws_foreign throws_foreign.cc)
+bad_plugin(wrong_slot wrong_slot mechanics a_mechanics_plugin wrong_slot.cc)
+
+add_custom_target(dexplan_bad_plugins DEPENDS
+  bad_wrong_sdk_major bad_misaligned bad_no_entry_point bad_twin_a bad_twin_b bad_null_factory bad_returns_null
+  bad_throwing_constructor bad_unresolved_symbol bad_throws_foreign bad_wrong_slot)

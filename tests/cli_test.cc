@@ -1,0 +1,170 @@
+// The `dexplan` command line, run as a user runs it: exit status and what it prints.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kGood = DEXPLAN_GOOD_PLUGIN_DIR;
+const std::string kBad = DEXPLAN_BAD_PLUGIN_DIR;
+
+struct CommandResult {
+  int status = -1;
+  std::string output;  // stdout and stderr
+};
+
+CommandResult Dexplan(const std::string& args) {
+  CommandResult r;
+  const std::string command = std::string(DEXPLAN_EXE) + " " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return r;
+  char buffer[4096];
+  std::size_t n = 0;
+  while ((n = fread(buffer, 1, sizeof(buffer), pipe)) > 0) r.output.append(buffer, n);
+  const int status = pclose(pipe);
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+// A folder with a task file naming the template plugins, built in the test tree.
+class PlanCommand : public testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("dexplan_cli_test_" + std::to_string(getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string Write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+
+  std::string Task(const std::string& physics = "{friction: {robot: 0.9, environment: 0.1}}",
+                   const std::string& robot_config = "{fingers: 3}") {
+    return "plugin_paths: [" + kGood + "]\n"
+           "object: {box: {size: [1, 4, 4]}, surface_points: 80}\n"
+           "environment: [{box: {size: [10, 10, 1], at: [0, 0, -0.5]}}]\n"
+           "physics: " + physics + "\n"
+           "robot: {plugin: template_robot, config: " + robot_config + "}\n"
+           "mechanics: {plugin: template_mechanics}\n"
+           "task: {plugin: template_task}\n"
+           "optimizer: {plugin: template_optimizer}\n"
+           "start: [0, 0, 2, 0, 0, 0, 1]\n"
+           "goal: [0, -4, 4, 0, 0, 0, 1]\n"
+           "search: {seed: 1, time_budget_s: 5}\n";
+  }
+
+  fs::path dir_;
+};
+
+TEST(PluginsCommand, ListsEveryPluginWithItsKind) {
+  const CommandResult r = Dexplan("plugins --path " + kGood);
+  EXPECT_EQ(r.status, 0) << r.output;
+  for (const char* line : {"robot      template_robot      0.1.0", "mechanics  template_mechanics  0.1.0",
+                           "task       template_task       0.1.0", "optimizer  template_optimizer  0.1.0"}) {
+    EXPECT_NE(r.output.find(line), std::string::npos) << "missing '" << line << "' in\n" << r.output;
+  }
+}
+
+TEST(PluginsCommand, VerboseDocumentsParameters) {
+  const CommandResult r = Dexplan("plugins --verbose --path " + kGood);
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("fingertip_radius  double [m] in [1e-06, 10], default 0.05"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("radius of each spherical fingertip"), std::string::npos);
+}
+
+TEST(PluginsCommand, ReportsDuplicatesAndBrokenLibraries) {
+  CommandResult r = Dexplan("plugins --path " + kBad + "/twins");
+  EXPECT_EQ(r.status, 3);
+  EXPECT_NE(r.output.find("dexplan: duplicate plugin: id 'twin' is offered by 2 libraries"), std::string::npos) << r.output;
+  r = Dexplan("plugins --path " + kBad + "/no_entry_point");
+  EXPECT_EQ(r.status, 3);
+  EXPECT_NE(r.output.find("it has no entry point 'dexplan_plugin_library'"), std::string::npos) << r.output;
+}
+
+TEST_F(PlanCommand, AValidTaskLoadsItsPluginsAndReports) {
+  const std::string task = Write("task.yaml", Task());
+  const CommandResult r = Dexplan("plan --dry-run " + task);
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("robot        template_robot  {fingers: 3, fingertip_radius: 0.05"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("The task and its plugins are valid."), std::string::npos);
+}
+
+TEST_F(PlanCommand, AMisspelledKeySuggestsTheRightOne) {
+  const std::string task = Write("task.yaml", Task("{frction: {robot: 0.9}}"));
+  const CommandResult r = Dexplan("plan " + task);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, "dexplan: config error: " + task +
+                          ":4:11: unknown key 'frction' in physics; did you mean 'friction'? Valid keys: friction, "
+                          "weight\n");
+}
+
+TEST_F(PlanCommand, AWrongTypeAndAnOutOfRangeValueAreNamed) {
+  CommandResult r = Dexplan("plan " + Write("a.yaml", Task("{friction: {robot: lots}}")));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("a.yaml:4:29: 'robot' in physics.friction must be a number, got string \"lots\""),
+            std::string::npos)
+      << r.output;
+  r = Dexplan("plan " + Write("b.yaml", Task("{friction: {robot: -1}}")));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("b.yaml:4:29: 'robot' in physics.friction = -1 is out of range: it must be in [0, inf)"),
+            std::string::npos)
+      << r.output;
+}
+
+TEST_F(PlanCommand, APluginConfigIsCheckedAgainstThePluginsSchema) {
+  const std::string task = Write("task.yaml", Task("{}", "{fingers: 3, radius: 0.1}"));
+  const CommandResult r = Dexplan("plan " + task);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, "dexplan: config error: " + task +
+                          ":5:54: unknown key 'radius' in robot 'template_robot' config; did you mean "
+                          "'fingertip_radius'? Valid keys: fingers, fingertip_radius, workspace_lower, "
+                          "workspace_upper\n");
+}
+
+TEST_F(PlanCommand, MalformedYamlGivesItsPosition) {
+  const std::string task = Write("task.yaml", "object: {box: {size: [1, 2, 3]}\nrobot: [\n");
+  const CommandResult r = Dexplan("plan " + task);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output.rfind("dexplan: config error: " + task + ":", 0), 0u) << r.output;
+  EXPECT_NE(r.output.find("malformed YAML"), std::string::npos) << r.output;
+}
+
+TEST_F(PlanCommand, AnUnknownPluginIsAPluginError) {
+  std::string text = Task();
+  text.replace(text.find("template_mechanics"), 18, "quasi_static");
+  const std::string task = Write("task.yaml", text);
+  const CommandResult r = Dexplan("plan " + task);
+  EXPECT_EQ(r.status, 3);
+  EXPECT_NE(r.output.find("dexplan: plugin not found: " + task + ":6:21: no mechanics plugin 'quasi_static' was found."),
+            std::string::npos)
+      << r.output;
+}
+
+TEST_F(PlanCommand, AnErrorInTheLastPluginMeansNothingRan) {
+  std::string text = Task();
+  text.replace(text.find("{plugin: template_optimizer}"), 28, "{plugin: template_optimizer, config: {max_speed: 0}}");
+  const CommandResult r = Dexplan("plan " + Write("task.yaml", text));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("'max_speed' in optimizer 'template_optimizer' config = 0 is out of range"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("robot "), std::string::npos) << "a partial report was printed:\n" << r.output;
+}
+
+TEST(PlanCommandInput, AMissingFileIsInvalidInput) {
+  const CommandResult r = Dexplan("plan /nonexistent/task.yaml");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, "dexplan: input error: task file /nonexistent/task.yaml does not exist\n");
+}
+
+}  // namespace

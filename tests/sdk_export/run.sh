@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# The SDK as a plugin author gets it: install dexplan into a temporary prefix, make one plugin of every kind from
+# the templates outside the source tree (with `dexplan new-plugin` and with new_plugin.cmake), build each against
+# the installed SDK with find_package(dexplan_sdk), run the installed dexplan-plugin-check on it, and load all four
+# by name from a task file with the installed dexplan.
+#   run.sh <dexplan build dir> <scratch dir>
+set -euo pipefail
+build=$1
+work=$2
+rm -rf "$work"
+mkdir -p "$work"
+prefix=$work/prefix
+plugins=$work/plugins
+
+echo "== install into $prefix"
+cmake --install "$build" --prefix "$prefix" > "$work/install.log"
+test -f "$prefix/lib/cmake/dexplan_sdk/dexplan_sdkConfig.cmake"
+
+echo "== instantiate the templates"
+"$prefix/bin/dexplan" new-plugin robot my_hand --dest "$plugins"
+"$prefix/bin/dexplan" new-plugin mechanics my_mechanics --dest "$plugins"
+cmake -DKIND=task -DNAME=my_task -DDEST="$plugins" -P "$prefix/share/dexplan/templates/new_plugin.cmake"
+cmake -DKIND=optimizer -DNAME=my_optimizer -DDEST="$plugins" -P "$prefix/share/dexplan/templates/new_plugin.cmake"
+# Refuses to overwrite.
+if "$prefix/bin/dexplan" new-plugin robot my_hand --dest "$plugins" 2> "$work/overwrite.log"; then
+  echo "new-plugin overwrote an existing folder" >&2; exit 1
+fi
+tr -s "\n " "  " < "$work/overwrite.log" | grep -q "already exists"
+
+paths=()
+for name in my_hand my_mechanics my_task my_optimizer; do
+  echo "== build $name against the installed SDK"
+  cmake -S "$plugins/$name" -B "$plugins/$name/build" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release \
+    > "$work/$name.configure.log"
+  cmake --build "$plugins/$name/build" -j 2 > "$work/$name.build.log"
+  echo "== check $name"
+  ctest --test-dir "$plugins/$name/build" --output-on-failure > "$work/$name.ctest.log" || { cat "$work/$name.ctest.log"; exit 1; }
+  "$prefix/bin/dexplan-plugin-check" "$plugins/$name/build/lib/dexplan/plugins/lib$name.so" > "$work/$name.check.log" \
+    || { cat "$work/$name.check.log"; exit 1; }
+  grep -q "PASSED" "$work/$name.check.log"
+  paths+=("$plugins/$name/build/lib/dexplan/plugins")
+done
+
+echo "== load them by name from a task file"
+cat > "$work/task.yaml" <<YAML
+plugin_paths: [${paths[0]}, ${paths[1]}, ${paths[2]}, ${paths[3]}]
+object: {box: {size: [2, 2, 0.5]}, surface_points: 50}
+environment: [{box: {size: [4, 4, 0.2], at: [0, 0, -0.1]}}]
+physics: {friction: {robot: 0.7, environment: 0.2}, weight: [0, 0, -0.1, 0, 0, 0]}
+robot: {plugin: my_hand, config: {fingers: 2}}
+mechanics: {plugin: my_mechanics}
+task: {plugin: my_task}
+optimizer: {plugin: my_optimizer, config: {max_speed: 0.5}}
+start: [0, 0, 0.25, 0, 0, 0, 1]
+goal: [2.5, 0, 1.5, 0, -0.7071068, 0, 0.7071068]
+YAML
+"$prefix/bin/dexplan" plan --dry-run "$work/task.yaml" | tee "$work/plan.log"
+grep -q "robot        my_hand  {fingers: 2" "$work/plan.log"
+grep -q "optimizer    my_optimizer  {max_speed: 0.5" "$work/plan.log"
+grep -q "The task and its plugins are valid." "$work/plan.log"
+
+echo "== the installed dexplan lists them"
+DEXPLAN_PLUGIN_PATH="$(IFS=:; echo "${paths[*]}")" "$prefix/bin/dexplan" plugins | tee "$work/plugins.log"
+grep -q "robot      my_hand" "$work/plugins.log"
+echo "sdk_export: OK"
