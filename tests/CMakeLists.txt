@@ -51,5 +51,6 @@ gtest_discover_tests(dexplan_cross_tests DISCOVERY_TIMEOUT 60)
 # The SDK installed into a temporary prefix; every template instantiated out of tree, built against it, checked
 # with the installed dexplan-plugin-check, and loaded by name from a task file by the installed dexplan.
 add_test(NAME sdk_export.templates_build_and_load_out_of_tree
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sdk_export/run.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sdk_export)
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sdk_export/run.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sdk_export
+                 "${CMAKE_CXX_FLAGS}" "${CMAKE_MODULE_LINKER_FLAGS}")
 set_tests_properties(sdk_export.templates_build_and_load_out_of_tree PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)

@@ -126,7 +126,7 @@ TEST(PluginHost, WrongSdkMajorGetsAVersionTable) {
                 "  Fix: rebuild the plugin against this dexplan SDK (" DEXPLAN_SDK_VERSION_STRING
                 ") with find_package(dexplan_sdk) and dexplan_add_plugin(), using the same compiler and without "
                 "flags that change the ABI (EIGEN_MAX_STATIC_ALIGN_BYTES, EIGEN_DONT_ALIGN, a different -march, "
-                "_GLIBCXX_USE_CXX11_ABI).");
+                "_GLIBCXX_USE_CXX11_ABI, -fsanitize=address on one side only).");
 }
 
 TEST(PluginHost, AnotherEigenAlignmentGetsAFingerprintTable) {
@@ -139,8 +139,9 @@ TEST(PluginHost, AnotherEigenAlignmentGetsAFingerprintTable) {
             std::string::npos)
       << c.message;
   const std::string align = std::to_string(EIGEN_MAX_STATIC_ALIGN_BYTES);
-  // The plugin column is as wide as its widest entry, "libstdc++ (C++11 ABI)".
-  EXPECT_NE(c.message.find("    ! Eigen static alignment (bytes)  0                      " + align + "\n"),
+  // The plugin column is as wide as its widest entry, "Eigen aligned (sanitizer build?)" or "libstdc++ (C++11 ABI)".
+  const std::size_t width = EIGEN_MALLOC_ALREADY_ALIGNED ? 21 : 32;
+  EXPECT_NE(c.message.find("    ! Eigen static alignment (bytes)  0" + std::string(width + 1, ' ') + align + "\n"),
             std::string::npos)
       << c.message;
   // Rows that agree are not flagged.

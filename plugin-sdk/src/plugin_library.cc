@@ -93,6 +93,8 @@ std::vector<Row> FingerprintRows(const DexplanBuildFingerprint& p, const Dexplan
       {"Eigen version", VersionText(p.eigen_version), VersionText(h.eigen_version), true},
       {"Eigen static alignment (bytes)", std::to_string(p.eigen_max_static_align_bytes),
        std::to_string(h.eigen_max_static_align_bytes), true},
+      {"Eigen heap allocator", p.eigen_malloc_already_aligned ? "malloc" : "Eigen aligned (sanitizer build?)",
+       h.eigen_malloc_already_aligned ? "malloc" : "Eigen aligned (sanitizer build?)", true},
       {"compiler", std::string(p.compiler ? p.compiler : "?") + " " + VersionText(p.compiler_version),
        std::string(h.compiler ? h.compiler : "?") + " " + VersionText(h.compiler_version), false},
       {"Boost version", BoostVersionText(p.boost_version), BoostVersionText(h.boost_version), false},
@@ -102,7 +104,8 @@ std::vector<Row> FingerprintRows(const DexplanBuildFingerprint& p, const Dexplan
 const char* kRebuildFix =
     "Fix: rebuild the plugin against this dexplan SDK (" DEXPLAN_SDK_VERSION_STRING
     ") with find_package(dexplan_sdk) and dexplan_add_plugin(), using the same compiler and without flags that "
-    "change the ABI (EIGEN_MAX_STATIC_ALIGN_BYTES, EIGEN_DONT_ALIGN, a different -march, _GLIBCXX_USE_CXX11_ABI).";
+    "change the ABI (EIGEN_MAX_STATIC_ALIGN_BYTES, EIGEN_DONT_ALIGN, a different -march, _GLIBCXX_USE_CXX11_ABI, "
+    "-fsanitize=address on one side only).";
 
 [[noreturn]] void ThrowLoad(const std::string& path, const std::string& problem, const std::string& fix) {
   throw PluginError(ErrorKind::kPluginLoad,

@@ -3,10 +3,14 @@
 # the templates outside the source tree (with `dexplan new-plugin` and with new_plugin.cmake), build each against
 # the installed SDK with find_package(dexplan_sdk), run the installed dexplan-plugin-check on it, and load all four
 # by name from a task file with the installed dexplan.
-#   run.sh <dexplan build dir> <scratch dir>
+#   run.sh <dexplan build dir> <scratch dir> [<CXX flags> <module linker flags>]
+# The flags are the dexplan build's own: a plugin must be built like the host (a sanitizer build changes Eigen's
+# allocator, which the host's fingerprint check refuses).
 set -euo pipefail
 build=$1
 work=$2
+cxx_flags=${3:-}
+link_flags=${4:-}
 rm -rf "$work"
 mkdir -p "$work"
 prefix=$work/prefix
@@ -31,6 +35,7 @@ paths=()
 for name in my_hand my_mechanics my_task my_optimizer; do
   echo "== build $name against the installed SDK"
   cmake -S "$plugins/$name" -B "$plugins/$name/build" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release \
+    -DCMAKE_CXX_FLAGS="$cxx_flags" -DCMAKE_MODULE_LINKER_FLAGS="$link_flags" \
     > "$work/$name.configure.log"
   cmake --build "$plugins/$name/build" -j 2 > "$work/$name.build.log"
   echo "== check $name"

@@ -50,6 +50,9 @@ typedef struct DexplanBuildFingerprint {
   std::uint32_t stdlib_cxx11_abi; ///< libstdc++'s _GLIBCXX_USE_CXX11_ABI
   std::uint32_t eigen_version;    ///< world * 10000 + major * 100 + minor, e.g. 30400
   std::uint32_t eigen_max_static_align_bytes;
+  /// EIGEN_MALLOC_ALREADY_ALIGNED: whether Eigen frees heap arrays with free() or its own aligned allocator (it
+  /// switches under AddressSanitizer, so a sanitizer build and a plain build cannot share Eigen objects).
+  std::uint32_t eigen_malloc_already_aligned;
   std::uint32_t compiler_version; ///< major * 10000 + minor * 100 + patch
   std::uint32_t boost_version;    ///< BOOST_VERSION, or 0 if Boost was not included
   const char* compiler;           ///< "gcc", "clang" or "other"
@@ -121,6 +124,7 @@ typedef const DexplanLibraryManifest* (*DexplanEntryPoint)(void);
         static_cast<std::uint32_t>(EIGEN_WORLD_VERSION * 10000 + EIGEN_MAJOR_VERSION * 100 +               \
                                    EIGEN_MINOR_VERSION),                                                    \
         static_cast<std::uint32_t>(EIGEN_MAX_STATIC_ALIGN_BYTES),                                           \
+        static_cast<std::uint32_t>(EIGEN_MALLOC_ALREADY_ALIGNED),                                           \
         static_cast<std::uint32_t>(DEXPLAN_DETAIL_COMPILER_VERSION), DEXPLAN_DETAIL_BOOST_VERSION,          \
         DEXPLAN_DETAIL_COMPILER                                                                             \
   }
