@@ -48,6 +48,8 @@ foreach(f IN LISTS files)
   endif()
   configure_file("${template_dir}/${f}" "${out}/${target}" @ONLY)
 endforeach()
+# One build file serves every kind.
+configure_file("${CMAKE_CURRENT_LIST_DIR}/CMakeLists.txt.in" "${out}/CMakeLists.txt" @ONLY)
 
 message(STATUS "Created the ${KIND} plugin '${NAME}' (class ${CLASS}) in ${out}
   Build and check it:
