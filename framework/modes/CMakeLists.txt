@@ -1,0 +1,1 @@
+# framework/modes: sources and tests are added here.

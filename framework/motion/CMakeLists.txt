@@ -1,0 +1,1 @@
+# framework/motion: sources and tests are added here.

@@ -1,0 +1,1 @@
+# framework/world: sources and tests are added here.
