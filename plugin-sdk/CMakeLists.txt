@@ -11,6 +11,7 @@ add_library(dexplan_sdk SHARED
   src/contact.cc
   src/solvers.cc
   src/errors.cc
+  src/math.cc
   src/mechanics.cc
   src/optimizer.cc
   src/plugin.cc

@@ -38,6 +38,46 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> ContactWrenchGenerators(const ContactPo
   return w;
 }
 
+Eigen::Matrix<double, 3, 6> ContactJacobian(const ContactPoint& contact) {
+  const Matrix3 rt = ContactFrameRotation(contact.normal).transpose();
+  Eigen::Matrix<double, 3, 6> j;
+  // v + w x p = v - p x w = [I, -p^] (v, w)
+  Matrix3 p_hat;
+  const Vector3& p = contact.position;
+  p_hat << 0, -p.z(), p.y(), p.z(), 0, -p.x(), -p.y(), p.x(), 0;
+  j.leftCols<3>() = rt;
+  j.rightCols<3>() = -rt * p_hat;
+  return j;
+}
+
+Eigen::Matrix<double, 1, 6> ContactNormalRow(const ContactPoint& contact) {
+  const Vector3 n = contact.normal.normalized();
+  Eigen::Matrix<double, 1, 6> row;
+  row << n.transpose(), contact.position.cross(n).transpose();
+  return row;
+}
+
+std::vector<ContactPoint> PatchContactPoints(const ContactPoint& contact, double radius) {
+  const Matrix3 r = ContactFrameRotation(contact.normal);
+  std::vector<ContactPoint> points;
+  points.reserve(3);
+  for (int k = 0; k < 3; ++k) {
+    const double a = 2.0 * M_PI * k / 3.0;
+    const Vector3 offset = radius * (std::cos(a) * r.col(0) + std::sin(a) * r.col(1));
+    points.emplace_back(contact.position + offset, contact.normal, contact.signed_distance);
+  }
+  return points;
+}
+
+std::vector<ContactPoint> LineContactPoints(const ContactPoint& contact, const Vector3& axis, double length) {
+  const Vector3 n = contact.normal.normalized();
+  Vector3 a = axis - axis.dot(n) * n;
+  if (a.norm() < 1e-12) a = ContactFrameRotation(n).col(0);
+  a.normalize();
+  return {ContactPoint(contact.position - 0.5 * length * a, contact.normal, contact.signed_distance),
+          ContactPoint(contact.position + 0.5 * length * a, contact.normal, contact.signed_distance)};
+}
+
 Wrench WorldWrenchInObjectFrame(const Wrench& world, const Pose& object_pose) {
   const Matrix3 rt = object_pose.Rotation().transpose();
   Wrench w;

@@ -52,6 +52,13 @@ void Mechanics::CheckResult(const char* method, const MechanicsQuery& q, const M
   }
 }
 
+Mechanics::Capabilities Mechanics::GetCapabilities() const {
+  RequireConfigured("GetCapabilities");
+  return Guarded("DoGetCapabilities", [&] { return DoGetCapabilities(); });
+}
+
+Mechanics::Capabilities Mechanics::DoGetCapabilities() const { return {}; }
+
 MechanicsResult Mechanics::CheckStep(const MechanicsQuery& query, const ObjectProperties& object) const {
   CheckQuery("CheckStep", query, object);
   MechanicsResult r = Guarded("DoCheckStep", [&] { return DoCheckStep(query, object); });

@@ -1,5 +1,8 @@
 #include "dexplan/sdk/solvers.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <Eigen/QR>
 
 #include "dexplan/sdk/errors.h"
@@ -7,88 +10,294 @@
 DEXPLAN_SDK_NAMESPACE_BEGIN
 
 namespace {
-// Least squares on the passive columns: z_P = argmin ||A_P z - b||, other entries 0.
-Eigen::VectorXd SubsetLeastSquares(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const std::vector<bool>& passive) {
-  std::vector<Eigen::Index> cols;
-  for (Eigen::Index j = 0; j < A.cols(); ++j) {
-    if (passive[static_cast<std::size_t>(j)]) cols.push_back(j);
-  }
-  Eigen::MatrixXd Ap(A.rows(), static_cast<Eigen::Index>(cols.size()));
-  for (std::size_t k = 0; k < cols.size(); ++k) Ap.col(static_cast<Eigen::Index>(k)) = A.col(cols[k]);
-  const Eigen::VectorXd zp = Ap.colPivHouseholderQr().solve(b);
-  Eigen::VectorXd z = Eigen::VectorXd::Zero(A.cols());
-  for (std::size_t k = 0; k < cols.size(); ++k) z[cols[k]] = zp[static_cast<Eigen::Index>(k)];
-  return z;
-}
-}  // namespace
 
-NnlsResult SolveNnls(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, int max_iterations) {
-  if (A.rows() != b.size()) throw ContractError("SolveNnls: A has " + std::to_string(A.rows()) + " rows, b has " +
-                                                std::to_string(b.size()));
+using Eigen::Dynamic;
+
+// ---------------------------------------------------------------------------------------------------------------
+// NNLS, templated on the largest sizes it must handle so that the usual problems live on the stack.
+template <int MR, int MC>
+struct NnlsTypes {
+  using Mat = Eigen::Matrix<double, Dynamic, Dynamic, Eigen::ColMajor, MR, MC>;
+  using Passive = Eigen::Matrix<double, Dynamic, Dynamic, Eigen::ColMajor, MR, MR>;
+  using VecR = Eigen::Matrix<double, Dynamic, 1, Eigen::ColMajor, MR, 1>;
+  using VecC = Eigen::Matrix<double, Dynamic, 1, Eigen::ColMajor, MC, 1>;
+  using VecP = Eigen::Matrix<double, Dynamic, 1, Eigen::ColMajor, MR, 1>;
+  using Flags = Eigen::Matrix<unsigned char, Dynamic, 1, Eigen::ColMajor, MC, 1>;
+};
+
+// Least squares on the passive columns: z = argmin ||A_P z_P - b||, zero elsewhere. Returns false when the
+// passive set no longer fits the fixed capacity (callers then treat the entering column as useless).
+template <int MR, int MC>
+bool PassiveLeastSquares(const typename NnlsTypes<MR, MC>::Mat& A, const typename NnlsTypes<MR, MC>::VecR& b,
+                         const typename NnlsTypes<MR, MC>::Flags& passive, typename NnlsTypes<MR, MC>::VecC& z) {
+  using T = NnlsTypes<MR, MC>;
+  const Eigen::Index m = A.rows(), n = A.cols();
+  Eigen::Index count = 0;
+  for (Eigen::Index j = 0; j < n; ++j) count += passive[j] ? 1 : 0;
+  if (MR != Dynamic && count > m) return false;
+  typename T::Passive Ap(m, count);
+  Eigen::Index k = 0;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    if (passive[j]) Ap.col(k++) = A.col(j);
+  }
+  Eigen::ColPivHouseholderQR<typename T::Passive> qr(Ap);
+  const typename T::VecP zp = qr.solve(b);
+  z.setZero(n);
+  k = 0;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    if (passive[j]) z[j] = zp[k++];
+  }
+  return true;
+}
+
+template <int MR, int MC, class XOut>
+double NnlsImpl(const Eigen::Ref<const Eigen::MatrixXd>& A_in, const Eigen::Ref<const Eigen::VectorXd>& b_in,
+                XOut& x_out, int max_iterations, int* iterations_out) {
+  using T = NnlsTypes<MR, MC>;
+  const typename T::Mat A = A_in;
+  const typename T::VecR b = b_in;
   const Eigen::Index n = A.cols();
   const int cap = max_iterations > 0 ? max_iterations : static_cast<int>(3 * n + 10);
-  const double tol = 1e-12 * std::max(1.0, A.cwiseAbs().maxCoeff()) * std::max(1.0, b.cwiseAbs().maxCoeff()) *
-                     static_cast<double>(std::max<Eigen::Index>(1, n));
-  NnlsResult result;
-  result.x = Eigen::VectorXd::Zero(n);
-  std::vector<bool> passive(static_cast<std::size_t>(n), false);
-  std::vector<bool> set_aside(static_cast<std::size_t>(n), false);
-  Eigen::VectorXd& x = result.x;
+  const double scale = std::max(1.0, A.cwiseAbs().maxCoeff()) * std::max(1.0, b.cwiseAbs().maxCoeff());
+  const double tol = 1e-12 * scale * static_cast<double>(std::max<Eigen::Index>(1, n));
 
-  while (result.iterations < cap) {
-    const Eigen::VectorXd w = A.transpose() * (b - A * x);
+  typename T::VecC x = T::VecC::Zero(n);
+  typename T::VecC z(n);
+  typename T::VecC w(n);
+  typename T::Flags passive = T::Flags::Zero(n);
+  typename T::Flags set_aside = T::Flags::Zero(n);
+  int iterations = 0;
+  bool converged = false;
+
+  while (iterations < cap) {
+    w.noalias() = A.transpose() * (b - A * x);
     Eigen::Index t = -1;
     double best = tol;
     for (Eigen::Index j = 0; j < n; ++j) {
-      const auto js = static_cast<std::size_t>(j);
-      if (!passive[js] && !set_aside[js] && w[j] > best) {
+      if (!passive[j] && !set_aside[j] && w[j] > best) {
         best = w[j];
         t = j;
       }
     }
     if (t < 0) {
-      result.converged = true;
+      converged = true;
       break;
     }
-    ++result.iterations;
-    passive[static_cast<std::size_t>(t)] = true;
-    Eigen::VectorXd z = SubsetLeastSquares(A, b, passive);
-    if (z[t] <= 0.0) {
+    ++iterations;
+    passive[t] = 1;
+    if (!PassiveLeastSquares<MR, MC>(A, b, passive, z) || z[t] <= 0.0) {
       // Anti-cycling safeguard: rounding made the entering column useless; set it aside until x changes.
-      passive[static_cast<std::size_t>(t)] = false;
-      set_aside[static_cast<std::size_t>(t)] = true;
+      passive[t] = 0;
+      set_aside[t] = 1;
       continue;
     }
-    // Inner loop: step back towards feasibility while some passive coefficient is non-positive.
-    while (result.iterations < cap) {
+    // Step back towards feasibility while a passive coefficient is non-positive.
+    while (iterations < cap) {
       double alpha = 1.0;
       bool feasible = true;
       for (Eigen::Index j = 0; j < n; ++j) {
-        if (passive[static_cast<std::size_t>(j)] && z[j] <= 0.0) {
+        if (passive[j] && z[j] <= 0.0) {
           feasible = false;
           const double gap = x[j] - z[j];
           alpha = std::min(alpha, gap > 0.0 ? x[j] / gap : 0.0);
         }
       }
       if (feasible) break;
-      ++result.iterations;
+      ++iterations;
       x += alpha * (z - x);
       for (Eigen::Index j = 0; j < n; ++j) {
-        if (passive[static_cast<std::size_t>(j)] && x[j] <= 1e-15) {
-          passive[static_cast<std::size_t>(j)] = false;
+        if (passive[j] && x[j] <= 1e-15 * scale) {
+          passive[j] = 0;
           x[j] = 0.0;
         }
       }
-      z = SubsetLeastSquares(A, b, passive);
+      PassiveLeastSquares<MR, MC>(A, b, passive, z);
     }
-    x = z;
-    for (Eigen::Index j = 0; j < n; ++j) {
-      if (!passive[static_cast<std::size_t>(j)]) x[j] = 0.0;
-    }
-    std::fill(set_aside.begin(), set_aside.end(), false);
+    for (Eigen::Index j = 0; j < n; ++j) x[j] = passive[j] ? z[j] : 0.0;
+    set_aside.setZero();
   }
-  result.residual = (A * x - b).norm();
+  x_out = x;
+  if (iterations_out != nullptr) *iterations_out = iterations;
+  const double residual = (A * x - b).norm();
+  return converged ? residual : -1.0 - residual;
+}
+
+double Nnls(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::VectorXd& x,
+            int max_iterations, int* iterations) {
+  if (A.rows() != b.size()) {
+    throw ContractError("SolveNnls: A has " + std::to_string(A.rows()) + " rows, b has " + std::to_string(b.size()));
+  }
+  if (A.rows() <= 8 && A.cols() <= 128) return NnlsImpl<8, 128>(A, b, x, max_iterations, iterations);
+  if (A.rows() <= 16 && A.cols() <= 64) return NnlsImpl<16, 64>(A, b, x, max_iterations, iterations);
+  return NnlsImpl<Dynamic, Dynamic>(A, b, x, max_iterations, iterations);
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// LDP and LSEI, templated on the largest number of variables (MN) and of rows of any one constraint block (MK).
+template <int MN, int MK>
+struct LseiTypes {
+  using MatKN = Eigen::Matrix<double, Dynamic, Dynamic, Eigen::ColMajor, MK, MN>;
+  using MatNK = Eigen::Matrix<double, Dynamic, Dynamic, Eigen::ColMajor, MN, MK>;
+  using MatNN = Eigen::Matrix<double, Dynamic, Dynamic, Eigen::ColMajor, MN, MN>;
+  using VecN = Eigen::Matrix<double, Dynamic, 1, Eigen::ColMajor, MN, 1>;
+  using VecK = Eigen::Matrix<double, Dynamic, 1, Eigen::ColMajor, MK, 1>;
+  // [H^T; k^T] of the LDP: (vars + 1) x inequalities.
+  using MatLdp = Eigen::Matrix<double, Dynamic, Dynamic, Eigen::ColMajor, (MN == Dynamic ? Dynamic : MN + 1), MK>;
+  using VecLdp = Eigen::Matrix<double, Dynamic, 1, Eigen::ColMajor, (MN == Dynamic ? Dynamic : MN + 1), 1>;
+};
+
+// argmin ||z|| s.t. H z >= k. Returns false when infeasible.
+template <int MN, int MK>
+bool LdpImpl(const typename LseiTypes<MN, MK>::MatKN& H_in, const typename LseiTypes<MN, MK>::VecK& k_in,
+             typename LseiTypes<MN, MK>::VecN& z) {
+  using T = LseiTypes<MN, MK>;
+  const Eigen::Index n = H_in.cols(), m = H_in.rows();
+  z.setZero(n);
+  if (m == 0) return true;
+  // Row scaling for conditioning: each constraint divided by its norm. A row that vanishes (up to rounding, e.g. a
+  // constraint implied by the eliminated equalities) is the constant constraint 0 >= k: dropped or infeasible.
+  double largest = 1.0;
+  for (Eigen::Index i = 0; i < m; ++i) largest = std::max(largest, H_in.row(i).norm());
+  const double vanishing = 1e-10 * largest;
+  typename T::MatLdp A(n + 1, m);
+  for (Eigen::Index i = 0; i < m; ++i) {
+    const double norm = H_in.row(i).norm();
+    if (norm <= vanishing) {
+      if (k_in[i] > vanishing) return false;
+      A.col(i).setZero();
+      continue;
+    }
+    A.col(i).head(n) = H_in.row(i).transpose() / norm;
+    A(n, i) = k_in[i] / norm;
+  }
+  typename T::VecLdp b = T::VecLdp::Zero(n + 1);
+  b[n] = 1.0;
+  Eigen::Matrix<double, Dynamic, 1, Eigen::ColMajor, MK, 1> u;
+  if (n + 1 <= 16 && m <= 64) {
+    NnlsImpl<16, 64>(A, b, u, 0, nullptr);
+  } else {
+    NnlsImpl<Dynamic, Dynamic>(A, b, u, 0, nullptr);
+  }
+  const typename T::VecLdp r = A * u - b;
+  if (r.norm() < 1e-12 || r[n] > -1e-14) return false;
+  z = -r.head(n) / r[n];
+  return true;
+}
+
+template <int MN, int MK>
+LseiResult LseiImpl(const Eigen::MatrixXd& E_in, const Eigen::VectorXd& f_in, const Eigen::MatrixXd& C_in,
+                    const Eigen::VectorXd& d_in, const Eigen::MatrixXd& G_in, const Eigen::VectorXd& h_in,
+                    double tolerance) {
+  using T = LseiTypes<MN, MK>;
+  const Eigen::Index n = E_in.cols();
+  const typename T::MatKN E = E_in, C = C_in, G = G_in;
+  const typename T::VecK f = f_in, d = d_in, h = h_in;
+  LseiResult result;
+
+  // 1. Equalities: C x = d  <=>  x = x0 + Z y, with Z an orthonormal basis of null(C).
+  typename T::VecN x0 = T::VecN::Zero(n);
+  typename T::MatNN Z;
+  if (C.rows() > 0) {
+    const typename T::MatNK Ct = C.transpose();
+    Eigen::ColPivHouseholderQR<typename T::MatNK> qr(Ct);
+    qr.setThreshold(1e-11);
+    const Eigen::Index r = qr.rank();
+    const typename T::MatNN Q = qr.householderQ();
+    // C^T P = Q R  =>  C x = P R^T Q^T x. With y1 = Q1^T x: R11^T y1 = (P^T d)[0:r].
+    const typename T::VecK pd = qr.colsPermutation().transpose() * d;
+    const auto R11 = qr.matrixR().topLeftCorner(r, r).template triangularView<Eigen::Upper>();
+    typename T::VecN y1 = pd.head(r);
+    R11.transpose().solveInPlace(y1);
+    x0 = Q.leftCols(r) * y1;
+    Z = Q.rightCols(n - r);
+  } else {
+    Z = T::MatNN::Identity(n, n);
+  }
+  const Eigen::Index k = Z.cols();
+
+  typename T::VecN x = x0;
+  if (k > 0) {
+    // 2. The reduced problem in y: min ||E Z y - (f - E x0)||  s.t.  G Z y >= h - G x0.
+    typename T::MatKN Er = E * Z;
+    typename T::VecK fr = f - E * x0;
+    Eigen::ColPivHouseholderQR<typename T::MatKN> qe(Er);
+    if (qe.rank() < k) {
+      // Regularise the directions the objective does not see.
+      const double reg = 1e-9 * std::max(1.0, Er.cwiseAbs().maxCoeff());
+      typename T::MatKN Ea(Er.rows() + k, k);
+      Ea << Er, reg * T::MatNN::Identity(k, k);
+      typename T::VecK fa(fr.size() + k);
+      fa << fr, T::VecN::Zero(k);
+      Er = Ea;
+      fr = fa;
+      qe.compute(Er);
+    }
+    // 3. E_r Pi = Q R: with u = Pi^T y and g = (Q^T f_r)[0:k], ||E_r y - f_r|| is minimised by R u = g; the
+    //    substitution z = R u - g gives an LDP in z.
+    const typename T::VecK qtf = qe.householderQ().transpose() * fr;
+    const typename T::VecN g = qtf.head(k);
+    const auto R = qe.matrixR().topLeftCorner(k, k).template triangularView<Eigen::Upper>();
+    typename T::MatKN Gp = G * Z * qe.colsPermutation();  // G~ Pi
+    // H = G~ Pi R^-1, computed as (R^-T (G~ Pi)^T)^T.
+    typename T::MatNK Ht = Gp.transpose();
+    R.transpose().solveInPlace(Ht);
+    const typename T::MatKN H = Ht.transpose();
+    typename T::VecN ug = g;
+    R.solveInPlace(ug);  // R^-1 g
+    const typename T::VecK kv = h - G * x0 - Gp * ug;
+    typename T::VecN z;
+    if (!LdpImpl<MN, MK>(H, kv, z)) return result;
+    typename T::VecN u = z + g;
+    R.solveInPlace(u);
+    x = x0 + Z * (qe.colsPermutation() * u);
+  }
+
+  result.x = x;
+  result.objective = (E * x - f).norm();
+  result.equality_residual = C.rows() > 0 ? (C * x - d).cwiseAbs().maxCoeff() : 0.0;
+  result.inequality_violation = G.rows() > 0 ? std::max(0.0, (h - G * x).maxCoeff()) : 0.0;
+  const double xs = std::max(1.0, x.cwiseAbs().maxCoeff());
+  const double eq_scale = std::max(1.0, C.rows() > 0 ? C.cwiseAbs().maxCoeff() * xs + d.cwiseAbs().maxCoeff() : 0.0);
+  const double in_scale = std::max(1.0, G.rows() > 0 ? G.cwiseAbs().maxCoeff() * xs + h.cwiseAbs().maxCoeff() : 0.0);
+  const double tol = std::max(tolerance, 1e-12) * 1e3;
+  result.feasible = result.equality_residual <= tol * eq_scale && result.inequality_violation <= tol * in_scale;
   return result;
+}
+
+}  // namespace
+
+NnlsResult SolveNnls(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, int max_iterations) {
+  NnlsResult result;
+  const double r = Nnls(A, b, result.x, max_iterations, &result.iterations);
+  result.converged = r >= 0.0;
+  result.residual = r >= 0.0 ? r : -(r + 1.0);
+  return result;
+}
+
+double SolveNnlsInto(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& b,
+                     Eigen::VectorXd& x, int max_iterations) {
+  return Nnls(A, b, x, max_iterations, nullptr);
+}
+
+LseiResult SolveLdp(const Eigen::MatrixXd& G, const Eigen::VectorXd& h) {
+  const Eigen::Index n = G.cols();
+  return SolveLsei(Eigen::MatrixXd::Identity(n, n), Eigen::VectorXd::Zero(n), Eigen::MatrixXd(0, n),
+                   Eigen::VectorXd(0), G, h);
+}
+
+LseiResult SolveLsei(const Eigen::MatrixXd& E, const Eigen::VectorXd& f, const Eigen::MatrixXd& C,
+                     const Eigen::VectorXd& d, const Eigen::MatrixXd& G, const Eigen::VectorXd& h, double tolerance) {
+  const Eigen::Index n = E.cols();
+  if (f.size() != E.rows() || C.cols() != n || d.size() != C.rows() || G.cols() != n || h.size() != G.rows()) {
+    throw ContractError("SolveLsei: inconsistent sizes (E " + std::to_string(E.rows()) + "x" + std::to_string(n) +
+                        ", f " + std::to_string(f.size()) + ", C " + std::to_string(C.rows()) + "x" +
+                        std::to_string(C.cols()) + ", d " + std::to_string(d.size()) + ", G " +
+                        std::to_string(G.rows()) + "x" + std::to_string(G.cols()) + ", h " + std::to_string(h.size()) +
+                        ")");
+  }
+  const Eigen::Index rows = std::max({E.rows() + n, C.rows(), G.rows()});
+  if (n <= 12 && rows <= 48) return LseiImpl<12, 48>(E, f, C, d, G, h, tolerance);
+  return LseiImpl<Dynamic, Dynamic>(E, f, C, d, G, h, tolerance);
 }
 
 DEXPLAN_SDK_NAMESPACE_END

@@ -44,3 +44,38 @@ TEST(WorldWrench, GravityInATiltedObjectFrame) {
 
 }  // namespace
 }  // namespace dexplan
+
+namespace dexplan {
+namespace {
+
+TEST(ContactJacobian, GivesThePointVelocityInTheContactFrame) {
+  const ContactPoint c(Vector3(0.5, 0.2, -0.5), Vector3(0, 0, 1));
+  Twist t;
+  t << 1, 2, 3, 0.1, -0.2, 0.3;
+  const Vector3 point_velocity = t.head<3>() + t.tail<3>().cross(c.position);
+  const Matrix3 r = ContactFrameRotation(c.normal);
+  EXPECT_NEAR((ContactJacobian(c) * t - r.transpose() * point_velocity).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(ContactNormalRow(c) * t - c.normal.dot(point_velocity), 0.0, 1e-12);
+  // The transpose is the grasp map: a normal unit force at the contact.
+  const Wrench w = ContactJacobian(c).transpose() * Vector3(0, 0, 1);
+  EXPECT_NEAR((w.head<3>() - c.normal).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((w.tail<3>() - c.position.cross(c.normal)).norm(), 0.0, 1e-12);
+}
+
+TEST(ContactModels, PatchIsAnEquilateralTriangleOnTheFingertipSphere) {
+  const ContactPoint c(Vector3(0, 0, 0.5), Vector3(0, 0, -1));
+  const auto pts = PatchContactPoints(c, 0.1);
+  ASSERT_EQ(pts.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_NEAR((pts[i].position - c.position).norm(), 0.1, 1e-12);  // on the sphere about the contact
+    EXPECT_NEAR((pts[i].position - c.position).dot(c.normal), 0.0, 1e-12);  // perpendicular to the normal
+    EXPECT_EQ(pts[i].normal, c.normal);
+    EXPECT_NEAR((pts[i].position - pts[(i + 1) % 3].position).norm(), 0.1 * std::sqrt(3.0), 1e-12);
+  }
+  const auto line = LineContactPoints(c, Vector3(1, 0, 0.3), 0.4);
+  ASSERT_EQ(line.size(), 2u);
+  EXPECT_NEAR((line[1].position - line[0].position - Vector3(0.4, 0, 0)).norm(), 0.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace dexplan

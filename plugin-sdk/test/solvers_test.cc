@@ -52,3 +52,72 @@ TEST(Nnls, RejectsMismatchedSizes) { EXPECT_THROW(SolveNnls(Eigen::MatrixXd::One
 
 }  // namespace
 }  // namespace dexplan
+
+namespace dexplan {
+namespace {
+
+TEST(Ldp, ProjectsTheOriginOntoAHalfSpace) {
+  Eigen::MatrixXd G(1, 2);
+  G << 1, 1;
+  const LseiResult r = SolveLdp(G, Eigen::VectorXd::Constant(1, 2.0));
+  ASSERT_TRUE(r.feasible);
+  EXPECT_NEAR((r.x - Eigen::Vector2d(1, 1)).norm(), 0.0, 1e-10);
+}
+
+TEST(Ldp, DetectsInfeasibility) {
+  Eigen::MatrixXd G(2, 1);
+  G << 1, -1;
+  EXPECT_FALSE(SolveLdp(G, Eigen::Vector2d(1, 1)).feasible);  // x >= 1 and -x >= 1
+  EXPECT_TRUE(SolveLdp(G, Eigen::Vector2d(1, -2)).feasible);   // 1 <= x <= 2
+}
+
+TEST(Lsei, ProjectsATwistOntoAContactConstraint) {
+  // min ||v - (1, 1, 1)|| s.t. v_z = 0 (a sticking normal) and v_x >= 2.
+  const Eigen::MatrixXd E = Eigen::MatrixXd::Identity(3, 3);
+  Eigen::MatrixXd C(1, 3), G(1, 3);
+  C << 0, 0, 1;
+  G << 1, 0, 0;
+  const LseiResult r = SolveLsei(E, Eigen::Vector3d(1, 1, 1), C, Eigen::VectorXd::Zero(1), G, Eigen::VectorXd::Constant(1, 2));
+  ASSERT_TRUE(r.feasible);
+  EXPECT_NEAR((r.x - Eigen::Vector3d(2, 1, 0)).norm(), 0.0, 1e-10);
+  EXPECT_NEAR(r.objective, std::sqrt(2.0), 1e-10);
+}
+
+TEST(Lsei, HandlesRankDeficientAndInconsistentEqualities) {
+  const Eigen::MatrixXd E = Eigen::MatrixXd::Identity(3, 3);
+  Eigen::MatrixXd C(3, 3);
+  C << 1, 0, 0, 2, 0, 0, 0, 1, 0;  // rows 1 and 2 are parallel
+  const LseiResult ok = SolveLsei(E, Eigen::Vector3d(5, 5, 5), C, Eigen::Vector3d(1, 2, 3), Eigen::MatrixXd(0, 3),
+                                  Eigen::VectorXd(0));
+  ASSERT_TRUE(ok.feasible);
+  EXPECT_NEAR((ok.x - Eigen::Vector3d(1, 3, 5)).norm(), 0.0, 1e-10);
+  const LseiResult bad = SolveLsei(E, Eigen::Vector3d(5, 5, 5), C, Eigen::Vector3d(1, 3, 3), Eigen::MatrixXd(0, 3),
+                                   Eigen::VectorXd(0));
+  EXPECT_FALSE(bad.feasible);
+}
+
+TEST(Lsei, ObjectiveBlindDirectionsAreRegularised) {
+  // E sees only x; the minimum-norm choice for y is 0.
+  Eigen::MatrixXd E(1, 2);
+  E << 1, 0;
+  Eigen::MatrixXd G(1, 2);
+  G << 0, 1;
+  const LseiResult r = SolveLsei(E, Eigen::VectorXd::Constant(1, 3), Eigen::MatrixXd(0, 2), Eigen::VectorXd(0), G,
+                                 Eigen::VectorXd::Constant(1, -1));
+  ASSERT_TRUE(r.feasible);
+  EXPECT_NEAR(r.x[0], 3.0, 1e-8);
+  EXPECT_NEAR(r.x[1], 0.0, 1e-6);
+}
+
+TEST(Lsei, LargeProblemsUseTheHeapPath) {
+  const int n = 30;
+  const Eigen::MatrixXd E = Eigen::MatrixXd::Identity(n, n);
+  const Eigen::MatrixXd G = Eigen::MatrixXd::Identity(n, n);
+  const LseiResult r = SolveLsei(E, -Eigen::VectorXd::Ones(n), Eigen::MatrixXd(0, n), Eigen::VectorXd(0), G,
+                                 Eigen::VectorXd::Zero(n));
+  ASSERT_TRUE(r.feasible);
+  EXPECT_NEAR(r.x.norm(), 0.0, 1e-10);
+}
+
+}  // namespace
+}  // namespace dexplan

@@ -5,6 +5,8 @@
 /// A contact frame has its origin at the contact point and its z axis along the contact normal (into the object).
 /// A force f in that frame, applied at the contact, exerts the object-frame wrench (R f, p x R f).
 
+#include <vector>
+
 #include <Eigen/Core>
 
 #include "dexplan/sdk/export.h"
@@ -26,6 +28,26 @@ DEXPLAN_SDK_API Eigen::Matrix3Xd FrictionConeEdges(double mu, int edges = 4);
 /// non-negative combinations are the wrenches the contact can apply. With mu = 0, one column (the normal force).
 DEXPLAN_SDK_API Eigen::Matrix<double, 6, Eigen::Dynamic> ContactWrenchGenerators(const ContactPoint& contact, double mu,
                                                                                  int edges = 4);
+
+/// The contact Jacobian: the 3 x 6 matrix J with J * (v, w) = R^T (v + w x p), the velocity of the object's material
+/// point at the contact expressed in the contact frame (row 2 is the normal velocity n . (v + w x p); rows 0 and 1
+/// are the tangential velocities along the contact frame's x and y axes). Its transpose is the contact's grasp
+/// map: a contact-frame force f exerts the object wrench J^T f = (R f, p x R f).
+DEXPLAN_SDK_API Eigen::Matrix<double, 3, 6> ContactJacobian(const ContactPoint& contact);
+
+/// The normal-velocity row of the contact Jacobian: (n, p x n), so that row . twist = n . (v + w x p).
+DEXPLAN_SDK_API Eigen::Matrix<double, 1, 6> ContactNormalRow(const ContactPoint& contact);
+
+/// The patch contact model (appendix I-B.1): the fingertip approximated by a sphere of radius `radius` centred at
+/// the contact point; the patch by 3 point contacts at the vertices of an equilateral triangle of circumradius
+/// `radius` on that sphere, in the plane through the contact perpendicular to the normal (the first vertex along
+/// the contact frame's x axis). Each keeps the contact's normal.
+DEXPLAN_SDK_API std::vector<ContactPoint> PatchContactPoints(const ContactPoint& contact, double radius);
+
+/// The line contact model (appendix I-B.1): 2 point contacts at the ends of a segment of `length` centred on the
+/// contact along `axis` (object frame; projected onto the tangent plane), keeping the contact's normal.
+DEXPLAN_SDK_API std::vector<ContactPoint> LineContactPoints(const ContactPoint& contact, const Vector3& axis,
+                                                            double length);
 
 /// The world wrench rotated into the object frame at `object_pose` (the torque stays about the object origin).
 DEXPLAN_SDK_API Wrench WorldWrenchInObjectFrame(const Wrench& world, const Pose& object_pose);

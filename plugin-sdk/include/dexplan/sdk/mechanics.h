@@ -41,7 +41,15 @@ class DEXPLAN_SDK_API Mechanics : public Plugin {
   static constexpr const char* kInterfaceName = "dexplan::Mechanics";
   static constexpr std::uint32_t kInterfaceVersion = 1;
 
+  /// What a mechanics model decides.
+  struct Capabilities {
+    /// False only for kinematic-only models ("none"), which accept every step without looking at forces.
+    bool checks_forces = true;
+  };
+
   ~Mechanics() override;
+
+  Capabilities GetCapabilities() const;
 
   /// Is the step feasible? @pre environment_mode.size() == environment_contacts.size(), valid pose and contacts,
   /// positive timestep, finite twist.
@@ -54,6 +62,8 @@ class DEXPLAN_SDK_API Mechanics : public Plugin {
  protected:
   Mechanics();
   virtual MechanicsResult DoCheckStep(const MechanicsQuery& query, const ObjectProperties& object) const = 0;
+  /// Default: checks forces.
+  virtual Capabilities DoGetCapabilities() const;
   /// Default: CheckStep with zero twist and every environment contact contacting and sticking.
   virtual MechanicsResult DoCheckRelocation(const MechanicsQuery& query, const ObjectProperties& object) const;
 

@@ -1,6 +1,11 @@
 #pragma once
 /// @file
-/// Small dense solvers for the contact problems the planner solves many times per plan.
+/// Small dense solvers for the contact problems the planner solves many times per plan (dependencies.md):
+/// - non-negative least squares (contact-force feasibility: lambda >= 0 with G lambda = -F),
+/// - least-distance programming and least squares with equality and inequality constraints (the twist QP
+///   min ||v - v_goal||_W under a contact mode; minimum-norm contact forces).
+/// They allocate nothing on the heap for the usual sizes (up to 8 rows and 128 columns for NNLS; LSEI up to 12
+/// variables and 48 constraints), and fall back to heap storage beyond.
 
 #include <Eigen/Core>
 
@@ -14,13 +19,45 @@ struct DEXPLAN_SDK_API NnlsResult {
   /// ||A x - b||_2 at the solution.
   double residual = 0.0;
   int iterations = 0;
-  /// False when the iteration cap was hit (x is then the best point found).
+  /// False when the iteration cap was hit (x is then the last iterate, still feasible: x >= 0).
   bool converged = false;
 };
 
 /// Non-negative least squares: argmin ||A x - b||_2 subject to x >= 0, by the Lawson-Hanson active-set method with
-/// its anti-cycling safeguard (a column whose least-squares coefficient comes out non-positive when it enters is
-/// set aside until the solution changes) and an iteration cap (default 3 * columns + 10).
+/// its anti-cycling safeguard (a column whose coefficient comes out non-positive the moment it enters the passive
+/// set is set aside until the solution changes) and an iteration cap (default 3 * columns + 10).
 DEXPLAN_SDK_API NnlsResult SolveNnls(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, int max_iterations = 0);
+
+/// The same, writing the solution into `x` (resized to A.cols() if needed) and returning the residual norm, or a
+/// negative number when the iteration cap was hit. No heap allocation for A up to 8 x 128 when x already has the
+/// right size.
+DEXPLAN_SDK_API double SolveNnlsInto(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                     const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::VectorXd& x,
+                                     int max_iterations = 0);
+
+struct DEXPLAN_SDK_API LseiResult {
+  /// False when the constraints have no common solution (x is then meaningless).
+  bool feasible = false;
+  Eigen::VectorXd x;
+  /// ||E x - f||_2.
+  double objective = 0.0;
+  /// max |C x - d| and max (h - G x, 0) at x.
+  double equality_residual = 0.0;
+  double inequality_violation = 0.0;
+};
+
+/// Least distance programming: argmin ||x||_2 subject to G x >= h (Lawson-Hanson: one NNLS on [G^T; h^T]).
+DEXPLAN_SDK_API LseiResult SolveLdp(const Eigen::MatrixXd& G, const Eigen::VectorXd& h);
+
+/// Least squares with equality and inequality constraints:
+///   argmin ||E x - f||_2  subject to  C x = d,  G x >= h.
+/// The equalities are eliminated through a null-space basis (rank-deficient C is fine; inconsistent C x = d is
+/// infeasible), the remaining problem is turned into a least-distance program and solved by NNLS. E restricted to
+/// the null space must have full column rank (a tiny Tikhonov term is added where it does not). Pass matrices with
+/// zero rows for absent constraints (e.g. Eigen::MatrixXd(0, n)).
+/// @param tolerance relative feasibility tolerance of the constraints
+DEXPLAN_SDK_API LseiResult SolveLsei(const Eigen::MatrixXd& E, const Eigen::VectorXd& f, const Eigen::MatrixXd& C,
+                                     const Eigen::VectorXd& d, const Eigen::MatrixXd& G, const Eigen::VectorXd& h,
+                                     double tolerance = 1e-9);
 
 DEXPLAN_SDK_NAMESPACE_END
