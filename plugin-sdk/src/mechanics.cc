@@ -24,9 +24,6 @@ void Mechanics::CheckQuery(const char* method, const MechanicsQuery& q, const Ob
   for (const auto& c : q.robot_contacts) {
     if (!c.IsValid(1e-6)) ContractViolation(method, "a robot contact is not finite or has a non-unit normal");
   }
-  if (!(q.timestep > 0.0) || !std::isfinite(q.timestep)) {
-    ContractViolation(method, "the timestep must be positive and finite, got " + std::to_string(q.timestep));
-  }
   if (!(object.mass > 0.0) || !object.inertia.allFinite() || !object.external_wrench_world.allFinite() ||
       !(object.robot_friction >= 0.0) || !(object.environment_friction >= 0.0)) {
     ContractViolation(method, "invalid object properties (mass must be positive, friction non-negative, all finite)");

@@ -1,4 +1,6 @@
 // The non-virtual public methods of the interfaces check inputs and outputs around the plugin's Do... methods.
+#include <limits>
+
 #include <gtest/gtest.h>
 
 #include "dexplan/sdk/mechanics.h"
@@ -171,8 +173,8 @@ TEST(MechanicsInterface, ChecksTheQueryAndRelocationDefaultsToStickingAtRest) {
   q.environment_mode = ContactMode(std::vector<ContactState>{ContactState::kContacting}, {SlidingDirection{1, 0}});
   EXPECT_FALSE(m.CheckStep(q, ObjectProperties{}).feasible);
   EXPECT_TRUE(m.CheckRelocation(q, ObjectProperties{}).feasible);  // the default makes every contact stick
-  q.timestep = 0;
-  EXPECT_NE(ErrorMessage([&] { m.CheckStep(q, ObjectProperties{}); }).find("timestep must be positive"),
+  q.object_twist[0] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(ErrorMessage([&] { m.CheckStep(q, ObjectProperties{}); }).find("the object twist is not finite"),
             std::string::npos);
   EXPECT_EQ(q.environment_mode.ToString(), "0|+0");
 }

@@ -22,8 +22,6 @@ struct DEXPLAN_SDK_API MechanicsQuery {
   /// One state per environment contact; sliding directions too, or CS-only (taken as sticking where contacting).
   ContactMode environment_mode;
   std::vector<ContactPoint> robot_contacts;
-  /// The step's duration h (quasi-dynamic models integrate M v / h); positive.
-  double timestep = 1.0;
 };
 
 /// The verdict on a step, with the contact forces that make it possible.
@@ -51,8 +49,9 @@ class DEXPLAN_SDK_API Mechanics : public Plugin {
 
   Capabilities GetCapabilities() const;
 
-  /// Is the step feasible? @pre environment_mode.size() == environment_contacts.size(), valid pose and contacts,
-  /// positive timestep, finite twist.
+  /// Is the step feasible? The twist is the motion over one step of the search; how long a step lasts is the
+  /// model's own parameter where it matters (quasi-dynamic). @pre environment_mode.size() ==
+  /// environment_contacts.size(), valid pose and contacts, finite twist.
   MechanicsResult CheckStep(const MechanicsQuery& query, const ObjectProperties& object) const;
 
   /// The relocation check (appendix II-A.3): can the contacts in the query (the fingers that stay, plus the
