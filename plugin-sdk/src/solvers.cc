@@ -136,6 +136,8 @@ double Nnls(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const E
 // LDP and LSEI, templated on the largest number of variables (MN) and of rows of any one constraint block (MK).
 template <int MN, int MK>
 struct LseiTypes {
+  static constexpr int kN = MN;
+  static constexpr int kK = MK;
   using MatKN = Eigen::Matrix<double, Dynamic, Dynamic, Eigen::ColMajor, MK, MN>;
   using MatNK = Eigen::Matrix<double, Dynamic, Dynamic, Eigen::ColMajor, MN, MK>;
   using MatNN = Eigen::Matrix<double, Dynamic, Dynamic, Eigen::ColMajor, MN, MN>;
@@ -280,9 +282,27 @@ double SolveNnlsInto(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Re
 }
 
 LseiResult SolveLdp(const Eigen::MatrixXd& G, const Eigen::VectorXd& h) {
-  const Eigen::Index n = G.cols();
-  return SolveLsei(Eigen::MatrixXd::Identity(n, n), Eigen::VectorXd::Zero(n), Eigen::MatrixXd(0, n),
-                   Eigen::VectorXd(0), G, h);
+  if (h.size() != G.rows()) {
+    throw ContractError("SolveLdp: G has " + std::to_string(G.rows()) + " rows, h has " + std::to_string(h.size()));
+  }
+  LseiResult result;
+  auto solve = [&](auto tag) {
+    using T = decltype(tag);
+    const typename T::MatKN H = G;
+    const typename T::VecK k = h;
+    typename T::VecN z;
+    result.feasible = LdpImpl<T::kN, T::kK>(H, k, z);
+    if (result.feasible) result.x = z;
+  };
+  if (G.cols() <= 12 && G.rows() <= 48) {
+    solve(LseiTypes<12, 48>{});
+  } else {
+    solve(LseiTypes<Dynamic, Dynamic>{});
+  }
+  if (!result.feasible) return result;
+  result.objective = result.x.norm();
+  result.inequality_violation = G.rows() > 0 ? std::max(0.0, (h - G * result.x).maxCoeff()) : 0.0;
+  return result;
 }
 
 LseiResult SolveLsei(const Eigen::MatrixXd& E, const Eigen::VectorXd& f, const Eigen::MatrixXd& C,

@@ -46,7 +46,8 @@ struct DEXPLAN_SDK_API LseiResult {
   double inequality_violation = 0.0;
 };
 
-/// Least distance programming: argmin ||x||_2 subject to G x >= h (Lawson-Hanson: one NNLS on [G^T; h^T]).
+/// Least distance programming: argmin ||x||_2 subject to G x >= h (Lawson-Hanson: one NNLS on [G^T; h^T]), the
+/// rows scaled to unit norm first; a vanishing row is the constant constraint 0 >= h_i.
 DEXPLAN_SDK_API LseiResult SolveLdp(const Eigen::MatrixXd& G, const Eigen::VectorXd& h);
 
 /// Least squares with equality and inequality constraints:

@@ -1,0 +1,172 @@
+#include "motion/motion.h"
+
+#include <gtest/gtest.h>
+
+#include "dexplan/sdk/errors.h"
+#include "dexplan/sdk/math.h"
+
+namespace dexplan {
+namespace {
+
+// A unit cube above a floor (z = 0) and, optionally, a wall occupying x > wall_x. Contacts are the cube's corners
+// within 0.02 of a surface: the detection the real world does, reduced to what these tests need.
+class CubeWorld : public WorldView {
+ public:
+  explicit CubeWorld(double wall_x = 1e9) : wall_x_(wall_x) {}
+  bool ShapeCollidesWithEnvironment(const Shape&, const Pose&) const override { return false; }
+  bool ShapeCollidesWithObject(const Shape&, const Pose&, const Pose&) const override { return false; }
+  double DistanceToEnvironment(const Shape&, const Pose&) const override { return 1.0; }
+  std::vector<ContactPoint> EnvironmentContacts(const Pose& pose) const override {
+    std::vector<ContactPoint> out;
+    const Matrix3 rt = pose.Rotation().transpose();
+    for (int s = 0; s < 2; ++s) {  // the floor, then the wall
+      for (double x : {-0.5, 0.5}) {
+        for (double y : {-0.5, 0.5}) {
+          for (double z : {-0.5, 0.5}) {
+            const Vector3 p(x, y, z);
+            const Vector3 w = pose.TransformPoint(p);
+            const double gap = s == 0 ? w.z() : wall_x_ - w.x();
+            const Vector3 n = s == 0 ? Vector3::UnitZ() : Vector3(-Vector3::UnitX());
+            if (gap < 0.02) out.emplace_back(p, rt * n, gap);
+          }
+        }
+      }
+    }
+    return out;
+  }
+  const std::vector<ContactPoint>& ObjectSurfacePoints() const override { return points_; }
+  Vector3 ObjectCenter() const override { return Vector3::Zero(); }
+
+ private:
+  double wall_x_;
+  std::vector<ContactPoint> points_;
+};
+
+bool AlwaysFeasible(const Pose&, const Twist&, const std::vector<ContactPoint>&, const ContactMode&) { return true; }
+
+Pose At(double x, double y, double z, const Eigen::Quaterniond& q = Eigen::Quaterniond::Identity()) {
+  return Pose(Vector3(x, y, z), q);
+}
+
+ContactMode Cs(const std::string& s) {
+  std::vector<ContactState> states;
+  for (char c : s) states.push_back(c == '0' ? ContactState::kContacting : ContactState::kSeparating);
+  return ContactMode(states);
+}
+
+TEST(VelocityUnderMode, ProjectsTheDesiredTwistOntoTheMode) {
+  const CubeWorld world;
+  const auto contacts = world.EnvironmentContacts(At(0, 0, 0.5));
+  ASSERT_EQ(contacts.size(), 4u);
+  Twist desired;
+  desired << 1, 0.5, 1, 0, 0, 0;
+  // Sticking everywhere: the cube cannot move.
+  EXPECT_NEAR(VelocityUnderMode(contacts, ContactMode::AllSticking(4), desired).norm(), 0.0, 1e-9);
+  // Contacting, tangential motion free: the vertical part is removed.
+  Twist expected;
+  expected << 1, 0.5, 0, 0, 0, 0;
+  EXPECT_NEAR((VelocityUnderMode(contacts, Cs("0000"), desired) - expected).norm(), 0.0, 1e-9);
+  // Sliding along +x only.
+  ContactMode slide = ContactMode::AllSticking(4);
+  for (auto& s : slide.sliding) s = {1, 0};
+  expected << 1, 0, 0, 0, 0, 0;
+  EXPECT_NEAR((VelocityUnderMode(contacts, slide, desired) - expected).norm(), 0.0, 1e-9);
+  // Separating: can lift, cannot push down.
+  EXPECT_NEAR((VelocityUnderMode(contacts, Cs("1111"), desired) - desired).norm(), 0.0, 1e-9);
+  Twist down;
+  down << 0, 0, -1, 0, 0, 0;
+  EXPECT_NEAR(VelocityUnderMode(contacts, Cs("1111"), down).norm(), 0.0, 1e-9);
+  EXPECT_THROW(VelocityUnderMode(contacts, Cs("00"), desired), ContractError);
+}
+
+TEST(ExtendWithContactMode, SlidesAlongTheFloorToTheTarget) {
+  const CubeWorld world;
+  const Pose start = At(0, 0, 0.5);
+  const auto contacts = world.EnvironmentContacts(start);
+  const ExtendResult r = ExtendWithContactMode(world, start, contacts, At(1, 0.5, 0.5), Cs("0000"), AlwaysFeasible);
+  EXPECT_EQ(r.reason, StopReason::kReachedTarget) << StopReasonName(r.reason);
+  EXPECT_NEAR((r.path.back().position - Vector3(1, 0.5, 0.5)).norm(), 0.0, 1e-3);
+  for (const auto& p : r.path) EXPECT_NEAR(p.position.z(), 0.5, 1e-3);  // kept on the floor
+  EXPECT_EQ(r.contacts.size(), 4u);
+  EXPECT_GT(r.path.size(), 10u);  // in steps of at most 0.04
+}
+
+TEST(ExtendWithContactMode, StopsWhenTheModeAllowsNoMoreProgress) {
+  const CubeWorld world;
+  const Pose start = At(0, 0, 0.5);
+  const ExtendResult r =
+      ExtendWithContactMode(world, start, world.EnvironmentContacts(start), At(0.5, 0, 1.5), Cs("0000"), AlwaysFeasible);
+  EXPECT_EQ(r.reason, StopReason::kZeroVelocity) << StopReasonName(r.reason);
+  EXPECT_NEAR(r.path.back().position.x(), 0.5, 1e-3);  // all the progress the floor allows
+  EXPECT_NEAR(r.path.back().position.z(), 0.5, 1e-3);
+}
+
+TEST(ExtendWithContactMode, PivotsAboutAnEdgeUntilTheNextFaceLands) {
+  const CubeWorld world;
+  const Pose start = At(0, 0, 0.5);
+  const auto contacts = world.EnvironmentContacts(start);
+  // Rotate by 90 degrees about the y axis through the edge x = +0.5, z = 0: the cube ends one unit over.
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(M_PI / 2, Vector3::UnitY()));
+  const Pose target = At(1, 0, 0.5, q);
+  // Corners in order (x, y, z) = (-,-,-), (-,-,+)...: the floor contacts are those with z = -0.5; keep x = +0.5.
+  ContactMode pivot(std::vector<ContactState>(contacts.size(), ContactState::kSeparating));
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    if (contacts[i].position.x() > 0) pivot.states[i] = ContactState::kContacting;
+  }
+  MotionOptions options;
+  options.max_steps = 400;
+  const ExtendResult r = ExtendWithContactMode(world, start, contacts, target, pivot, AlwaysFeasible, options);
+  EXPECT_TRUE(r.reason == StopReason::kNewContact || r.reason == StopReason::kReachedTarget) << StopReasonName(r.reason);
+  EXPECT_LT(AngleBetween(r.path.back().orientation, q), 0.1);
+  EXPECT_NEAR((r.path.back().position - Vector3(1, 0, 0.5)).norm(), 0.0, 0.05);
+  // The pivot edge never left the floor.
+  for (const auto& p : r.path) {
+    EXPECT_NEAR(p.TransformPoint(Vector3(0.5, 0, -0.5)).z(), 0.0, 3e-3);
+  }
+}
+
+TEST(ExtendWithContactMode, StopsAtANewContact) {
+  const CubeWorld world(2.0);  // a wall at x = 2
+  const Pose start = At(0, 0, 0.5);
+  const ExtendResult r =
+      ExtendWithContactMode(world, start, world.EnvironmentContacts(start), At(3, 0, 0.5), Cs("0000"), AlwaysFeasible);
+  EXPECT_EQ(r.reason, StopReason::kNewContact) << StopReasonName(r.reason);
+  EXPECT_NEAR(r.path.back().position.x(), 1.5, 0.03);
+  EXPECT_EQ(r.contacts.size(), 8u);  // the floor's 4 and the wall's 4
+}
+
+TEST(ExtendWithContactMode, ARefusedStepStopsTheExtension) {
+  const CubeWorld world;
+  const Pose start = At(0, 0, 0.5);
+  int calls = 0;
+  const StepCheck refuse_third = [&](const Pose&, const Twist&, const std::vector<ContactPoint>&, const ContactMode&) {
+    return ++calls < 3;
+  };
+  const ExtendResult r =
+      ExtendWithContactMode(world, start, world.EnvironmentContacts(start), At(1, 0, 0.5), Cs("0000"), refuse_third);
+  EXPECT_EQ(r.reason, StopReason::kInfeasible);
+  EXPECT_EQ(r.path.size(), 3u);
+}
+
+TEST(ExtendWithContactMode, ProjectsDriftingContactsBackOntoTheFloor) {
+  const CubeWorld world;
+  const Pose start = At(0, 0, 0.51);  // a 0.01 gap, still in contact
+  const auto contacts = world.EnvironmentContacts(start);
+  ASSERT_EQ(contacts.size(), 4u);
+  const ExtendResult r = ExtendWithContactMode(world, start, contacts, At(0.3, 0, 0.51), Cs("0000"), AlwaysFeasible);
+  ASSERT_GE(r.path.size(), 2u);
+  EXPECT_NEAR(r.path[1].position.z(), 0.5, 1e-3);
+}
+
+TEST(TrackContacts, MatchesNearestFirstAndEachOnce) {
+  const std::vector<ContactPoint> before = {ContactPoint(Vector3(0, 0, 0), Vector3::UnitZ()),
+                                            ContactPoint(Vector3(1, 0, 0), Vector3::UnitZ())};
+  const std::vector<ContactPoint> now = {ContactPoint(Vector3(1.01, 0, 0), Vector3::UnitZ()),
+                                         ContactPoint(Vector3(0.02, 0, 0), Vector3::UnitZ()),
+                                         ContactPoint(Vector3(0.03, 0, 0), Vector3::UnitX()),
+                                         ContactPoint(Vector3(0.04, 0, 0), Vector3::UnitZ())};
+  EXPECT_EQ(TrackContacts(before, now), (std::vector<int>{1, 0, -1, -1}));
+}
+
+}  // namespace
+}  // namespace dexplan
