@@ -17,6 +17,8 @@ packages=(
   libcli11-dev                            # command line
   libspdlog-dev libfmt-dev                # logging
   nlohmann-json3-dev                      # plan.json, manifests
+  libglpk-dev                             # LP reference in the solver property tests
+  libbenchmark-dev                        # dexplan's micro-benchmarks
 )
 
 missing=()

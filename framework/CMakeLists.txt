@@ -14,6 +14,8 @@ add_subdirectory(plugin_host)
 add_subdirectory(world)
 add_subdirectory(modes)
 add_subdirectory(motion)
+add_subdirectory(search)
+add_subdirectory(plan)
 
 add_executable(dexplan cli/main.cc cli/commands.cc)
 target_link_libraries(dexplan PRIVATE dexplan_framework CLI11::CLI11 spdlog::spdlog)

@@ -54,3 +54,14 @@ add_test(NAME sdk_export.templates_build_and_load_out_of_tree
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sdk_export/run.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sdk_export
                  "${CMAKE_CXX_FLAGS}" "${CMAKE_MODULE_LINKER_FLAGS}")
 set_tests_properties(sdk_export.templates_build_and_load_out_of_tree PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+
+# The mechanics tier fails a mechanics plugin that finds everything feasible while claiming to check forces, and
+# names the case and the reason.
+add_test(NAME conformance.rejects_unsound_mechanics
+         COMMAND dexplan_plugin_check ${DEXPLAN_BAD_PLUGIN_DIR}/unsound_mechanics/libbad_unsound_mechanics.so --kind mechanics)
+set_tests_properties(conformance.rejects_unsound_mechanics PROPERTIES WILL_FAIL TRUE)
+add_test(NAME conformance.names_the_unsound_mechanics_case
+         COMMAND dexplan_plugin_check ${DEXPLAN_BAD_PLUGIN_DIR}/unsound_mechanics/libbad_unsound_mechanics.so
+                 --gtest_filter=Mechanics/*.Case_no_contacts_at_rest)
+set_tests_properties(conformance.names_the_unsound_mechanics_case PROPERTIES
+  PASS_REGULAR_EXPRESSION "case 'no_contacts_at_rest' \\(a free cube under gravity, at rest, with no contacts at all\\), CheckStep: a model that checks forces \\(Capabilities::checks_forces\\) must find it infeasible, but it was found feasible")

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 
 #include <gtest/gtest.h>
 
@@ -69,9 +70,11 @@ class PlanCommand : public testing::Test {
 TEST(PluginsCommand, ListsEveryPluginWithItsKind) {
   const CommandResult r = Dexplan("plugins --path " + kGood);
   EXPECT_EQ(r.status, 0) << r.output;
-  for (const char* line : {"robot      template_robot      0.1.0", "mechanics  template_mechanics  0.1.0",
-                           "task       template_task       0.1.0", "optimizer  template_optimizer  0.1.0"}) {
-    EXPECT_NE(r.output.find(line), std::string::npos) << "missing '" << line << "' in\n" << r.output;
+  // The columns' widths follow the longest id, so match kind, id and version with any spacing.
+  for (const char* line : {"robot +template_robot +0\\.1\\.0", "mechanics +template_mechanics +0\\.1\\.0",
+                           "task +template_task +0\\.1\\.0", "optimizer +template_optimizer +0\\.1\\.0",
+                           "robot +free_spheres +1\\.0\\.0", "mechanics +quasistatic +"}) {
+    EXPECT_TRUE(std::regex_search(r.output, std::regex(line))) << "missing '" << line << "' in\n" << r.output;
   }
 }
 
@@ -106,7 +109,7 @@ TEST_F(PlanCommand, AMisspelledKeySuggestsTheRightOne) {
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.output, "dexplan: config error: " + task +
                           ":4:11: unknown key 'frction' in physics; did you mean 'friction'? Valid keys: friction, "
-                          "weight\n");
+                          "weight, contact_threshold\n");
 }
 
 TEST_F(PlanCommand, AWrongTypeAndAnOutOfRangeValueAreNamed) {

@@ -272,8 +272,10 @@ TEST(PluginHost, ObjectsKeepTheirLibraryAliveAfterTheHostIsGone) {
 TEST(PluginHost, LoadAllReportsBrokenLibrariesWithoutThrowing) {
   PluginHost host({{kBad + "/no_entry_point", "test"}, {kGood, "test"}});
   const auto statuses = host.LoadAll();
-  int ok = 0, failed = 0;
-  for (const auto& s : statuses) (s.library ? ok : failed)++;
+  int ok = 0, failed = 0;  // in the two folders given; the build tree's shipped plugins load too
+  for (const auto& s : statuses) {
+    if (s.origin == "test") (s.library ? ok : failed)++;
+  }
   EXPECT_EQ(ok, 4);
   EXPECT_EQ(failed, 1);
 }

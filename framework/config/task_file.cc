@@ -163,7 +163,7 @@ std::vector<EnvironmentBodySpec> ReadEnvironment(const Config& node, const std::
 }
 
 PhysicsSpec ReadPhysics(const Config& node) {
-  MapReader r(node, "physics", {"friction", "weight"});
+  MapReader r(node, "physics", {"friction", "weight", "contact_threshold"});
   PhysicsSpec p;
   if (r.Has("friction")) {
     MapReader f(r.Required("friction"), "physics.friction", {"robot", "environment"});
@@ -171,6 +171,7 @@ PhysicsSpec ReadPhysics(const Config& node) {
     p.environment_friction = f.Number("environment", p.environment_friction, 0.0, kInf);
   }
   if (r.Has("weight")) p.weight = r.RequiredVector("weight", 6);
+  p.contact_threshold = r.Number("contact_threshold", p.contact_threshold, 0.0, kInf);
   return p;
 }
 

@@ -68,6 +68,8 @@ struct PhysicsSpec {
   double environment_friction = 0.3;
   /// External wrench on the object in the world frame, about the object origin (gravity).
   Wrench weight = (Wrench() << 0, 0, -1, 0, 0, 0).finished();
+  /// Environment contacts are the object surface samples whose gap is below this (object units, >= 0).
+  double contact_threshold = 0.02;
 };
 
 /// A plugin chosen by id, with its (not yet schema-checked) config block.

@@ -127,6 +127,7 @@ ExtendResult ExtendWithContactMode(const WorldView& world, const Pose& start, co
   }
   ExtendResult result;
   result.path.push_back(start);
+  result.path_contacts.push_back(contacts);
   result.reason = StopReason::kStepLimit;
   Pose x = start;
   std::vector<ContactPoint> current = contacts;
@@ -229,6 +230,7 @@ ExtendResult ExtendWithContactMode(const WorldView& world, const Pose& start, co
       if (!current_mode.IsCsOnly()) next_mode.sliding[j] = current_mode.sliding[i];
     }
     result.path.push_back(next);
+    result.path_contacts.push_back(now);
     ++steps;
     since_check += Size(v, options);
     if (new_contact) {

@@ -65,8 +65,9 @@ using StepCheck = std::function<bool(const Pose& pose, const Twist& velocity, co
                                      const ContactMode& mode)>;
 
 struct ExtendResult {
-  /// The poses visited, starting with the start pose.
+  /// The poses visited, starting with the start pose, and the environment contacts at each.
   std::vector<Pose> path;
+  std::vector<std::vector<ContactPoint>> path_contacts;
   StopReason reason = StopReason::kZeroVelocity;
   /// The environment contacts at the last pose, and the mode they were moving in.
   std::vector<ContactPoint> contacts;

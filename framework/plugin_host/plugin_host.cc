@@ -30,10 +30,6 @@ std::string ThisLibraryDir() {
   return fs::path(Canonical(info.dli_fname)).parent_path().string();
 }
 
-bool IsInside(const std::string& path, const std::string& dir) {
-  const std::string p = Canonical(path), d = Canonical(dir);
-  return !d.empty() && p.compare(0, d.size(), d) == 0 && (p.size() == d.size() || p[d.size()] == '/');
-}
 
 }  // namespace
 
@@ -51,7 +47,8 @@ std::vector<PluginSearchPath> PluginHost::DefaultSearchPaths() {
   }
   const std::string lib_dir = ThisLibraryDir();
 #ifdef DEXPLAN_BUILD_PLUGIN_DIR
-  if (!lib_dir.empty() && IsInside(lib_dir, DEXPLAN_BUILD_BINARY_DIR)) {
+  // Only the build tree's own library: an install prefix inside the build folder is not the build tree.
+  if (!lib_dir.empty() && lib_dir == Canonical(DEXPLAN_BUILD_LIBRARY_DIR)) {
     paths.push_back({DEXPLAN_BUILD_PLUGIN_DIR, "the build tree"});
   }
 #endif

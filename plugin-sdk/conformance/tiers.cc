@@ -1,11 +1,14 @@
 #include <functional>
 #include <initializer_list>
+#include <limits>
+#include <memory>
 #include <typeinfo>
 
 #include <gtest/gtest.h>
 
 #include "conformance.h"
 #include "dexplan/sdk/mechanics.h"
+#include "mechanics_cases.h"
 #include "dexplan/sdk/optimizer.h"
 #include "dexplan/sdk/robot.h"
 #include "dexplan/sdk/task.h"
@@ -126,6 +129,45 @@ void CallBeforeConfigure(Plugin& plugin) {
   }
 }
 
+// The mechanics plugin `id`, created and configured with every default; nullptr (after a reported failure) when
+// that fails.
+PluginPtr<Mechanics> ConfiguredMechanics(const std::shared_ptr<const PluginLibrary>& library, const std::string& id) {
+  PluginPtr<Mechanics> mechanics;
+  bool ok = false;
+  ExpectNoError(
+      [&] {
+        mechanics = library->CreateAs<Mechanics>(id);
+        mechanics->Configure(Config());
+        ok = true;
+      },
+      "creating '" + id + "' and configuring it with defaults");
+  if (!ok) mechanics.reset();
+  return mechanics;
+}
+
+bool ChecksForces(const Mechanics& mechanics) {
+  bool checks = true;
+  ExpectNoError([&] { checks = mechanics.GetCapabilities().checks_forces; }, "GetCapabilities");
+  return checks;
+}
+
+MechanicsResult RunCase(const Mechanics& mechanics, const MechanicsCase& c) {
+  return c.call == MechanicsCase::Call::kStep ? mechanics.CheckStep(c.query, c.object)
+                                              : mechanics.CheckRelocation(c.query, c.object);
+}
+
+// Runs a case; an error is reported as a failure (and false returned).
+bool RunCaseReporting(const Mechanics& mechanics, const MechanicsCase& c, MechanicsResult& result) {
+  bool ok = false;
+  ExpectNoError(
+      [&] {
+        result = RunCase(mechanics, c);
+        ok = true;
+      },
+      "case '" + c.name + "' (" + c.description + "), " + c.CallName());
+  return ok;
+}
+
 }  // namespace
 
 void RegisterLoadTier(const std::shared_ptr<const PluginLibrary>& library, const PluginInfo& plugin) {
@@ -240,6 +282,126 @@ void RegisterLifecycleTier(const std::shared_ptr<const PluginLibrary>& library, 
   Register(suite, "RejectsCallsBeforeConfigure", [library, id] {
     auto object = library->Create(id);
     ExpectError([&] { CallBeforeConfigure(*object); }, {ErrorKind::kContract}, "a call before Configure");
+  });
+}
+
+void RegisterMechanicsTier(const std::shared_ptr<const PluginLibrary>& library, const PluginInfo& plugin) {
+  if (plugin.kind != "mechanics") return;
+  const std::string suite = "Mechanics/" + plugin.id;
+  const std::string id = plugin.id;
+  const auto cases = std::make_shared<const std::vector<MechanicsCase>>(CanonicalMechanicsCases());
+  const auto unusual = std::make_shared<const std::vector<MechanicsCase>>(UnusualMechanicsCases());
+
+  // One test per canonical case: the verdict it requires, a sound result, the same result on repeat.
+  for (std::size_t k = 0; k < cases->size(); ++k) {
+    Register(suite, "Case_" + (*cases)[k].name, [library, id, cases, k] {
+      const MechanicsCase& c = (*cases)[k];
+      const auto mechanics = ConfiguredMechanics(library, id);
+      if (!mechanics) return;
+      const bool checks_forces = ChecksForces(*mechanics);
+      MechanicsResult first, second;
+      if (!RunCaseReporting(*mechanics, c, first)) return;
+      for (const std::string& problem : CheckMechanicsResult(c, first, checks_forces)) ADD_FAILURE() << problem;
+      if (!RunCaseReporting(*mechanics, c, second)) return;
+      const std::string changes = CompareMechanicsResults(first, second);
+      EXPECT_TRUE(changes.empty()) << "case '" << c.name << "', " << c.CallName()
+                                   << ": a repeated call gave another result: " << changes;
+    });
+  }
+
+  // Results depend on the query only: not on the calls before it, nor on the object answering.
+  Register(suite, "ResultsDependOnTheQueryOnly", [library, id, cases, unusual] {
+    const auto a = ConfiguredMechanics(library, id);
+    const auto b = ConfiguredMechanics(library, id);
+    if (!a || !b) return;
+    std::vector<MechanicsCase> all = *cases;
+    for (const auto& c : *unusual) all.push_back(c);
+    std::vector<MechanicsResult> forward(all.size());
+    std::vector<bool> answered(all.size(), false);
+    for (std::size_t k = 0; k < all.size(); ++k) {
+      try {
+        forward[k] = RunCase(*a, all[k]);
+        answered[k] = true;
+      } catch (const Error&) {
+        // Unusual queries may be refused; that is checked elsewhere.
+      } catch (...) {
+      }
+    }
+    for (std::size_t j = all.size(); j-- > 0;) {
+      if (!answered[j]) continue;
+      for (const Mechanics* m : {a.get(), b.get()}) {
+        MechanicsResult again;
+        if (!RunCaseReporting(*m, all[j], again)) return;
+        const std::string changes = CompareMechanicsResults(forward[j], again);
+        EXPECT_TRUE(changes.empty()) << "case '" << all[j].name << "', " << all[j].CallName() << ", asked again "
+                                     << (m == a.get() ? "after other queries" : "of a second object") << ": "
+                                     << changes;
+      }
+    }
+  });
+
+  // Bad inputs are contract errors, from both methods.
+  Register(suite, "RejectsBadInputs", [library, id] {
+    const auto mechanics = ConfiguredMechanics(library, id);
+    if (!mechanics) return;
+    MechanicsQuery good;
+    for (const double x : {0.5, -0.5}) good.environment_contacts.emplace_back(Vector3(x, 0.5, -0.5), Vector3::UnitZ());
+    good.environment_mode = ContactMode::AllSticking(2);
+    good.robot_contacts = {ContactPoint(Vector3(0, 0, 0.5), -Vector3::UnitZ())};
+    const ObjectProperties object;
+    auto both = [&](const MechanicsQuery& q, const std::string& what) {
+      ExpectError([&] { mechanics->CheckStep(q, object); }, {ErrorKind::kContract}, "CheckStep with " + what);
+      ExpectError([&] { mechanics->CheckRelocation(q, object); }, {ErrorKind::kContract},
+                  "CheckRelocation with " + what);
+    };
+    MechanicsQuery q = good;
+    q.environment_mode = ContactMode::AllSticking(3);
+    both(q, "a contact mode of 3 entries for 2 environment contacts");
+    q = good;
+    q.environment_mode.sliding.resize(1);
+    ExpectError([&] { mechanics->CheckStep(q, object); }, {ErrorKind::kContract},
+                "CheckStep with 1 sliding direction for 2 environment contacts");
+    q = good;
+    q.environment_contacts[1].normal = Vector3(0, 0, 2);
+    both(q, "an environment contact with a non-unit normal");
+    q = good;
+    q.robot_contacts[0].normal = Vector3(0, 0.5, 0);
+    both(q, "a robot contact with a non-unit normal");
+    q = good;
+    q.object_twist[2] = std::numeric_limits<double>::quiet_NaN();
+    ExpectError([&] { mechanics->CheckStep(q, object); }, {ErrorKind::kContract}, "CheckStep with a NaN twist");
+    q = good;
+    q.object_pose.orientation.coeffs() << 0, 0, 0, 2;
+    both(q, "a non-unit quaternion in the object pose");
+  });
+
+  // Valid but unusual queries: a sound result or a dexplan error, never a foreign exception or a contract
+  // violation.
+  Register(suite, "UnusualQueriesGiveSoundResultsOrDexplanErrors", [library, id, unusual] {
+    const auto mechanics = ConfiguredMechanics(library, id);
+    if (!mechanics) return;
+    const bool checks_forces = ChecksForces(*mechanics);
+    for (const MechanicsCase& c : *unusual) {
+      const std::string what = "case '" + c.name + "' (" + c.description + "), " + c.CallName();
+      MechanicsResult result;
+      try {
+        result = RunCase(*mechanics, c);
+      } catch (const Error& e) {
+        if (e.kind() == ErrorKind::kPluginFailure) {
+          ADD_FAILURE() << what << ": a non-dexplan exception escaped the plugin: " << e.what();
+        } else if (e.kind() == ErrorKind::kContract) {
+          ADD_FAILURE() << what << ": a valid query ended in a contract violation: " << e.what();
+        }
+        continue;
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << what << ": a non-dexplan exception escaped: " << typeid(e).name() << ": " << e.what();
+        continue;
+      } catch (...) {
+        ADD_FAILURE() << what << ": a non-standard exception escaped";
+        continue;
+      }
+      for (const std::string& problem : CheckMechanicsResult(c, result, checks_forces, false)) ADD_FAILURE() << problem;
+    }
   });
 }
 

@@ -32,3 +32,8 @@ bad_plugin(wrong_slot wrong_slot mechanics a_mechanics_plugin wrong_slot.cc)
 add_custom_target(dexplan_bad_plugins DEPENDS
   bad_wrong_sdk_major bad_misaligned bad_no_entry_point bad_twin_a bad_twin_b bad_null_factory bad_returns_null
   bad_throwing_constructor bad_unresolved_symbol bad_throws_foreign bad_wrong_slot)
+
+# A mechanics plugin that finds every step feasible while claiming to check forces (for the conformance checker's
+# mechanics tier).
+bad_plugin(unsound_mechanics unsound_mechanics mechanics unsound_mechanics unsound_mechanics.cc)
+add_dependencies(dexplan_bad_plugins bad_unsound_mechanics)

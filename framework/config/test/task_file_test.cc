@@ -56,6 +56,9 @@ TEST(TaskFile, ReadsEverySection) {
   EXPECT_EQ(t.environment[1].pose.position, Vector3(3, 0, 1));
   EXPECT_EQ(t.environment[2].geometry.size, Vector3::Constant(0.25));
   EXPECT_DOUBLE_EQ(t.physics.environment_friction, 0.1);
+  EXPECT_DOUBLE_EQ(t.physics.contact_threshold, 0.02);  // default
+  const std::string with_threshold = Replace(kTask, "0, 0, 0]}", "0, 0, 0], contact_threshold: 0.05}");
+  EXPECT_DOUBLE_EQ(ReadTaskSpec(ParseYaml(with_threshold, "t.yaml"), "t.yaml").physics.contact_threshold, 0.05);
   EXPECT_EQ(t.robot.id, "free_spheres");
   EXPECT_EQ(t.robot.config.GetInt("fingers"), 3);
   EXPECT_EQ(t.robot.where.ToString(), "t.yaml:7:17");
@@ -80,7 +83,8 @@ TEST(TaskFile, DefaultBoundsSpanStartAndGoal) {
 
 TEST(TaskFile, AMisspelledKeySuggestsTheValidOne) {
   EXPECT_EQ(ErrorOf(Replace(kTask, "{friction:", "{frction:")),
-            "t.yaml:6:11: unknown key 'frction' in physics; did you mean 'friction'? Valid keys: friction, weight");
+            "t.yaml:6:11: unknown key 'frction' in physics; did you mean 'friction'? Valid keys: friction, weight, "
+            "contact_threshold");
   EXPECT_EQ(ErrorOf(Replace(kTask, "  seed: 7", "  sead: 7")),
             "t.yaml:13:3: unknown key 'sead' in search; did you mean 'seed'? Valid keys: seed, time_budget_s, rrt, mcts");
   EXPECT_EQ(ErrorOf(Replace(kTask, "start:", "strat:")),

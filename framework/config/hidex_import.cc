@@ -1,0 +1,333 @@
+#include "config/hidex_import.h"
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include "config/yaml_config.h"
+#include "dexplan/sdk/errors.h"
+
+namespace dexplan {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// A lenient reader: the original's files carry keys that do not matter; every key read is remembered so that the
+// rest can be reported.
+class Reader {
+ public:
+  Reader(const Config& node, std::string context) : node_(node), context_(std::move(context)) {}
+
+  bool Has(const std::string& key) {
+    seen_.insert(key);
+    return node_.IsMap() && node_.Find(key) != nullptr && !node_.Find(key)->IsNull();
+  }
+  const Config& Get(const std::string& key) {
+    if (!Has(key)) throw ConfigError(node_.location(), "setup.yaml needs '" + Path(key) + "'");
+    return *node_.Find(key);
+  }
+  double Number(const std::string& key) {
+    const Config& v = Get(key);
+    if (!v.IsNumber()) throw ConfigError(v.location(), "'" + Path(key) + "' must be a number");
+    return v.AsDouble();
+  }
+  double Number(const std::string& key, double fallback) { return Has(key) ? Number(key) : fallback; }
+  bool Bool(const std::string& key, bool fallback) {
+    if (!Has(key)) return fallback;
+    const Config& v = Get(key);
+    if (!v.IsBool()) throw ConfigError(v.location(), "'" + Path(key) + "' must be true or false");
+    return v.AsBool();
+  }
+  std::string String(const std::string& key) {
+    const Config& v = Get(key);
+    if (!v.IsString()) throw ConfigError(v.location(), "'" + Path(key) + "' must be a string");
+    return v.AsString();
+  }
+  Eigen::VectorXd Vector(const std::string& key, int size) {
+    const Config& v = Get(key);
+    Eigen::VectorXd out;
+    try {
+      out = v.AsVector();
+    } catch (const ConfigError&) {
+      throw ConfigError(v.location(), "'" + Path(key) + "' must be a list of numbers");
+    }
+    if (size >= 0 && out.size() != size) {
+      throw ConfigError(v.location(), "'" + Path(key) + "' must have " + std::to_string(size) + " numbers, got " +
+                                          std::to_string(out.size()));
+    }
+    return out;
+  }
+  Reader Child(const std::string& key) { return Reader(Get(key), Path(key)); }
+  std::string Path(const std::string& key) const { return context_.empty() ? key : context_ + "." + key; }
+  const Config& node() const { return node_; }
+
+  /// Keys present but never read.
+  std::vector<std::string> Unread() const {
+    std::vector<std::string> keys;
+    if (!node_.IsMap()) return keys;
+    for (const auto& k : node_.Keys()) {
+      if (!seen_.count(k)) keys.push_back(k);
+    }
+    return keys;
+  }
+
+ private:
+  const Config& node_;
+  std::string context_;
+  std::set<std::string> seen_;
+};
+
+Vector3 V3(const Eigen::VectorXd& v) { return Vector3(v[0], v[1], v[2]); }
+
+PluginSpec Plugin(const std::string& id, Config config, const SourceLocation& where) {
+  PluginSpec p;
+  p.id = id;
+  p.config = std::move(config);
+  p.where = where;
+  return p;
+}
+
+}  // namespace
+
+bool IsOriginalTaskFolder(const std::string& path) {
+  std::error_code ec;
+  return fs::is_directory(path, ec) && fs::is_regular_file(fs::path(path) / "setup.yaml", ec);
+}
+
+ImportedTask ImportOriginalTaskFolder(const std::string& folder) {
+  const fs::path setup = fs::path(folder) / "setup.yaml";
+  std::error_code ec;
+  if (!fs::is_regular_file(setup, ec)) throw InputError(folder + " has no setup.yaml");
+  const Config root_config = LoadYamlFile(setup.string());
+  Reader root(root_config, "");
+  ImportedTask out;
+  TaskSpec& t = out.task;
+  t.file = fs::weakly_canonical(setup, ec).string();
+  auto note = [&](const Config& at, const std::string& text) {
+    out.notes.push_back(at.location().ToString() + ": " + text);
+  };
+  auto file_in_folder = [&](Reader& r, const std::string& key) {
+    const std::string written = r.String(key);
+    const fs::path p = fs::path(folder) / written;
+    if (!fs::is_regular_file(p, ec)) {
+      throw ConfigError(r.Get(key).location(), "file '" + written + "' (" + r.Path(key) + ") does not exist in " + folder);
+    }
+    return fs::weakly_canonical(p, ec).string();
+  };
+
+  // --- the object ---
+  const char* object_keys[] = {"box_object", "ellipsoid_object", "cylinder_object", "mesh_object"};
+  std::string object_key;
+  for (const char* k : object_keys) {
+    if (root.Has(k)) {
+      if (!object_key.empty()) {
+        throw ConfigError(root.Get(k).location(), "setup.yaml has both '" + object_key + "' and '" + k +
+                                                      "'; comment out the one not meant (the original uses the first)");
+      }
+      object_key = k;
+    }
+  }
+  if (object_key.empty()) throw ConfigError(root_config.location(), "setup.yaml has no object (box_object, ellipsoid_object, cylinder_object or mesh_object)");
+  Reader obj = root.Child(object_key);
+  GeometrySpec& g = t.object.geometry;
+  g.where = obj.node().location();
+  if (object_key == "box_object") {
+    g.kind = GeometrySpec::Kind::kBox;
+    g.size = V3(obj.Vector("shape", 3));
+  } else if (object_key == "ellipsoid_object") {
+    g.kind = GeometrySpec::Kind::kEllipsoid;
+    g.size = V3(obj.Vector("semi_axis", 3));
+  } else if (object_key == "cylinder_object") {
+    g.kind = GeometrySpec::Kind::kCylinder;
+    const double r = obj.Number("radius");
+    g.size = Vector3(r, r, obj.Number("height"));
+  } else {
+    g.kind = GeometrySpec::Kind::kMesh;
+    g.mesh_file = file_in_folder(obj, "mesh_file");
+    g.size = Vector3::Constant(obj.Number("scale"));
+  }
+  const std::string contact_file = obj.String("contact_file");
+  if (contact_file != "none") {
+    t.object.surface_points_file = file_in_folder(obj, "contact_file");
+  } else {
+    note(obj.Get("contact_file"), "'contact_file: none': surface points are sampled by area on the mesh, not taken "
+                                  "from its vertices");
+  }
+  t.object.negate_normals = obj.Bool("negate_contact_normal", false);
+  if (obj.Has("disabled_normal_directions")) {
+    for (const auto& d : obj.Get("disabled_normal_directions").AsVectorList()) {
+      if (d.size() != 3) throw ConfigError(obj.Get("disabled_normal_directions").location(), "each disabled direction has 3 numbers");
+      t.object.disabled_normal_directions.push_back(V3(d));
+    }
+  }
+  for (const auto& k : obj.Unread()) note(obj.node().At(k), "'" + obj.Path(k) + "' is not used");
+  t.object.surface_points = static_cast<int>(root.Number("maximum_surface_contact_points"));
+  if (root.Has("object_inertia")) {
+    const Eigen::VectorXd m = root.Vector("object_inertia", 36);
+    Matrix6 inertia;
+    for (int c = 0; c < 6; ++c) {
+      for (int r = 0; r < 6; ++r) inertia(r, c) = m[6 * c + r];  // column-major
+    }
+    t.object.inertia = inertia;
+    t.object.mass = inertia(0, 0);
+  }
+
+  // --- the environment ---
+  if (root.Has("environment")) {
+    Reader env = root.Child("environment");
+    for (int i = 1; i <= 20; ++i) {
+      for (const char* kind : {"block", "ellipsoid", "cylinder"}) {
+        const std::string key = std::string(kind) + "_" + std::to_string(i);
+        if (!env.Has(key)) continue;
+        Reader b = env.Child(key);
+        EnvironmentBodySpec body;
+        body.geometry.where = b.node().location();
+        body.pose.position = V3(b.Vector("location", 3));
+        if (std::string(kind) == "block") {
+          body.geometry.kind = GeometrySpec::Kind::kBox;
+          body.geometry.size = V3(b.Vector("dimension", 3));
+        } else if (std::string(kind) == "ellipsoid") {
+          body.geometry.kind = GeometrySpec::Kind::kEllipsoid;
+          body.geometry.size = V3(b.Vector("dimension", 3));
+        } else {
+          body.geometry.kind = GeometrySpec::Kind::kCylinder;
+          const double r = b.Number("radius");
+          body.geometry.size = Vector3(r, r, b.Number("height"));
+        }
+        t.environment.push_back(body);
+      }
+    }
+    for (const auto& k : env.Unread()) note(env.node().At(k), "'environment." + k + "' is not a block_i, ellipsoid_i or cylinder_i (i = 1..20) and is not used");
+  }
+
+  // --- physics ---
+  const double characteristic_length = root.Number("characteristic_length", 1.0);
+  t.physics.robot_friction = root.Number("robot_object_friction_coefficient");
+  t.physics.environment_friction = root.Number("environment_object_friction_coefficient");
+  t.physics.weight = root.Vector("object_weight", 6);
+  const std::string dynamics = root.String("task_dynamics");
+  if (dynamics != "quasistatic" && dynamics != "quasidynamic" && dynamics != "force_closure" && dynamics != "none") {
+    throw ConfigError(root.Get("task_dynamics").location(),
+                      "'task_dynamics' is '" + dynamics + "'; dexplan knows quasistatic, quasidynamic, force_closure and none");
+  }
+  t.mechanics = Plugin(dynamics, Config::Map(), root.Get("task_dynamics").location());
+
+  // --- the robot ---
+  if (root.Has("free_sphere_robot")) {
+    Reader r = root.Child("free_sphere_robot");
+    Config config = Config::Map();
+    const double fingers = r.Number("number_of_contacts");
+    config.Set("fingers", Config::Int(static_cast<std::int64_t>(fingers), r.Get("number_of_contacts").location()));
+    config.Set("radius", Config::Double(r.Number("radius"), r.Get("radius").location()));
+    config.Set("contact", Config::String(r.Bool("patch_contact", true) ? "patch" : "point"));
+    if (r.Has("workspace_limits")) {
+      Reader w = r.Child("workspace_limits");
+      Config boxes = Config::List();
+      for (int i = 1; i <= static_cast<int>(fingers); ++i) {
+        const std::string key = "box_" + std::to_string(i);
+        // A missing box is unlimited, as in the original.
+        boxes.Append(w.Has(key) ? Config::Vector(w.Vector(key, 6))
+                                : Config::Vector((Eigen::VectorXd(6) << -1000, 1000, -1000, 1000, -1000, 1000).finished()));
+      }
+      config.Set("workspaces", boxes);
+    }
+    if (r.Has("initial_contact_locations")) {
+      note(r.Get("initial_contact_locations"),
+           "'initial_contact_locations' is not used: the search places the first fingers itself (the original "
+           "ignored them too, algorithm.md 9.4)");
+    }
+    for (const auto& k : r.Unread()) note(r.node().At(k), "'free_sphere_robot." + k + "' is not used");
+    t.robot = Plugin("free_spheres", config, r.node().location());
+  } else if (root.Has("fixed_ddhand") || root.Has("delta_array")) {
+    const std::string key = root.Has("fixed_ddhand") ? "fixed_ddhand" : "delta_array";
+    throw ConfigError(root.Get(key).location(),
+                      "the '" + key + "' robot is not supported by this version of dexplan; folders with "
+                      "'free_sphere_robot' are");
+  } else {
+    throw ConfigError(root_config.location(), "setup.yaml has no robot (free_sphere_robot)");
+  }
+
+  // --- the task design ---
+  const std::string l1 = root.Has("level_1_reward") ? root.String("level_1_reward") : "CMGLevel1Reward";
+  Config task_config = Config::Map();
+  const double grasp = root.Number("grasp_measure_charac_length", -1.0);
+  if (grasp > 0) task_config.Set("grasp_characteristic_length", Config::Double(grasp));
+  t.task = Plugin(l1 == "InhandLevel1Reward" ? "inhand" : "extrinsic_dexterity", task_config,
+                  root.Has("level_1_reward") ? root.Get("level_1_reward").location() : root_config.location());
+  if (root.Has("level_2_reward")) {
+    note(root.Get("level_2_reward"), "'level_2_reward' follows 'level_1_reward': dexplan's task plugin has its own "
+                                     "Level-2 reward with Level-2 features (the original reused the Level-1 one)");
+  }
+  if (root.Has("action_probability_L2")) {
+    note(root.Get("action_probability_L2"), "'action_probability_L2' is not needed: dexplan's contact sampler "
+                                            "uses the robot's reachable points (its workspaces) in every task");
+  }
+
+  // --- start, goal, search ---
+  auto pose = [&](const char* key) {
+    const Eigen::VectorXd v = root.Vector(key, 7);
+    if (v.tail<4>().norm() < 1e-9) throw ConfigError(root.Get(key).location(), std::string("'") + key + "' has a zero quaternion");
+    return Pose::FromVector(v);
+  };
+  t.start = pose("object_start_pose");
+  t.goal = pose("object_goal_pose");
+  const double seed = root.Number("random_seed", -1);
+  t.search.seed = seed >= 0 ? static_cast<std::uint64_t>(seed) : 0;
+  if (seed < 0) note(root.Get("random_seed"), "'random_seed: -1' (time-seeded in the original): dexplan uses seed 0; pass --seed to vary it");
+
+  Reader rrt = root.Child("rrt_options");
+  RrtSpec& rs = t.search.rrt;
+  rs.max_samples = static_cast<int>(rrt.Number("max_samples"));
+  rs.goal_bias = rrt.Number("goal_biased_prob");
+  rs.goal_threshold = rrt.Number("goal_thr");
+  Reader ext = rrt.Child("extend_epsilon");
+  rs.extend_translation = ext.Number("translation");
+  rs.extend_rotation_deg = ext.Number("rotation_degree");
+  Reader weight = rrt.Child("weight");
+  rs.rotation_weight = weight.Number("rotation");
+  rs.translation_weight = weight.Number("translation") * characteristic_length;
+  Reader sample = rrt.Child("sample");
+  rs.bounds_upper = V3(sample.Vector("position_upper_bound", 3));
+  rs.bounds_lower = V3(sample.Vector("position_lower_bound", 3));
+  for (int k = 0; k < 3; ++k) {
+    if (rs.bounds_lower[k] > rs.bounds_upper[k]) std::swap(rs.bounds_lower[k], rs.bounds_upper[k]);
+  }
+  Reader rotation = sample.Child("rotation");
+  if (!rotation.Bool("SO3_enabled", true)) {
+    const Vector3 axis = V3(rotation.Vector("axis", 3));
+    if (axis.norm() < 1e-9) throw ConfigError(rotation.Get("axis").location(), "the rotation axis is zero");
+    rs.rotation_axis = axis.normalized();
+  } else if (rotation.Has("axis")) {
+    (void)rotation.Get("axis");
+  }
+  rs.feasibility = rrt.Bool("search_with_manipulator_config", false) ? RrtSpec::Feasibility::kKeepContacts
+                                                                     : RrtSpec::Feasibility::kAnyContacts;
+  if (root.Has("refine_object_trajectory")) {
+    Reader refine = root.Child("refine_object_trajectory");
+    rs.refine_distance = refine.Bool("enabled", false) ? refine.Number("distance", 0.0) : 0.0;
+  }
+  if (root.Has("transition_pruning") && root.Bool("transition_pruning", false)) {
+    note(root.Get("transition_pruning"), "'transition_pruning: true' is not used: dexplan checks every relocation in Level 2");
+  }
+  Reader mcts = root.Child("mcts_options");
+  MctsSpec& m = t.search.mcts;
+  const double max_time = mcts.Number("max_time", 5.0);
+  t.search.time_budget_s = max_time > 0 ? max_time : 5.0;
+  auto iterations = [&](const char* key, int fallback) {
+    const double v = mcts.Number(key, fallback);
+    return v > 0 ? static_cast<int>(v) : fallback;
+  };
+  m.level1_first_iterations = iterations("l1_1st_max_iterations", m.level1_first_iterations);
+  m.level1_iterations = iterations("l1_max_iterations", m.level1_iterations);
+  m.level2_first_iterations = iterations("l2_1st_max_iterations", m.level2_first_iterations);
+  m.level2_iterations = iterations("l2_max_iterations", m.level2_iterations);
+  m.final_level2_first_iterations = iterations("final_l2_1st_max_iterations", m.final_level2_first_iterations);
+  m.final_level2_iterations = iterations("final_l2_max_iterations", m.final_level2_iterations);
+  if (root.Has("visualize_option")) (void)root.Get("visualize_option");
+  for (const char* k : {"level_1_reward", "characteristic_length"}) (void)root.Has(k);
+  for (const auto& k : root.Unread()) note(root.node().At(k), "'" + k + "' is not used");
+  return out;
+}
+
+}  // namespace dexplan

@@ -1,0 +1,70 @@
+#pragma once
+/// @file
+/// A manipulation plan as dexplan writes it: every step of the object's motion with its environment contacts and
+/// mode, where the fingers are, when they relocate, the contact forces, the robot's joints, and how the plan was
+/// found.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "dexplan/sdk/config.h"
+#include "dexplan/sdk/task.h"
+#include "dexplan/sdk/types.h"
+#include "search/checks.h"
+#include "search/level1.h"
+
+namespace dexplan {
+
+struct PluginRecord {
+  std::string kind;
+  std::string id;
+  std::string version;
+  Config config;
+};
+
+struct Plan {
+  // How it was made.
+  std::string dexplan_version;
+  std::string sdk_version;
+  std::string task_file;
+  std::uint64_t seed = 0;
+  double time_budget_s = 0.0;
+  std::vector<PluginRecord> plugins;
+
+  // The problem.
+  int num_fingers = 0;
+  Pose start;
+  Pose goal;
+  double goal_threshold = 0.0;
+  double translation_weight = 1.0;
+  double rotation_weight = 1.0;
+
+  // The plan: one entry per step, in order. A relocation step keeps the object where the previous step left it
+  // and changes the robot contacts.
+  bool found = false;
+  std::vector<PlanStep> steps;
+  std::vector<Placement> placements;  ///< surface point index per finger, per step
+  std::vector<int> timesteps;         ///< the Level-2 timestep each step belongs to
+  JointTrajectory joints;             ///< robot joint values per step (empty when the robot has none)
+
+  // How good it is.
+  Features level1_features;
+  Features level2_features;
+  double level1_reward = 0.0;
+  double level2_reward = 0.0;
+  int relocations = 0;
+  int environment_contact_changes = 0;
+
+  // The search (not part of the plan's content: timings differ between runs).
+  SearchStats stats;
+  std::string optimizer_message;
+};
+
+/// Builds the dense plan of a search outcome: the motion steps along every edge of the object trajectory with the
+/// placement holding them, a relocation step wherever Level 2 changes placement, the contact forces of each step
+/// from the mechanics, and the robot's joints by inverse kinematics.
+Plan BuildPlan(const FeasibilityChecker& checker, const SearchOutcome& outcome, const Pose& goal,
+               double goal_threshold, double translation_weight, double rotation_weight);
+
+}  // namespace dexplan

@@ -1,0 +1,130 @@
+#include "plan/verify.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "dexplan/sdk/math.h"
+#include "modes/contact_modes.h"
+
+namespace dexplan {
+
+namespace {
+
+std::string Num(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+std::string VerifyReport::Summary(std::size_t max_issues) const {
+  if (ok) return "ok: " + std::to_string(steps_checked) + " steps verified";
+  std::string s = std::to_string(issues.size()) + " problem" + (issues.size() == 1 ? "" : "s") + " in " +
+                  std::to_string(steps_checked) + " steps:";
+  for (std::size_t i = 0; i < issues.size() && i < max_issues; ++i) {
+    s += "\n  step " + std::to_string(issues[i].step) + ": " + issues[i].problem;
+  }
+  if (issues.size() > max_issues) s += "\n  ...";
+  return s;
+}
+
+VerifyReport VerifyPlan(const Plan& plan, const WorldView& world, const ObjectProperties& object, const Robot& robot,
+                        const Mechanics& mechanics, const VerifyOptions& options) {
+  VerifyReport report;
+  auto fail = [&](int step, const std::string& problem) { report.issues.push_back({step, problem}); };
+  if (!plan.found) {
+    fail(-1, "the plan records no solution");
+    return report;
+  }
+  if (plan.steps.empty()) {
+    fail(-1, "the plan has no steps");
+    return report;
+  }
+  if (plan.num_fingers != robot.NumFingers()) {
+    fail(-1, "the plan has " + std::to_string(plan.num_fingers) + " fingers, the robot " +
+                 std::to_string(robot.NumFingers()));
+    return report;
+  }
+  const auto& surface = world.ObjectSurfacePoints();
+  const std::size_t n = plan.steps.size();
+  if (PoseDistance(plan.steps.front().object_pose, plan.start, 1, 1) > 1e-6) fail(0, "the plan does not begin at its start pose");
+
+  for (std::size_t i = 0; i < n; ++i) {
+    const int si = static_cast<int>(i);
+    const PlanStep& step = plan.steps[i];
+    ++report.steps_checked;
+    if (!step.object_pose.IsValid()) {
+      fail(si, "invalid object pose");
+      continue;
+    }
+    // Robot contacts: on the surface points, reachable, collision-free.
+    bool contacts_ok = step.robot_contacts.size() == static_cast<std::size_t>(plan.num_fingers);
+    for (std::size_t f = 0; contacts_ok && f < step.robot_contacts.size(); ++f) {
+      const auto& c = step.robot_contacts.fingers[f];
+      if (!c) continue;
+      const int index = i < plan.placements.size() && f < plan.placements[i].size() ? plan.placements[i][f] : -1;
+      if (index < 0 || static_cast<std::size_t>(index) >= surface.size() ||
+          (surface[static_cast<std::size_t>(index)].position - c->position).norm() > options.surface_tolerance ||
+          (surface[static_cast<std::size_t>(index)].normal - c->normal).norm() > options.surface_tolerance) {
+        fail(si, "finger " + std::to_string(f) + " is not on an object surface point");
+        contacts_ok = false;
+      }
+    }
+    if (!contacts_ok) continue;
+    if (step.robot_contacts.NumActive() > 0) {
+      if (!robot.IsReachable(step.robot_contacts, step.object_pose)) fail(si, "the robot cannot reach its contacts");
+      if (robot.InCollision(step.robot_contacts, step.object_pose, world)) fail(si, "the robot collides with the world");
+    }
+    // The environment, recomputed: no penetration.
+    const std::vector<ContactPoint> environment = world.EnvironmentContacts(step.object_pose);
+    for (const auto& c : environment) {
+      if (c.signed_distance < -options.penetration_limit) {
+        fail(si, "the object penetrates the environment by " + Num(-c.signed_distance));
+        break;
+      }
+    }
+    MechanicsQuery query;
+    query.object_pose = step.object_pose;
+    query.environment_contacts = environment;
+    if (step.relocation) {
+      // The object stays put; the fingers present throughout (staying or newly placed) and the environment hold it.
+      if (i > 0 && PoseDistance(step.object_pose, plan.steps[i - 1].object_pose, 1, 1) > 1e-9) {
+        fail(si, "the object moves during a relocation");
+      }
+      const RobotContacts& before = i > 0 ? plan.steps[i - 1].robot_contacts : RobotContacts(step.robot_contacts.size());
+      RobotContacts present(step.robot_contacts.size());
+      for (std::size_t f = 0; f < present.size(); ++f) {
+        const auto& b = before.fingers[f];
+        const auto& a = step.robot_contacts.fingers[f];
+        const bool stays = (!a && !b) || (a && b && (a->position - b->position).norm() < 1e-9);
+        if (stays || !b) present.fingers[f] = a;
+      }
+      if (present.NumActive() > 0) query.robot_contacts = robot.PointContacts(present, step.object_pose);
+      query.environment_mode = ContactMode::AllSticking(environment.size());
+      if (!mechanics.CheckRelocation(query, object).feasible) fail(si, "the remaining contacts cannot hold the object during the relocation");
+      continue;
+    }
+    if (step.robot_contacts.NumActive() > 0) query.robot_contacts = robot.PointContacts(step.robot_contacts, step.object_pose);
+    const PlanStep* next = i + 1 < n ? &plan.steps[i + 1] : nullptr;
+    if (next == nullptr) {
+      // The last step: the object held at rest at the goal.
+      query.environment_mode = ContactMode::AllSticking(environment.size());
+      if (!mechanics.CheckStep(query, object).feasible) fail(si, "the contacts cannot hold the object at rest");
+      continue;
+    }
+    const double jump = PoseDistance(step.object_pose, next->object_pose, 1, 1);
+    if (jump > options.max_step) fail(si, "the object jumps by " + Num(jump) + " to the next step");
+    query.object_twist = BodyTwistTowards(step.object_pose, next->object_pose);
+    query.environment_mode = ModeOfVelocity(environment, query.object_twist);
+    if (!mechanics.CheckStep(query, object).feasible) fail(si, "the mechanics do not allow this step with these contacts");
+  }
+  const double to_goal = PoseDistance(plan.steps.back().object_pose, plan.goal, plan.translation_weight, plan.rotation_weight);
+  if (to_goal > plan.goal_threshold + 1e-9) {
+    fail(static_cast<int>(n) - 1, "the plan ends " + Num(to_goal) + " from the goal (threshold " + Num(plan.goal_threshold) + ")");
+  }
+  report.ok = report.issues.empty();
+  return report;
+}
+
+}  // namespace dexplan

@@ -1,0 +1,181 @@
+#include "search/checks.h"
+
+#include <algorithm>
+
+namespace dexplan {
+
+std::string PlacementKey(const Placement& placement) {
+  std::string key;
+  for (std::size_t i = 0; i < placement.size(); ++i) {
+    if (i > 0) key += ',';
+    key += std::to_string(placement[i]);
+  }
+  return key;
+}
+
+FeasibilityChecker::FeasibilityChecker(const WorldView& world, const ObjectProperties& object, const Robot& robot,
+                                       const Mechanics& mechanics, const Task& task, ContactSampling sampling)
+    : world_(world), object_(object), robot_(robot), mechanics_(mechanics), task_(task), sampling_(sampling),
+      num_fingers_(robot.NumFingers()), has_relocation_planner_(robot.GetCapabilities().relocation_planner),
+      has_contact_sampler_(robot.GetCapabilities().contact_sampler) {}
+
+RobotContacts FeasibilityChecker::ToRobotContacts(const Placement& placement) const {
+  RobotContacts contacts(static_cast<std::size_t>(num_fingers_));
+  const auto& points = surface_points();
+  for (std::size_t f = 0; f < placement.size() && f < contacts.size(); ++f) {
+    if (placement[f] >= 0) {
+      ContactPoint p = points[static_cast<std::size_t>(placement[f])];
+      p.signed_distance = 0.0;
+      contacts.fingers[f] = p;
+    }
+  }
+  return contacts;
+}
+
+bool FeasibilityChecker::IsEmpty(const Placement& placement) const {
+  return std::all_of(placement.begin(), placement.end(), [](int p) { return p < 0; });
+}
+
+bool FeasibilityChecker::RobotHolds(const Pose& pose, const Placement& placement) const {
+  if (IsEmpty(placement)) return true;
+  ++counters_.robot_calls;
+  const RobotContacts contacts = ToRobotContacts(placement);
+  return robot_.IsReachable(contacts, pose) && !robot_.InCollision(contacts, pose, world_);
+}
+
+bool FeasibilityChecker::MechanicsAllow(const Pose& pose, const Twist& twist,
+                                        const std::vector<ContactPoint>& environment, const ContactMode& mode,
+                                        const Placement& placement, MechanicsResult* forces) const {
+  ++counters_.mechanics_calls;
+  MechanicsQuery query;
+  query.object_pose = pose;
+  query.object_twist = twist;
+  query.environment_contacts = environment;
+  query.environment_mode = mode;
+  if (!IsEmpty(placement)) query.robot_contacts = robot_.PointContacts(ToRobotContacts(placement), pose);
+  MechanicsResult result = mechanics_.CheckStep(query, object_);
+  if (forces != nullptr) *forces = result;
+  return result.feasible;
+}
+
+bool FeasibilityChecker::StepFeasible(const Pose& pose, const Twist& twist, const std::vector<ContactPoint>& environment,
+                                      const ContactMode& mode, const Placement& placement) const {
+  return RobotHolds(pose, placement) && MechanicsAllow(pose, twist, environment, mode, placement);
+}
+
+bool FeasibilityChecker::RelocationFeasible(const Pose& pose, const std::vector<ContactPoint>& environment,
+                                            const Placement& before, const Placement& after) const {
+  Placement present(static_cast<std::size_t>(num_fingers_), -1);
+  bool relocates = false;
+  for (std::size_t f = 0; f < present.size(); ++f) {
+    const int b = f < before.size() ? before[f] : -1;
+    const int a = f < after.size() ? after[f] : -1;
+    if (a == b) {
+      present[f] = a;  // stays (or stays free)
+    } else if (b < 0) {
+      present[f] = a;  // newly placed: put down before anything is lifted
+    } else {
+      relocates = true;  // lifted, moved or released: absent during the transition
+    }
+  }
+  if (!RobotHolds(pose, after)) return false;
+  if (!relocates) return true;
+  ++counters_.mechanics_calls;
+  MechanicsQuery query;
+  query.object_pose = pose;
+  query.environment_contacts = environment;
+  query.environment_mode = ContactMode::AllSticking(environment.size());
+  if (!IsEmpty(present)) query.robot_contacts = robot_.PointContacts(ToRobotContacts(present), pose);
+  if (!mechanics_.CheckRelocation(query, object_).feasible) return false;
+  if (has_relocation_planner_) {
+    RelocationRequest request;
+    request.object_pose = pose;
+    request.from = ToRobotContacts(before);
+    request.to = ToRobotContacts(after);
+    if (!robot_.PlanRelocation(request, world_, Deadline::Never()).found) return false;
+  }
+  return true;
+}
+
+std::vector<std::vector<int>> FeasibilityChecker::ReachablePoints(const Pose& pose) const {
+  std::vector<std::vector<int>> reachable(static_cast<std::size_t>(num_fingers_));
+  for (int f = 0; f < num_fingers_; ++f) {
+    auto& points = reachable[static_cast<std::size_t>(f)];
+    points = robot_.ReachableSurfacePoints(f, pose, surface_points());
+    std::sort(points.begin(), points.end());
+  }
+  return reachable;
+}
+
+Placement FeasibilityChecker::SampleContacts(const Pose& pose, const std::vector<ContactPoint>& environment,
+                                             const Placement& previous, Rng& rng, double* weight) const {
+  if (has_contact_sampler_) return SampleContacts(pose, {}, environment, previous, rng, weight);
+  return SampleContacts(pose, ReachablePoints(pose), environment, previous, rng, weight);
+}
+
+Placement FeasibilityChecker::SampleContacts(const Pose& pose, const std::vector<std::vector<int>>& reachable,
+                                             const std::vector<ContactPoint>& environment, const Placement& previous,
+                                             Rng& rng, double* weight) const {
+  Placement placement(static_cast<std::size_t>(num_fingers_), -1);
+  if (has_contact_sampler_) {
+    const auto sampled = robot_.SampleContacts(pose, surface_points(), ToRobotContacts(previous), rng);
+    if (sampled) {
+      // Map the sampled contacts back to surface points (the sampler draws from them).
+      const auto& points = surface_points();
+      for (std::size_t f = 0; f < placement.size(); ++f) {
+        if (!sampled->fingers[f]) continue;
+        for (std::size_t i = 0; i < points.size(); ++i) {
+          if ((points[i].position - sampled->fingers[f]->position).norm() < 1e-9) {
+            placement[f] = static_cast<int>(i);
+            break;
+          }
+        }
+      }
+    }
+  } else {
+    std::vector<bool> taken(surface_points().size(), false);
+    for (std::size_t f = 0; f < placement.size(); ++f) {
+      const int before = f < previous.size() ? previous[f] : -1;
+      const auto& options = reachable[f];
+      const bool can_keep = before >= 0 && !taken[static_cast<std::size_t>(before)] &&
+                            std::binary_search(options.begin(), options.end(), before);
+      if (can_keep && rng.Bernoulli(sampling_.keep_probability)) {
+        placement[f] = before;
+      } else if (!options.empty() && rng.Bernoulli(sampling_.active_probability)) {
+        // A free point: a few tries, then give up on this finger.
+        for (int attempt = 0; attempt < 8; ++attempt) {
+          const int p = options[rng.UniformInt(options.size())];
+          if (!taken[static_cast<std::size_t>(p)]) {
+            placement[f] = p;
+            break;
+          }
+        }
+      }
+      if (placement[f] >= 0) taken[static_cast<std::size_t>(placement[f])] = true;
+    }
+  }
+  if (weight != nullptr) {
+    ContactCandidate candidate;
+    candidate.contacts = ToRobotContacts(placement);
+    candidate.environment_contacts = environment;
+    candidate.object_center = world_.ObjectCenter();
+    *weight = task_.ContactCandidateWeight(candidate);
+  }
+  return placement;
+}
+
+std::optional<Placement> FeasibilityChecker::FindFeasibleContacts(const Pose& pose, const Twist& twist,
+                                                                 const std::vector<ContactPoint>& environment,
+                                                                 const ContactMode& mode, const Placement& previous,
+                                                                 Rng& rng, const Placement* relocation_from) const {
+  const auto reachable = has_contact_sampler_ ? std::vector<std::vector<int>>{} : ReachablePoints(pose);
+  for (int k = 0; k < sampling_.candidates; ++k) {
+    const Placement candidate = SampleContacts(pose, reachable, environment, previous, rng);
+    if (!StepFeasible(pose, twist, environment, mode, candidate)) continue;
+    if (relocation_from != nullptr && !RelocationFeasible(pose, environment, *relocation_from, candidate)) continue;
+    return candidate;
+  }
+  return std::nullopt;
+}
+
+}  // namespace dexplan

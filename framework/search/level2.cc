@@ -1,0 +1,225 @@
+#include "search/level2.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dexplan/sdk/math.h"
+#include "modes/contact_modes.h"
+
+namespace dexplan {
+
+Level2Search::Level2Search(const FeasibilityChecker& checker, std::shared_ptr<const ObjectTrajectory> trajectory,
+                           Level2Options options, Placement initial)
+    : checker_(checker), trajectory_(std::move(trajectory)), options_(options) {
+  reachable_.resize(static_cast<std::size_t>(trajectory_->size()));
+  Node root;
+  root.timestep = 0;
+  root.placement = std::move(initial);
+  root.t_max = LastFeasibleTimestep(root.placement, 0);
+  furthest_ = root.t_max;
+  nodes_.push_back(std::move(root));
+}
+
+bool Level2Search::StepValid(const Placement& placement, int t) {
+  const std::string key = PlacementKey(placement) + "@" + std::to_string(t);
+  if (auto it = step_valid_.find(key); it != step_valid_.end()) return it->second;
+  const ObjectTrajectory& traj = *trajectory_;
+  bool valid = true;
+  if (t == traj.size() - 1) {
+    // Holding the object at rest at the goal.
+    const auto& env = traj.contacts[static_cast<std::size_t>(t)];
+    valid = checker_.RobotHolds(traj.poses[static_cast<std::size_t>(t)], placement) &&
+            checker_.MechanicsAllow(traj.poses[static_cast<std::size_t>(t)], Twist::Zero(), env,
+                                    ContactMode::AllSticking(env.size()), placement);
+  } else {
+    const auto& path = traj.step_paths[static_cast<std::size_t>(t)];
+    const auto& contacts = traj.step_contacts[static_cast<std::size_t>(t)];
+    for (std::size_t j = 0; valid && j + 1 < path.size(); ++j) {
+      const Twist twist = BodyTwistTowards(path[j], path[j + 1]);
+      valid = checker_.RobotHolds(path[j], placement) &&
+              checker_.MechanicsAllow(path[j], twist, contacts[j], ModeOfVelocity(contacts[j], twist), placement);
+    }
+    valid = valid && checker_.RobotHolds(path.back(), placement);
+  }
+  step_valid_.emplace(key, valid);
+  return valid;
+}
+
+int Level2Search::LastFeasibleTimestep(const Placement& placement, int start) {
+  int t = start;
+  while (t < trajectory_->size() && StepValid(placement, t)) ++t;
+  return t - 1;
+}
+
+bool Level2Search::IsTerminal(const Node& n) const {
+  return n.t_max >= trajectory_->size() - 1 || n.timestep >= trajectory_->size() - 1;
+}
+
+const std::vector<std::vector<int>>& Level2Search::Reachable(int t) {
+  auto& slot = reachable_[static_cast<std::size_t>(t)];
+  if (!slot) slot = checker_.ReachablePoints(trajectory_->poses[static_cast<std::size_t>(t)]);
+  return *slot;
+}
+
+int Level2Search::Expand(int index, Rng& rng) {
+  const Node node = nodes_[static_cast<std::size_t>(index)];
+  const int last = trajectory_->size() - 1;
+  // Equation 6: when to relocate, preferring the first timestep the current contacts fail at.
+  int t = node.timestep;
+  if (node.t_max >= node.timestep) {
+    const std::vector<double> w = checker_.task().RelocationTimestepWeights(node.timestep, node.t_max);
+    t = node.timestep + 1 + static_cast<int>(rng.Discrete(w));
+  } else if (node.parent >= 0) {
+    return -1;  // a placement that cannot even start (only the root may be replaced at once)
+  }
+  t = std::min(t, last);
+  const Pose& pose = trajectory_->poses[static_cast<std::size_t>(t)];
+  const auto& env = trajectory_->contacts[static_cast<std::size_t>(t)];
+  // Equation 5: candidate placements weighted by the task, drawn without replacement until one is valid.
+  std::vector<Placement> candidates;
+  std::vector<double> weights;
+  const auto& reachable = Reachable(t);
+  for (int k = 0; k < options_.candidates; ++k) {
+    double w = 1.0;
+    Placement p = checker_.SampleContacts(pose, reachable, env, node.placement, rng, &w);
+    if (p == node.placement) continue;
+    candidates.push_back(std::move(p));
+    weights.push_back(w);
+  }
+  double total = 0.0;
+  for (double w : weights) total += w;
+  while (total > 0.0) {
+    const std::size_t k = rng.Discrete(weights);
+    total -= weights[k];
+    weights[k] = 0.0;
+    const Placement& candidate = candidates[k];
+    bool duplicate = false;
+    for (int c : node.children) {
+      const Node& child = nodes_[static_cast<std::size_t>(c)];
+      duplicate = duplicate || (child.timestep == t && child.placement == candidate);
+    }
+    if (duplicate || !StepValid(candidate, t)) continue;
+    if (!checker_.RelocationFeasible(pose, env, node.placement, candidate)) continue;
+    Node child;
+    child.timestep = t;
+    child.placement = candidate;
+    child.parent = index;
+    child.t_max = LastFeasibleTimestep(candidate, t);
+    furthest_ = std::max(furthest_, child.t_max);
+    const int child_index = static_cast<int>(nodes_.size());
+    nodes_.push_back(std::move(child));
+    nodes_[static_cast<std::size_t>(index)].children.push_back(child_index);
+    return child_index;
+  }
+  return -1;
+}
+
+int Level2Search::Select(int index, Rng& rng) {
+  const Node& node = nodes_[static_cast<std::size_t>(index)];
+  const double lambda_v = checker_.task().Level2ValueEstimate();
+  double best_u = -1.0;
+  int best = -1;
+  for (int c : node.children) {
+    const Node& child = nodes_[static_cast<std::size_t>(c)];
+    const double u = child.value + lambda_v + options_.eta * std::sqrt(static_cast<double>(node.visits)) /
+                                                  (1.0 + child.visits);
+    if (u > best_u) {
+      best_u = u;
+      best = c;
+    }
+  }
+  const double u_new = options_.eta * std::sqrt(static_cast<double>(node.visits));
+  if (best >= 0 && u_new < best_u) return best;
+  const int expanded = Expand(index, rng);
+  return expanded >= 0 ? expanded : best;
+}
+
+double Level2Search::Evaluate(int index) {
+  Node& node = nodes_[static_cast<std::size_t>(index)];
+  if (node.t_max < trajectory_->size() - 1) return 0.0;
+  if (node.reward_known) return node.reward;
+  const std::vector<TimedPlacement> path = PathTo(index);
+  PathSummary summary;
+  summary.object_poses = trajectory_->poses;
+  summary.environment_contacts = trajectory_->contacts;
+  summary.num_fingers = checker_.num_fingers();
+  summary.object_center = checker_.world().ObjectCenter();
+  summary.start = trajectory_->poses.front();
+  summary.goal = trajectory_->poses.back();
+  summary.last_feasible_timestep = node.t_max;
+  for (const auto& p : path) {
+    ContactPlacement c;
+    c.timestep = p.timestep;
+    c.surface_points = p.placement;
+    c.contacts = checker_.ToRobotContacts(p.placement);
+    summary.robot_path.push_back(std::move(c));
+  }
+  node.reward = checker_.task().Level2Reward(checker_.task().Level2Features(summary));
+  node.reward_known = true;
+  if (!best_.found || node.reward > best_.reward) {
+    best_.found = true;
+    best_.reward = node.reward;
+    best_.placements = path;
+  }
+  return node.reward;
+}
+
+void Level2Search::Backpropagate(int index, double reward) {
+  for (int n = index; n >= 0; n = nodes_[static_cast<std::size_t>(n)].parent) {
+    Node& node = nodes_[static_cast<std::size_t>(n)];
+    node.value = (node.value * node.visits + reward) / (node.visits + 1);
+    ++node.visits;
+  }
+}
+
+void Level2Search::Grow(int from, int iterations, Rng& rng, const Deadline& deadline) {
+  for (int it = 0; it < iterations && !deadline.Expired(); ++it) {
+    int node = from;
+    for (int depth = 0; depth < options_.max_depth && !IsTerminal(nodes_[static_cast<std::size_t>(node)]); ++depth) {
+      const int next = Select(node, rng);
+      if (next < 0) break;
+      node = next;
+    }
+    Backpropagate(node, Evaluate(node));
+  }
+}
+
+int Level2Search::BestChild(int index) const {
+  int best = -1;
+  double best_value = -1.0;
+  for (int c : nodes_[static_cast<std::size_t>(index)].children) {
+    if (nodes_[static_cast<std::size_t>(c)].value > best_value) {
+      best_value = nodes_[static_cast<std::size_t>(c)].value;
+      best = c;
+    }
+  }
+  return best;
+}
+
+std::vector<TimedPlacement> Level2Search::PathTo(int index) const {
+  std::vector<TimedPlacement> path;
+  for (int n = index; n >= 0; n = nodes_[static_cast<std::size_t>(n)].parent) {
+    path.push_back({nodes_[static_cast<std::size_t>(n)].timestep, nodes_[static_cast<std::size_t>(n)].placement});
+  }
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+RobotPlan Level2Search::Search(int first_iterations, int iterations, Rng& rng, const Deadline& deadline) {
+  if (IsTerminal(nodes_[0])) {
+    Evaluate(0);
+    return best_;
+  }
+  int cur = 0;
+  Grow(cur, first_iterations, rng, deadline);
+  while (!deadline.Expired()) {
+    const int next = BestChild(cur);
+    if (next < 0) break;
+    cur = next;
+    if (IsTerminal(nodes_[static_cast<std::size_t>(cur)])) break;
+    Grow(cur, iterations, rng, deadline);
+  }
+  return best_;
+}
+
+}  // namespace dexplan

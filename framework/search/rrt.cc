@@ -1,0 +1,217 @@
+#include "search/rrt.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "dexplan/sdk/math.h"
+#include "modes/contact_modes.h"
+
+namespace dexplan {
+
+// The nodes reachable from the root of an Explore call through its selected mode, with a flag for those on a
+// branch already handed out (their descendants are not extended again, so each path is new).
+struct ContactRrt::Subtree {
+  int root = 0;
+  std::vector<int> nodes;
+  std::vector<bool> blocked;  // parallel to nodes
+
+  void Add(int node, bool is_blocked) {
+    nodes.push_back(node);
+    blocked.push_back(is_blocked);
+  }
+};
+
+ContactRrt::ContactRrt(const FeasibilityChecker& checker, const Pose& start, const Pose& goal, RrtOptions options)
+    : checker_(checker), goal_(goal), options_(std::move(options)) {
+  RrtNode root;
+  root.pose = start;
+  root.contacts = checker_.world().EnvironmentContacts(start);
+  root.placement = Placement(static_cast<std::size_t>(checker_.num_fingers()), -1);
+  nodes_.push_back(std::move(root));
+  children_.emplace_back();
+  modes_.emplace_back();
+  modes_ready_.push_back(false);
+}
+
+double ContactRrt::Distance(const Pose& a, const Pose& b) const {
+  return PoseDistance(a, b, options_.translation_weight, options_.rotation_weight);
+}
+
+const std::vector<ContactMode>& ContactRrt::Modes(int node) {
+  const auto i = static_cast<std::size_t>(node);
+  if (!modes_ready_[i]) {
+    modes_[i] = EnumerateCsModes(nodes_[i].contacts);
+    modes_ready_[i] = true;
+  }
+  return modes_[i];
+}
+
+Pose ContactRrt::SampleRandomPose(Rng& rng) const {
+  Pose p;
+  for (int k = 0; k < 3; ++k) p.position[k] = rng.Uniform(options_.bounds_lower[k], options_.bounds_upper[k]);
+  if (options_.rotation_axis) {
+    p.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(rng.Uniform(-M_PI, M_PI), *options_.rotation_axis));
+  } else {
+    p.orientation = rng.UniformRotation();
+  }
+  return p;
+}
+
+int ContactRrt::Nearest(const Subtree& subtree, const Pose& target, bool skip_extended_to_goal) const {
+  int best = -1;
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < subtree.nodes.size(); ++k) {
+    if (subtree.blocked[k]) continue;
+    const int n = subtree.nodes[k];
+    if (skip_extended_to_goal && node(n).extended_to_goal) continue;
+    const double d = Distance(node(n).pose, target);
+    if (d < best_distance) {
+      best_distance = d;
+      best = n;
+    }
+  }
+  return best;
+}
+
+bool ContactRrt::IsDuplicateChild(int parent, const Pose& pose, std::size_t contacts) const {
+  for (int c : children_[static_cast<std::size_t>(parent)]) {
+    if (node(c).contacts.size() == contacts && Distance(node(c).pose, pose) < 1e-2) return true;
+  }
+  return false;
+}
+
+std::optional<Placement> ContactRrt::StartContacts(int near, const Twist& velocity, const ContactMode& mode,
+                                                   Rng& rng) const {
+  const RrtNode& n = node(near);
+  if (!options_.keep_contacts || checker_.IsEmpty(n.placement)) {
+    return checker_.FindFeasibleContacts(n.pose, velocity, n.contacts, mode, n.placement, rng);
+  }
+  if (checker_.StepFeasible(n.pose, velocity, n.contacts, mode, n.placement)) return n.placement;
+  // The kept contacts fail: feasible ones reachable from them by a valid relocation.
+  return checker_.FindFeasibleContacts(n.pose, velocity, n.contacts, mode, n.placement, rng, &n.placement);
+}
+
+void ContactRrt::ExtendNode(int near, const Pose& target, Subtree& subtree, Rng& rng, const Deadline& deadline) {
+  const int mode_count = static_cast<int>(Modes(near).size());
+  std::vector<int> cs_list;
+  if (near == subtree.root) {
+    cs_list.push_back(-1);  // replaced below by the selected mode
+  } else {
+    for (int i = 0; i < mode_count; ++i) cs_list.push_back(i);
+  }
+  for (int cs_index : cs_list) {
+    if (deadline.Expired()) return;
+    const int cs = cs_index < 0 ? subtree_mode_ : cs_index;
+    const ContactMode cs_mode = Modes(near)[static_cast<std::size_t>(cs)];
+    const ContactMode sticking(cs_mode.states, std::vector<SlidingDirection>(cs_mode.size()));
+    for (const ContactMode* mode : {&sticking, &cs_mode}) {
+      const RrtNode& from = node(near);
+      const Twist towards = BodyTwistTowards(from.pose, target);
+      const Twist v = VelocityUnderMode(from.contacts, *mode, towards);
+      if (v.norm() < 1e-6) continue;
+      std::optional<Placement> start = StartContacts(near, v, *mode, rng);
+      if (!start) continue;
+      Placement placement = *start;
+      // EXTEND-FEASIBILITY-CHECK along the way: the current robot contacts must keep working; when they fail,
+      // new ones (any feasible ones, or with keep_contacts ones reachable by a valid relocation).
+      const StepCheck check = [&](const Pose& pose, const Twist& velocity, const std::vector<ContactPoint>& contacts,
+                                  const ContactMode& step_mode) {
+        if (deadline.Expired()) return false;
+        if (checker_.StepFeasible(pose, velocity, contacts, step_mode, placement)) return true;
+        const Placement before = placement;
+        const auto found = checker_.FindFeasibleContacts(pose, velocity, contacts, step_mode, placement, rng,
+                                                         options_.keep_contacts ? &before : nullptr);
+        if (!found) return false;
+        placement = *found;
+        return true;
+      };
+      ExtendResult result = ExtendWithContactMode(checker_.world(), from.pose, from.contacts, target, *mode, check,
+                                                  options_.motion);
+      if (result.path.size() <= 2) continue;
+      if (IsDuplicateChild(near, result.path.back(), result.contacts.size())) continue;
+      RrtNode child;
+      child.pose = result.path.back();
+      child.contacts = std::move(result.contacts);
+      child.arrival_mode = CsPart(result.mode);
+      child.parent = near;
+      child.edge_cs_index = cs;
+      child.edge_mode = *mode;
+      child.edge_path = std::move(result.path);
+      child.edge_contacts = std::move(result.path_contacts);
+      child.placement = placement;
+      const int index = size();
+      nodes_.push_back(std::move(child));
+      children_.emplace_back();
+      modes_.emplace_back();
+      modes_ready_.push_back(false);
+      children_[static_cast<std::size_t>(near)].push_back(index);
+      subtree.Add(index, false);
+    }
+  }
+}
+
+std::vector<int> ContactRrt::Explore(int root, int mode_index, Rng& rng, const Deadline& deadline) {
+  nodes_[static_cast<std::size_t>(root)].explored = false;
+  subtree_mode_ = mode_index;
+  // The subtree: the root and every node below it reached through the selected mode; branches handed out before
+  // are blocked (node indices grow from parents to children, so one pass in index order suffices).
+  Subtree subtree;
+  subtree.root = root;
+  subtree.Add(root, false);
+  std::vector<int> in_subtree(nodes_.size(), -1);  // position in subtree.nodes, or -1
+  in_subtree[static_cast<std::size_t>(root)] = 0;
+  for (int i = root + 1; i < size(); ++i) {
+    const RrtNode& n = node(i);
+    if (n.parent < 0 || in_subtree[static_cast<std::size_t>(n.parent)] < 0) continue;
+    if (n.parent == root && n.edge_cs_index != mode_index) continue;
+    const bool blocked = n.explored || (n.parent != root && subtree.blocked[static_cast<std::size_t>(
+                                                                in_subtree[static_cast<std::size_t>(n.parent)])]);
+    in_subtree[static_cast<std::size_t>(i)] = static_cast<int>(subtree.nodes.size());
+    subtree.Add(i, blocked);
+  }
+
+  bool first_goal_extension = true;
+  for (int sample = 0; sample < options_.max_samples; ++sample) {
+    if (deadline.Expired()) break;
+    int near = -1;
+    Pose target = goal_;
+    if (rng.Uniform01() < options_.goal_bias) {
+      near = first_goal_extension ? root : Nearest(subtree, goal_, true);
+      first_goal_extension = false;
+      if (near < 0) continue;
+      nodes_[static_cast<std::size_t>(near)].extended_to_goal = true;
+    } else if (rng.Bernoulli(0.5)) {
+      target = SampleRandomPose(rng);
+      near = Nearest(subtree, target, false);
+      if (near < 0) return {};  // every branch is blocked
+    } else {
+      // Extend another node of this subtree towards the goal: one clearly farther than the nearest.
+      const int nearest = Nearest(subtree, goal_, true);
+      if (nearest < 0) continue;
+      const double d0 = Distance(node(nearest).pose, goal_);
+      for (int attempt = 0; attempt < 50 && near < 0; ++attempt) {
+        const std::size_t k = rng.UniformInt(subtree.nodes.size());
+        const int candidate = subtree.nodes[k];
+        if (subtree.blocked[k] || node(candidate).extended_to_goal) continue;
+        if (Distance(node(candidate).pose, goal_) > d0 + 0.1) near = candidate;
+      }
+      if (near < 0) continue;
+    }
+    const Pose steered = SteerTowards(node(near).pose, target, options_.extend_translation, options_.extend_rotation);
+    ExtendNode(near, steered, subtree, rng, deadline);
+
+    const int best = Nearest(subtree, goal_, false);
+    if (best >= 0 && Distance(node(best).pose, goal_) <= options_.goal_threshold) {
+      std::vector<int> path;
+      for (int n = best; n != root; n = node(n).parent) path.push_back(n);
+      path.push_back(root);
+      std::reverse(path.begin(), path.end());
+      for (int n : path) nodes_[static_cast<std::size_t>(n)].explored = true;
+      return path;
+    }
+  }
+  return {};
+}
+
+}  // namespace dexplan

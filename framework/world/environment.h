@@ -1,0 +1,53 @@
+#pragma once
+/// @file
+/// The fixed environment: boxes, cylinders, spheres, ellipsoids and meshes. Exact signed distances for contact
+/// detection, and FCL for collision queries of robot shapes. All queries are const and thread-safe.
+
+#include <memory>
+#include <vector>
+
+#include "config/task_file.h"
+#include "dexplan/sdk/types.h"
+#include "world/geometry.h"
+
+namespace dexplan {
+
+class Environment {
+ public:
+  explicit Environment(const std::vector<EnvironmentBodySpec>& bodies);
+  ~Environment();
+  Environment(Environment&&) noexcept;
+  Environment& operator=(Environment&&) noexcept;
+
+  std::size_t size() const;
+  const EnvironmentBodySpec& body(std::size_t i) const;
+
+  /// The signed distance from a world point to body i (negative inside) and, in `outward_normal`, the unit normal
+  /// of the body's surface at the closest point, pointing out of the body. Exact for boxes, spheres, cylinders and
+  /// ellipsoids; for meshes, the distance to the closest triangle, signed by that triangle's side.
+  double SignedDistance(std::size_t i, const Vector3& world_point, Vector3* outward_normal) const;
+
+  /// SignedDistance of many points at once, faster: the points' positions are expressed in the frame `frame` (a
+  /// pose in the world, e.g. the object's); distances[k] and outward_normals[k] (world frame) are written for
+  /// points[k]. Both arrays must hold points.size() values.
+  void SignedDistances(std::size_t i, const Pose& frame, const std::vector<ContactPoint>& points, double* distances,
+                       Vector3* outward_normals) const;
+
+  /// A lower bound on the distance from body i to a sphere (for culling): 0 when they may touch.
+  double DistanceBound(std::size_t i, const Vector3& center, double radius) const;
+
+  /// True when a shape at a world pose intersects any body.
+  bool Collides(const Shape& shape, const Pose& shape_pose) const;
+  /// The smallest distance from a shape at a world pose to any body (0 or negative when intersecting).
+  /// Positive distances are FCL's. FCL's penetration depths are not used (unreliable): when a shape intersects a
+  /// body the value is, for a sphere, the exact signed distance (that of its centre minus its radius), for a
+  /// capsule the smallest signed distance along its axis minus its radius (exact for convex bodies), and -0.0 for
+  /// other shapes. Infinity when there are no bodies.
+  double Distance(const Shape& shape, const Pose& shape_pose) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace dexplan

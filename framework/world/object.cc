@@ -1,0 +1,364 @@
+#include "world/object.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <string_view>
+
+#include "dexplan/sdk/errors.h"
+#include "world/shapes.h"
+
+namespace dexplan {
+
+using world_internal::kPi;
+
+namespace {
+
+// The seed of the generator that places the contact-detection samples of smooth shapes and meshes: they are a
+// fixed function of the shape, the same for every run and every search seed.
+constexpr std::uint64_t kContactSampleSeed = 0x5eed0fc0ffeeULL;
+
+std::string_view Trim(std::string_view s) {
+  const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f'; };
+  while (!s.empty() && space(s.front())) s.remove_prefix(1);
+  while (!s.empty() && space(s.back())) s.remove_suffix(1);
+  return s;
+}
+
+// Parses "x, y, z, nx, ny, nz" (any spacing around the commas); false unless there are exactly 6 finite numbers.
+bool ParseCsvLine(std::string_view line, double (&values)[6]) {
+  int count = 0;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    const std::string_view field =
+        Trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
+    if (count == 6 || field.empty()) return false;
+    std::string_view number = field;
+    if (number.front() == '+') number.remove_prefix(1);
+    double v = 0.0;
+    const auto [end, error] = std::from_chars(number.data(), number.data() + number.size(), v);
+    if (error != std::errc() || end != number.data() + number.size() || !std::isfinite(v)) return false;
+    values[count++] = v;
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  return count == 6;
+}
+
+bool IsDisabled(const Vector3& n, const std::vector<Vector3>& disabled) {
+  for (const Vector3& d : disabled) {
+    if (n.dot(d) > 0.9) return true;
+  }
+  return false;
+}
+
+// The lattice points on the surface of a box: its corners, points along its edges and a grid on its faces, with
+// the number of segments per side chosen so that the spacing is about equal on every side and the total stays
+// at most 200 (152 for a cube).
+std::vector<ContactPoint> BoxContactSamples(const Vector3& size) {
+  int k[3] = {1, 1, 1};
+  for (int kmax = 1; kmax <= 400; ++kmax) {
+    const double spacing = size.maxCoeff() / kmax;
+    int c[3];
+    for (int a = 0; a < 3; ++a) c[a] = std::max(1, static_cast<int>(std::ceil(size[a] / spacing - 1e-9)));
+    const long total = static_cast<long>(c[0] + 1) * (c[1] + 1) * (c[2] + 1) -
+                       static_cast<long>(std::max(c[0] - 1, 0)) * std::max(c[1] - 1, 0) * std::max(c[2] - 1, 0);
+    if (total <= 200) std::copy(c, c + 3, k);
+  }
+  const Vector3 h = 0.5 * size;
+  auto coordinate = [&](int axis, int i) {
+    if (i == 0) return -h[axis];
+    if (i == k[axis]) return h[axis];
+    return -h[axis] + size[axis] * i / k[axis];
+  };
+  std::vector<ContactPoint> out;
+  for (int i = 0; i <= k[0]; ++i) {
+    for (int j = 0; j <= k[1]; ++j) {
+      for (int l = 0; l <= k[2]; ++l) {
+        const int idx[3] = {i, j, l};
+        Vector3 outward = Vector3::Zero();
+        for (int a = 0; a < 3; ++a) {
+          if (idx[a] == 0) outward[a] = -1.0;
+          if (idx[a] == k[a]) outward[a] = 1.0;
+        }
+        if (outward.isZero()) continue;  // interior
+        out.emplace_back(Vector3(coordinate(0, i), coordinate(1, j), coordinate(2, l)), -outward.normalized());
+      }
+    }
+  }
+  return out;
+}
+
+// A cylinder's two rim circles, lines along its side at the rim angles and rings on its caps. The angular spacing
+// is chosen from the contact threshold t: a side line next to the one touching a plane is 1.5 t or more above it
+// (so a cylinder lying on its side touches along one line), while any roll leaves a line within t/2 of the
+// plane. The number of angles is a multiple of 4, so the axis-aligned lines exist.
+std::vector<ContactPoint> CylinderContactSamples(double r, double height, double threshold) {
+  const double t = std::max(threshold, 1e-3);
+  const double c = 1.0 - 1.5 * t / r;
+  int m = 128;
+  if (c <= -1.0) {
+    m = 8;
+  } else if (c < 1.0) {
+    m = static_cast<int>(std::floor(2.0 * kPi / std::acos(c)));
+  }
+  m = std::clamp(m, 8, 128);
+  m -= m % 4;
+  const double hh = 0.5 * height;
+  const double spacing = 2.0 * kPi * r / m;
+  std::vector<ContactPoint> out;
+  auto angle = [m](int i) { return 2.0 * kPi * i / m; };
+  for (int side = -1; side <= 1; side += 2) {
+    for (int i = 0; i < m; ++i) {
+      const double a = angle(i);
+      out.emplace_back(Vector3(r * std::cos(a), r * std::sin(a), side * hh),
+                       -Vector3(std::cos(a), std::sin(a), side).normalized());
+    }
+  }
+  const int rows = std::clamp(static_cast<int>(std::lround(height / spacing)) - 1, 0, 6);
+  for (int j = 1; j <= rows; ++j) {
+    const double z = -hh + height * j / (rows + 1);
+    for (int i = 0; i < m; ++i) {
+      const double a = angle(i);
+      out.emplace_back(Vector3(r * std::cos(a), r * std::sin(a), z), Vector3(-std::cos(a), -std::sin(a), 0.0));
+    }
+  }
+  const int rings = std::clamp(static_cast<int>(std::lround(r / spacing)), 1, 3);
+  for (int side = -1; side <= 1; side += 2) {
+    out.emplace_back(Vector3(0.0, 0.0, side * hh), Vector3(0.0, 0.0, -side));
+    for (int j = 1; j < rings; ++j) {
+      const double rho = r * j / rings;
+      const int n = std::max(6, m * j / rings);
+      for (int i = 0; i < n; ++i) {
+        const double a = 2.0 * kPi * i / n;
+        out.emplace_back(Vector3(rho * std::cos(a), rho * std::sin(a), side * hh), Vector3(0.0, 0.0, -side));
+      }
+    }
+  }
+  return out;
+}
+
+// Area-weighted samples, plus for meshes the vertices that are extreme in some direction (convex-hull vertices:
+// where a mesh touches a plane), capped by an even subsampling.
+std::vector<ContactPoint> SampledContactSamples(const GeometrySpec& g, const TriangleMesh& mesh) {
+  Rng rng(kContactSampleSeed);
+  std::vector<ContactPoint> out;
+  if (g.kind == GeometrySpec::Kind::kMesh) {
+    std::vector<int> hull = world_internal::SupportVertices(mesh, 2048);
+    const std::vector<Vector3> normals = world_internal::VertexNormals(mesh);
+    const std::size_t cap = 600;
+    const std::size_t n = hull.size();
+    for (std::size_t i = 0; i < std::min(n, cap); ++i) {
+      const std::size_t v = static_cast<std::size_t>(hull[n <= cap ? i : i * n / cap]);
+      const Vector3 normal = normals[v].squaredNorm() > 0.0 ? Vector3(-normals[v]) : Vector3(-Vector3::UnitZ());
+      out.emplace_back(mesh.vertices[v], normal);
+    }
+    const std::vector<ContactPoint> area = SampleSurfaceByArea(g, mesh, 300, rng);
+    out.insert(out.end(), area.begin(), area.end());
+    return out;
+  }
+  return SampleSurfaceByArea(g, mesh, 400, rng);
+}
+
+Matrix3 SkewOf(const Vector3& v) {
+  Matrix3 s;
+  s << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
+  return s;
+}
+
+// The spatial inertia about the object frame of a body of mass m whose rotational inertia about its centre of
+// mass c is ic: [[m I, -m [c]x], [m [c]x, ic + m ([c]x)^T [c]x]], twist order (linear first).
+Matrix6 SpatialInertia(double m, const Vector3& c, const Matrix3& ic) {
+  const Matrix3 s = SkewOf(c);
+  Matrix6 out = Matrix6::Zero();
+  out.topLeftCorner<3, 3>() = m * Matrix3::Identity();
+  out.topRightCorner<3, 3>() = -m * s;
+  out.bottomLeftCorner<3, 3>() = m * s;
+  out.bottomRightCorner<3, 3>() = ic + m * s.transpose() * s;
+  return out;
+}
+
+Matrix3 BoxInertia(double m, const Vector3& size) {
+  const Vector3 s2 = size.cwiseProduct(size);
+  return (m / 12.0) * Vector3(s2.y() + s2.z(), s2.x() + s2.z(), s2.x() + s2.y()).asDiagonal();
+}
+
+// The inertia of a closed mesh of uniform density and mass m about the object frame, by the divergence theorem
+// (a signed tetrahedron from the origin per triangle); false when the mesh is not closed or has no volume.
+bool MeshInertia(const TriangleMesh& mesh, double m, Matrix6* out) {
+  if (!world_internal::IsClosedMesh(mesh)) return false;
+  double volume = 0.0;
+  Vector3 first = Vector3::Zero();
+  Matrix3 second = Matrix3::Zero();  // integral of x x^T dV
+  for (const auto& t : mesh.triangles) {
+    const Vector3& a = mesh.vertices[t[0]];
+    const Vector3& b = mesh.vertices[t[1]];
+    const Vector3& c = mesh.vertices[t[2]];
+    const double det = a.dot(b.cross(c));
+    volume += det / 6.0;
+    const Vector3 s = a + b + c;
+    first += det / 24.0 * s;
+    second += det / 120.0 * (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
+  }
+  const double scale = (mesh.Max() - mesh.Min()).norm();
+  if (!(volume > 1e-12 * scale * scale * scale)) return false;
+  const double density = m / volume;
+  const Matrix3 c_origin = density * second;
+  const Matrix3 inertia_origin = c_origin.trace() * Matrix3::Identity() - c_origin;
+  const Vector3 com = first / volume;
+  const Matrix3 s = SkewOf(com);
+  *out = SpatialInertia(m, com, inertia_origin - m * s.transpose() * s);
+  return true;
+}
+
+Matrix6 ShapeInertia(const GeometrySpec& g, const TriangleMesh& mesh, double m) {
+  const Vector3& s = g.size;
+  switch (g.kind) {
+    case GeometrySpec::Kind::kBox: return SpatialInertia(m, Vector3::Zero(), BoxInertia(m, s));
+    case GeometrySpec::Kind::kCylinder: {
+      const double r2 = s.x() * s.x(), h2 = s.z() * s.z();
+      const double side = m * (3.0 * r2 + h2) / 12.0;
+      return SpatialInertia(m, Vector3::Zero(), Vector3(side, side, 0.5 * m * r2).asDiagonal());
+    }
+    case GeometrySpec::Kind::kSphere:
+      return SpatialInertia(m, Vector3::Zero(), Matrix3::Identity() * (0.4 * m * s.x() * s.x()));
+    case GeometrySpec::Kind::kEllipsoid: {
+      const Vector3 a2 = s.cwiseProduct(s);
+      return SpatialInertia(m, Vector3::Zero(),
+                            (m / 5.0) * Vector3(a2.y() + a2.z(), a2.x() + a2.z(), a2.x() + a2.y()).asDiagonal());
+    }
+    case GeometrySpec::Kind::kMesh: {
+      Matrix6 out;
+      if (MeshInertia(mesh, m, &out)) return out;
+      // Not closed: the mesh's bounding box, solid and uniform.
+      return SpatialInertia(m, 0.5 * (mesh.Min() + mesh.Max()), BoxInertia(m, mesh.Max() - mesh.Min()));
+    }
+  }
+  return Matrix6::Identity();
+}
+
+// Called from a catch block: the error again, with the task file position of the geometry when it is known.
+[[noreturn]] void Rethrow(const GeometrySpec& g, const InputError& e, const std::string& what) {
+  if (g.where.IsKnown()) throw ConfigError(g.where, what + ": " + e.what());
+  throw;
+}
+
+}  // namespace
+
+std::vector<ContactPoint> ReadSurfacePointCsv(const std::string& file, const Vector3& scale, bool negate,
+                                              const std::vector<Vector3>& disabled_normal_directions) {
+  std::ifstream in(file);
+  if (!in) throw InputError("cannot read the surface points file " + file);
+  std::vector<ContactPoint> out;
+  std::string line;
+  // A normal is transformed as a normal (by the inverse scale), so a unit-sphere CSV gives the ellipsoid's normals;
+  // for boxes, cylinders and uniformly scaled meshes this changes nothing.
+  const Vector3 inverse_scale = scale.cwiseInverse();
+  bool first_line = true;
+  while (std::getline(in, line)) {
+    if (first_line && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // a UTF-8 byte order mark
+    first_line = false;
+    double v[6];
+    if (!ParseCsvLine(line, v)) continue;
+    Vector3 n(v[3], v[4], v[5]);
+    if (negate) n = -n;
+    n = n.cwiseProduct(inverse_scale);
+    const double len = n.norm();
+    if (!(len > 0.0) || !std::isfinite(len)) continue;
+    n /= len;
+    if (IsDisabled(n, disabled_normal_directions)) continue;
+    out.emplace_back(Vector3(v[0], v[1], v[2]).cwiseProduct(scale), n);
+  }
+  if (in.bad()) throw InputError("error reading the surface points file " + file);
+  if (out.empty()) {
+    throw InputError("the surface points file " + file +
+                     " has no usable point (one 'x, y, z, nx, ny, nz' per line, normals not disabled)");
+  }
+  return out;
+}
+
+Vector3 UnitCsvScale(const GeometrySpec& geometry) {
+  // Box: the sides; ellipsoid: the semi-axes; cylinder: (r, r, h); sphere: (r, r, r); mesh: the scale on each axis.
+  return geometry.size;
+}
+
+ObjectModel ObjectModel::Build(const ObjectSpec& spec, const PhysicsSpec& physics, Rng& rng) {
+  ObjectModel o;
+  const GeometrySpec& g = spec.geometry;
+  o.geometry_ = g;
+  if (g.kind == GeometrySpec::Kind::kMesh) {
+    try {
+      o.mesh_ = LoadMesh(g.mesh_file, g.size.x());
+    } catch (const InputError& e) {
+      Rethrow(g, e, "object mesh");
+    }
+    o.center_ = 0.5 * (o.mesh_.Min() + o.mesh_.Max());
+    for (const Vector3& v : o.mesh_.vertices) o.bounding_radius_ = std::max(o.bounding_radius_, v.norm());
+  } else {
+    o.mesh_ = TessellatePrimitive(g, 48);
+    o.center_ = Vector3::Zero();
+    switch (g.kind) {
+      case GeometrySpec::Kind::kBox: o.bounding_radius_ = 0.5 * g.size.norm(); break;
+      case GeometrySpec::Kind::kCylinder: o.bounding_radius_ = std::hypot(g.size.x(), 0.5 * g.size.z()); break;
+      case GeometrySpec::Kind::kSphere: o.bounding_radius_ = g.size.x(); break;
+      case GeometrySpec::Kind::kEllipsoid: o.bounding_radius_ = g.size.maxCoeff(); break;
+      case GeometrySpec::Kind::kMesh: break;
+    }
+  }
+
+  // Candidate robot contacts.
+  const std::size_t wanted = static_cast<std::size_t>(std::max(spec.surface_points, 0));
+  if (!spec.surface_points_file.empty()) {
+    std::vector<ContactPoint> points =
+        ReadSurfacePointCsv(spec.surface_points_file, UnitCsvScale(g), spec.negate_normals,
+                            spec.disabled_normal_directions);
+    if (points.size() > wanted) {
+      // A uniformly random subset of `wanted` points (partial Fisher-Yates), kept in file order.
+      std::vector<std::size_t> index(points.size());
+      for (std::size_t i = 0; i < index.size(); ++i) index[i] = i;
+      for (std::size_t i = 0; i < wanted; ++i) {
+        const std::size_t j = i + static_cast<std::size_t>(rng.UniformInt(index.size() - i));
+        std::swap(index[i], index[j]);
+      }
+      index.resize(wanted);
+      std::sort(index.begin(), index.end());
+      std::vector<ContactPoint> kept;
+      kept.reserve(wanted);
+      for (std::size_t i : index) kept.push_back(points[i]);
+      points.swap(kept);
+    }
+    o.surface_points_ = std::move(points);
+  } else {
+    for (const ContactPoint& c : SampleSurfaceByArea(g, o.mesh_, spec.surface_points, rng)) {
+      if (!IsDisabled(c.normal, spec.disabled_normal_directions)) o.surface_points_.push_back(c);
+    }
+    if (o.surface_points_.empty()) {
+      const std::string problem = "every sampled surface point of the object is disabled by disabled_normal_directions";
+      if (g.where.IsKnown()) throw ConfigError(g.where, problem);
+      throw InputError(problem);
+    }
+  }
+
+  // Environment-contact detection samples.
+  switch (g.kind) {
+    case GeometrySpec::Kind::kBox: o.contact_samples_ = BoxContactSamples(g.size); break;
+    case GeometrySpec::Kind::kCylinder:
+      o.contact_samples_ = CylinderContactSamples(g.size.x(), g.size.z(), physics.contact_threshold);
+      break;
+    case GeometrySpec::Kind::kSphere:
+    case GeometrySpec::Kind::kEllipsoid:
+    case GeometrySpec::Kind::kMesh: o.contact_samples_ = SampledContactSamples(g, o.mesh_); break;
+  }
+
+  // Mass properties, friction and the external wrench.
+  o.properties_.mass = spec.mass;
+  o.properties_.inertia = spec.inertia ? *spec.inertia : ShapeInertia(g, o.mesh_, spec.mass);
+  o.properties_.robot_friction = physics.robot_friction;
+  o.properties_.environment_friction = physics.environment_friction;
+  o.properties_.external_wrench_world = physics.weight;
+  return o;
+}
+
+}  // namespace dexplan

@@ -1,0 +1,2 @@
+dexplan_add_plugin(mechanics_force_closure KIND mechanics SOURCES force_closure.cc PLUGINS force_closure LINK_LIBRARIES dexplan_mechanics_common)
+dexplan_warnings(mechanics_force_closure)

@@ -1,0 +1,2 @@
+dexplan_add_plugin(mechanics_quasidynamic KIND mechanics SOURCES quasidynamic.cc PLUGINS quasidynamic LINK_LIBRARIES dexplan_mechanics_common)
+dexplan_warnings(mechanics_quasidynamic)

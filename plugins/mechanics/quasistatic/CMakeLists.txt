@@ -1,0 +1,2 @@
+dexplan_add_plugin(mechanics_quasistatic KIND mechanics SOURCES quasistatic.cc PLUGINS quasistatic LINK_LIBRARIES dexplan_mechanics_common)
+dexplan_warnings(mechanics_quasistatic)
