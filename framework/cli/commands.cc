@@ -11,7 +11,10 @@
 #include <map>
 #include <sstream>
 
+#include "config/hidex_import.h"
 #include "config/task_file.h"
+#include "plan/plan_io.h"
+#include "plan/session.h"
 #include "dexplan/sdk/errors.h"
 #include "plugin_host/plugin_host.h"
 #include "plugin_host/task_plugins.h"
@@ -146,10 +149,32 @@ int RunPlugins(const PluginsOptions& options) {
   return status;
 }
 
-int RunPlan(const PlanOptions& options) {
-  const TaskSpec task = LoadTaskFile(options.task);
-  const TaskPlugins plugins = CreateTaskPlugins(task);
+namespace {
 
+// The task of a path: a dexplan task file, or one of the original planner's task folders (or its setup.yaml).
+TaskSpec LoadTask(const std::string& path, std::vector<std::string>* notes) {
+  std::error_code ec;
+  const bool is_setup_yaml = fs::path(path).filename() == "setup.yaml" && fs::is_regular_file(path, ec);
+  if (IsOriginalTaskFolder(path) || is_setup_yaml) {
+    ImportedTask imported = ImportOriginalTaskFolder(is_setup_yaml ? fs::path(path).parent_path().string() : path);
+    if (notes != nullptr) *notes = std::move(imported.notes);
+    return std::move(imported.task);
+  }
+  if (fs::is_directory(path, ec)) {
+    throw InputError(path + " is a folder without a setup.yaml; give a task file (.yaml) or one of the original "
+                            "planner's task folders");
+  }
+  return LoadTaskFile(path);
+}
+
+std::string TaskName(const std::string& path) {
+  fs::path p = fs::path(path);
+  if (p.filename() == "setup.yaml") p = p.parent_path();
+  if (p.filename().empty()) p = p.parent_path();  // a trailing slash
+  return p.stem().string().empty() ? "task" : p.stem().string();
+}
+
+void PrintTask(const TaskSpec& task, const TaskPlugins& plugins) {
   std::cout << "task         " << task.file << "\n";
   std::cout << "object       " << DescribeGeometry(task.object.geometry) << ", mass " << Num(task.object.mass) << ", "
             << (task.object.surface_points_file.empty()
@@ -183,14 +208,135 @@ int RunPlan(const PlanOptions& options) {
             << mcts.level1_first_iterations << "/" << mcts.level1_iterations << ", level 2 "
             << mcts.level2_first_iterations << "/" << mcts.level2_iterations << ", final level 2 "
             << mcts.final_level2_first_iterations << "/" << mcts.final_level2_iterations << " iterations\n";
-  for (const auto& w : plugins.host->warnings()) std::cerr << "dexplan: warning: " << w << "\n";
-  std::cout << "\nThe task and its plugins are valid.";
-  if (!options.dry_run) {
-    std::cout << " This dexplan " << DEXPLAN_VERSION
-              << " checks tasks and plugins; the search arrives in a later version.";
+}
+
+std::vector<PluginRecord> PluginRecords(const TaskPlugins& plugins) {
+  std::vector<PluginRecord> records;
+  auto add = [&](const char* kind, const auto& p) {
+    if (!p) return;
+    const auto& library = p.get_deleter().library;
+    const PluginInfo* info = library ? library->Find(p->plugin_id()) : nullptr;
+    records.push_back({kind, p->plugin_id(), info ? info->version : "", p->config()});
+  };
+  add("robot", plugins.robot);
+  add("mechanics", plugins.mechanics);
+  add("task", plugins.task);
+  add("optimizer", plugins.optimizer);
+  return records;
+}
+
+std::string Fixed(double v, int digits) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+
+}  // namespace
+
+int RunPlan(const PlanOptions& options) {
+  std::vector<std::string> notes;
+  TaskSpec task = LoadTask(options.task, &notes);
+  if (options.seed) task.search.seed = *options.seed;
+  if (options.time_budget_s) {
+    if (!(*options.time_budget_s >= 0.001 && *options.time_budget_s <= 1e6)) {
+      throw InputError("--time-budget " + Num(*options.time_budget_s) + " is out of range; give seconds in [0.001, 1e6]");
+    }
+    task.search.time_budget_s = *options.time_budget_s;
   }
-  std::cout << "\n";
+  const TaskPlugins plugins = CreateTaskPlugins(task);
+  for (const auto& w : plugins.host->warnings()) std::cerr << "dexplan: warning: " << w << "\n";
+
+  if (options.dry_run) {
+    PrintTask(task, plugins);
+    for (const auto& n : notes) std::cout << "note         " << n << "\n";
+    std::cout << "\nThe task and its plugins are valid.\n";
+    return 0;
+  }
+
+  const PlanningSetup setup = PlanningSetup::Build(task, plugins);
+  const std::string out = options.out.empty() ? TaskName(options.task) + ".plan" : options.out;
+  std::cout << "dexplan " << DEXPLAN_VERSION << ": planning " << task.file << "\n"
+            << "  object " << DescribeGeometry(task.object.geometry) << " with " << setup.world().ObjectSurfacePoints().size()
+            << " surface points; robot " << plugins.robot->plugin_id() << " (" << plugins.robot->NumFingers()
+            << " finger" << (plugins.robot->NumFingers() == 1 ? "" : "s") << "), mechanics "
+            << plugins.mechanics->plugin_id() << ", task " << plugins.task->plugin_id() << "\n"
+            << "  seed " << task.search.seed << ", time budget " << Num(task.search.time_budget_s) << " s\n"
+            << std::flush;
+
+  const bool show_progress = !options.quiet && isatty(STDERR_FILENO) != 0;
+  ProgressCallback progress;
+  if (show_progress) {
+    progress = [](const SearchProgress& p) {
+      std::cerr << "\r  " << Fixed(p.elapsed_s, 1) << " s: " << p.level1_iterations << " level-1 iterations, "
+                << p.rrt_nodes << " RRT nodes, " << p.plans_evaluated << " paths evaluated, best reward "
+                << Fixed(p.best_reward, 3) << "   " << std::flush;
+    };
+  }
+  Plan plan = setup.MakePlan(task, progress);
+  plan.dexplan_version = DEXPLAN_VERSION;
+  if (show_progress) std::cerr << "\r" << std::string(100, ' ') << "\r" << std::flush;
+  plan.task_file = task.file;
+  plan.plugins = PluginRecords(plugins);
+
+  const SearchStats& st = plan.stats;
+  std::cout << "\nsearch       " << Fixed(st.total_time_s, 2) << " s, " << st.level1_iterations << " level-1 iterations, "
+            << st.level1_nodes << " level-1 nodes, " << st.rrt_nodes << " RRT nodes, " << st.level2_searches
+            << " level-2 searches" << (st.stopped_by_budget ? " (stopped by the time budget)" : "") << "\n";
+  if (!plan.found) {
+    std::cout << "result       no plan found within " << Num(task.search.time_budget_s)
+              << " s; try a larger --time-budget, another --seed, or check that the goal is reachable\n";
+    return 1;
+  }
+  const VerifyReport report = setup.Verify(plan);
+  if (!report.ok) {
+    // A plan that fails the independent check is a planner bug: keep it for the report, never as the plan.
+    const std::string rejected = (fs::path(out) / "rejected-plan.json").string();
+    fs::create_directories(out);
+    WriteFileAtomically(rejected, PlanJsonText(plan));
+    std::cout << "result       the plan found fails verification (" << report.Summary(5)
+              << ")\n             kept as " << rejected << " for a bug report; no plan was written\n";
+    return 3;
+  }
+  WritePlanFiles(plan, out);
+  std::cout << "result       plan found: " << plan.steps.size() << " steps, " << plan.relocations
+            << " finger relocation" << (plan.relocations == 1 ? "" : "s") << ", "
+            << plan.environment_contact_changes << " environment contact change"
+            << (plan.environment_contact_changes == 1 ? "" : "s") << "; first plan after "
+            << Fixed(st.time_to_first_plan_s, 2) << " s\n"
+            << "reward       level 1 " << Fixed(plan.level1_reward, 4) << ", level 2 " << Fixed(plan.level2_reward, 4)
+            << "\n"
+            << "verified     " << report.Summary() << "\n";
+  if (!plan.optimizer_message.empty()) std::cout << "optimizer    " << plan.optimizer_message << "\n";
+  std::cout << "written      " << (fs::path(out) / "plan.json").string() << ", "
+            << (fs::path(out) / "output.csv").string() << "\n";
   return 0;
+}
+
+int RunVerify(const VerifyOptions& options) {
+  const Plan plan = ReadPlanFile(options.plan);
+  const std::string task_path = options.task.empty() ? plan.task_file : options.task;
+  if (task_path.empty()) throw InputError(options.plan + " names no task file; give it with --task");
+  TaskSpec task = LoadTask(task_path, nullptr);
+  task.search.seed = plan.seed;  // the world is built from the run's seed (surface point subsampling)
+  const TaskPlugins plugins = CreateTaskPlugins(task);
+  for (const auto& record : plan.plugins) {
+    const Plugin* used = record.kind == "robot"       ? static_cast<const Plugin*>(plugins.robot.get())
+                         : record.kind == "mechanics" ? plugins.mechanics.get()
+                         : record.kind == "task"      ? static_cast<const Plugin*>(plugins.task.get())
+                                                      : static_cast<const Plugin*>(plugins.optimizer.get());
+    if (used == nullptr || used->plugin_id() != record.id) {
+      std::cerr << "dexplan: warning: the plan was made with " << record.kind << " '" << record.id << "', the task "
+                << "now names " << (used ? "'" + used->plugin_id() + "'" : "none") << "\n";
+    }
+  }
+  const PlanningSetup setup = PlanningSetup::Build(task, plugins);
+  if (!plan.found) {
+    std::cout << options.plan << ": holds no plan (the search found none)\n";
+    return 1;
+  }
+  const VerifyReport report = setup.Verify(plan);
+  std::cout << options.plan << ": " << report.Summary() << "\n";
+  return report.ok ? 0 : 1;
 }
 
 namespace {

@@ -1,8 +1,10 @@
 #pragma once
 /// @file
-/// The subcommands of `dexplan`. Each returns the process exit status: 0 success (a plan was found), 1 no plan
-/// within the budget, 2 invalid input, 3 a plugin error.
+/// The subcommands of `dexplan`. Each returns the process exit status: 0 success (a plan was found, or verified),
+/// 1 no plan within the budget (or a plan that fails verification), 2 invalid input, 3 a plugin error.
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,10 +17,20 @@ struct PluginsOptions {
 int RunPlugins(const PluginsOptions& options);
 
 struct PlanOptions {
-  std::string task;
+  std::string task;  ///< a task file, or one of the original planner's task folders (with setup.yaml)
   bool dry_run = false;
+  std::optional<std::uint64_t> seed;     ///< overrides search.seed
+  std::optional<double> time_budget_s;   ///< overrides search.time_budget_s
+  std::string out;                       ///< output folder; default: <task folder>/<task name>.plan
+  bool quiet = false;                    ///< no progress line
 };
 int RunPlan(const PlanOptions& options);
+
+struct VerifyOptions {
+  std::string plan;
+  std::string task;  ///< the task file the plan was made for; default: the one plan.json names
+};
+int RunVerify(const VerifyOptions& options);
 
 struct NewPluginOptions {
   std::string kind;

@@ -19,8 +19,17 @@ int main(int argc, char** argv) {
 
   dexplan::cli::PlanOptions plan;
   auto* plan_cmd = app.add_subcommand("plan", "Load and check a task file and its plugins, and plan");
-  plan_cmd->add_option("task", plan.task, "The task file (.yaml)")->required();
+  plan_cmd->add_option("task", plan.task, "The task file (.yaml), or a task folder of the original planner")->required();
   plan_cmd->add_flag("--dry-run", plan.dry_run, "Only load and check the task and its plugins, and report what would run");
+  plan_cmd->add_option("--seed", plan.seed, "The random seed (default: the task's search.seed)");
+  plan_cmd->add_option("--time-budget", plan.time_budget_s, "Seconds to search (default: the task's search.time_budget_s)");
+  plan_cmd->add_option("-o,--out", plan.out, "Folder for plan.json and output.csv (default: ./<task name>.plan)");
+  plan_cmd->add_flag("-q,--quiet", plan.quiet, "No progress line");
+
+  dexplan::cli::VerifyOptions verify;
+  auto* verify_cmd = app.add_subcommand("verify", "Check a plan.json again, step by step, independently of the search");
+  verify_cmd->add_option("plan", verify.plan, "The plan.json to check")->required();
+  verify_cmd->add_option("--task", verify.task, "The task it was made for (default: the task file the plan names)");
 
   dexplan::cli::NewPluginOptions new_plugin;
   auto* new_cmd = app.add_subcommand("new-plugin", "Make a new plugin folder from a template");
@@ -40,6 +49,7 @@ int main(int argc, char** argv) {
   try {
     if (*plugins_cmd) return dexplan::cli::RunPlugins(plugins);
     if (*plan_cmd) return dexplan::cli::RunPlan(plan);
+    if (*verify_cmd) return dexplan::cli::RunVerify(verify);
     if (*new_cmd) return dexplan::cli::RunNewPlugin(new_plugin);
   } catch (const dexplan::Error& e) {
     std::cerr << "dexplan: " << dexplan::ErrorKindName(e.kind()) << ": " << e.what() << "\n";

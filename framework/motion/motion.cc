@@ -215,6 +215,22 @@ ExtendResult ExtendWithContactMode(const WorldView& world, const Pose& start, co
       continue;
     }
 
+    // Points that came within the contact threshold but are moving away, not touching (the rest of a face that
+    // lifts off as the object pivots about its edge), are no new contacts: leave them out.
+    {
+      std::size_t kept = 0;
+      for (std::size_t j = 0; j < now.size(); ++j) {
+        const bool separating = match[j] < 0 && now[j].signed_distance > options.projection_tolerance &&
+                                now[j].normal.dot(v.head<3>() + v.tail<3>().cross(now[j].position)) > 0.0;
+        if (separating) continue;
+        now[kept] = now[j];
+        match[kept] = match[j];
+        ++kept;
+      }
+      now.resize(kept);
+      match.resize(kept);
+    }
+
     // Follow the contacts into the new pose: each keeps its mode entry; contacts that separated away are gone.
     ContactMode next_mode(std::vector<ContactState>(now.size()),
                           current_mode.IsCsOnly() ? std::vector<SlidingDirection>{}

@@ -38,6 +38,8 @@ Plan BuildPlan(const FeasibilityChecker& checker, const SearchOutcome& outcome, 
   plan.found = outcome.found;
   plan.level1_reward = outcome.reward;
   plan.level2_reward = outcome.robot_plan.reward;
+  plan.level1_features = outcome.level1_features;
+  plan.level2_features = outcome.robot_plan.features;
   if (!outcome.found || !outcome.trajectory) return plan;
 
   const ObjectTrajectory& traj = *outcome.trajectory;

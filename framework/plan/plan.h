@@ -47,6 +47,7 @@ struct Plan {
   std::vector<Placement> placements;  ///< surface point index per finger, per step
   std::vector<int> timesteps;         ///< the Level-2 timestep each step belongs to
   JointTrajectory joints;             ///< robot joint values per step (empty when the robot has none)
+  std::vector<double> step_times;     ///< seconds from the start per step, where a Level-3 optimizer timed the plan
 
   // How good it is.
   Features level1_features;

@@ -192,6 +192,7 @@ json PlanToJson(const Plan& plan, bool include_timings) {
     step["environment_forces"] = ef;
     step["robot_forces"] = rf;
     if (i < plan.joints.positions.size()) step["joints"] = Vec(plan.joints.positions[i]);
+    if (i < plan.step_times.size()) step["time_s"] = plan.step_times[i];
     steps.push_back(step);
   }
   j["steps"] = steps;
@@ -210,6 +211,10 @@ json PlanToJson(const Plan& plan, bool include_timings) {
                     {"stopped_by_budget", plan.stats.stopped_by_budget}};
   }
   return j;
+}
+
+std::string PlanJsonText(const Plan& plan, bool include_timings) {
+  return PlanToJson(plan, include_timings).dump(1) + "\n";
 }
 
 Plan PlanFromJson(const json& j, const std::string& file) {
@@ -264,6 +269,7 @@ Plan PlanFromJson(const json& j, const std::string& file) {
       for (std::size_t k = 0; k < q.size(); ++k) v[static_cast<Eigen::Index>(k)] = q[k].get<double>();
       plan.joints.positions.push_back(v);
     }
+    if (s.contains("time_s")) plan.step_times.push_back(s.at("time_s").get<double>());
     plan.timesteps.push_back(s.value("timestep", 0));
     plan.placements.push_back(placement);
     plan.steps.push_back(std::move(step));
@@ -355,7 +361,7 @@ void WritePlanFiles(const Plan& plan, const std::string& folder) {
   std::error_code ec;
   fs::create_directories(folder, ec);
   if (ec) throw InputError("cannot create the output folder " + folder + ": " + ec.message());
-  WriteFileAtomically((fs::path(folder) / "plan.json").string(), PlanToJson(plan).dump(1) + "\n");
+  WriteFileAtomically((fs::path(folder) / "plan.json").string(), PlanJsonText(plan));
   WriteFileAtomically((fs::path(folder) / "output.csv").string(), OutputCsv(plan));
 }
 

@@ -15,6 +15,9 @@ namespace dexplan {
 /// (timings) are left out, so that the same seed gives the same bytes.
 nlohmann::json PlanToJson(const Plan& plan, bool include_timings = true);
 
+/// PlanToJson as the text plan.json holds.
+std::string PlanJsonText(const Plan& plan, bool include_timings = true);
+
 /// Reads plan.json. @throws InputError naming the file and the field when it is not a dexplan plan.
 Plan PlanFromJson(const nlohmann::json& json, const std::string& file);
 Plan ReadPlanFile(const std::string& file);

@@ -88,8 +88,9 @@ VerifyReport VerifyPlan(const Plan& plan, const WorldView& world, const ObjectPr
     query.object_pose = step.object_pose;
     query.environment_contacts = environment;
     if (step.relocation) {
-      // The object stays put; the fingers present throughout (staying or newly placed) and the environment hold it.
-      if (i > 0 && PoseDistance(step.object_pose, plan.steps[i - 1].object_pose, 1, 1) > 1e-9) {
+      // The object stays put (the step before brought it here, the next one starts here); the fingers present
+      // throughout (staying or newly placed) and the environment hold it.
+      if (i + 1 < n && PoseDistance(step.object_pose, plan.steps[i + 1].object_pose, 1, 1) > 1e-9) {
         fail(si, "the object moves during a relocation");
       }
       const RobotContacts& before = i > 0 ? plan.steps[i - 1].robot_contacts : RobotContacts(step.robot_contacts.size());
@@ -113,7 +114,7 @@ VerifyReport VerifyPlan(const Plan& plan, const WorldView& world, const ObjectPr
       if (!mechanics.CheckStep(query, object).feasible) fail(si, "the contacts cannot hold the object at rest");
       continue;
     }
-    const double jump = PoseDistance(step.object_pose, next->object_pose, 1, 1);
+    const double jump = PoseDistance(step.object_pose, next->object_pose, plan.translation_weight, plan.rotation_weight);
     if (jump > options.max_step) fail(si, "the object jumps by " + Num(jump) + " to the next step");
     query.object_twist = BodyTwistTowards(step.object_pose, next->object_pose);
     query.environment_mode = ModeOfVelocity(environment, query.object_twist);

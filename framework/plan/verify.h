@@ -18,7 +18,8 @@ namespace dexplan {
 struct VerifyOptions {
   /// A contact deeper than this is a penetration.
   double penetration_limit = 0.05;
-  /// The largest pose change between consecutive motion steps (translation + rotation in radians).
+  /// The largest pose change between consecutive motion steps, in the plan's pose metric (the search integrates in
+  /// steps of at most 0.04).
   double max_step = 0.1;
   /// How far a robot contact may be from its surface point.
   double surface_tolerance = 1e-6;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "dexplan/sdk/math.h"
+#include "search/mcts.h"
 
 namespace dexplan {
 
@@ -180,6 +181,7 @@ double Level1Search::Evaluate(int leaf, Rng& rng, const Deadline& deadline) {
   }
 
   double reward = 0.0;
+  Features features;
   if (plan.found) {
     PathSummary summary;
     for (int s : states) {
@@ -201,7 +203,8 @@ double Level1Search::Evaluate(int leaf, Rng& rng, const Deadline& deadline) {
       summary.robot_path.push_back(std::move(c));
     }
     // Level 3: the task's evaluation of the whole path.
-    reward = checker_.task().Level1Reward(checker_.task().Level1Features(summary));
+    features = checker_.task().Level1Features(summary);
+    reward = checker_.task().Level1Reward(features);
   }
   Node& evaluated = nodes_[static_cast<std::size_t>(leaf)];
   evaluated.reward = reward;
@@ -213,6 +216,7 @@ double Level1Search::Evaluate(int leaf, Rng& rng, const Deadline& deadline) {
   if (plan.found && (!best_.found || reward > best_.reward)) {
     best_.found = true;
     best_.reward = reward;
+    best_.level1_features = features;
     best_.level1_states = states;
     best_.trajectory = trajectory;
     best_.robot_plan = plan;
@@ -221,13 +225,7 @@ double Level1Search::Evaluate(int leaf, Rng& rng, const Deadline& deadline) {
   return reward;
 }
 
-void Level1Search::Backpropagate(int index, double reward) {
-  for (int n = index; n >= 0; n = nodes_[static_cast<std::size_t>(n)].parent) {
-    Node& node = nodes_[static_cast<std::size_t>(n)];
-    node.value = (node.value * node.visits + reward) / (node.visits + 1);
-    ++node.visits;
-  }
-}
+void Level1Search::Backpropagate(int index, double reward) { BackpropagateMean(nodes_, index, reward); }
 
 void Level1Search::Grow(int from, int iterations, Rng& rng, const Deadline& deadline) {
   for (int it = 0; it < iterations && !deadline.Expired(); ++it) {

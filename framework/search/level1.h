@@ -56,8 +56,9 @@ struct SearchStats {
 
 struct SearchOutcome {
   bool found = false;
-  /// The Level-1 reward of the plan.
+  /// The Level-1 reward of the plan, and the task's features it was computed from.
   double reward = 0.0;
+  Features level1_features;
   /// The Level-1 states: RRT node indices from the start.
   std::vector<int> level1_states;
   std::shared_ptr<const ObjectTrajectory> trajectory;

@@ -5,6 +5,7 @@
 
 #include "dexplan/sdk/math.h"
 #include "modes/contact_modes.h"
+#include "search/mcts.h"
 
 namespace dexplan {
 
@@ -86,11 +87,11 @@ int Level2Search::Expand(int index, Rng& rng) {
     candidates.push_back(std::move(p));
     weights.push_back(w);
   }
-  double total = 0.0;
-  for (double w : weights) total += w;
-  while (total > 0.0) {
+  // Counted, not summed: a running sum of the weights left can stay above zero by rounding when none is.
+  std::size_t left = 0;
+  for (double w : weights) left += w > 0.0 ? 1 : 0;
+  for (; left > 0; --left) {
     const std::size_t k = rng.Discrete(weights);
-    total -= weights[k];
     weights[k] = 0.0;
     const Placement& candidate = candidates[k];
     bool duplicate = false;
@@ -154,23 +155,19 @@ double Level2Search::Evaluate(int index) {
     c.contacts = checker_.ToRobotContacts(p.placement);
     summary.robot_path.push_back(std::move(c));
   }
-  node.reward = checker_.task().Level2Reward(checker_.task().Level2Features(summary));
+  Features features = checker_.task().Level2Features(summary);
+  node.reward = checker_.task().Level2Reward(features);
   node.reward_known = true;
   if (!best_.found || node.reward > best_.reward) {
     best_.found = true;
     best_.reward = node.reward;
+    best_.features = std::move(features);
     best_.placements = path;
   }
   return node.reward;
 }
 
-void Level2Search::Backpropagate(int index, double reward) {
-  for (int n = index; n >= 0; n = nodes_[static_cast<std::size_t>(n)].parent) {
-    Node& node = nodes_[static_cast<std::size_t>(n)];
-    node.value = (node.value * node.visits + reward) / (node.visits + 1);
-    ++node.visits;
-  }
-}
+void Level2Search::Backpropagate(int index, double reward) { BackpropagateMean(nodes_, index, reward); }
 
 void Level2Search::Grow(int from, int iterations, Rng& rng, const Deadline& deadline) {
   for (int it = 0; it < iterations && !deadline.Expired(); ++it) {

@@ -41,6 +41,7 @@ struct RobotPlan {
   /// The root placement first, then one per relocation, in increasing timestep.
   std::vector<TimedPlacement> placements;
   double reward = 0.0;
+  Features features;
 };
 
 struct Level2Options {

@@ -14,6 +14,8 @@ PlannerOptions PlannerOptionsFromTask(const TaskSpec& task) {
   o.rrt.extend_rotation = r.extend_rotation_deg * M_PI / 180.0;
   o.rrt.translation_weight = r.translation_weight;
   o.rrt.rotation_weight = r.rotation_weight;
+  o.rrt.motion.translation_weight = r.translation_weight;
+  o.rrt.motion.rotation_weight = r.rotation_weight;
   o.rrt.bounds_lower = r.bounds_lower;
   o.rrt.bounds_upper = r.bounds_upper;
   o.rrt.rotation_axis = r.rotation_axis;

@@ -1,0 +1,46 @@
+#pragma once
+/// @file
+/// One planning problem made ready: the world of a task and the feasibility checks over its plugins, and the
+/// steps `dexplan plan` and `dexplan verify` take with them (search, Level-3 optimisation, plan building,
+/// verification). The world is built from the task's seed, so that a plan and its verification see the same
+/// surface points.
+
+#include <memory>
+#include <string>
+
+#include "config/task_file.h"
+#include "plan/plan.h"
+#include "plan/verify.h"
+#include "plugin_host/task_plugins.h"
+#include "search/planner.h"
+#include "world/world.h"
+
+namespace dexplan {
+
+class PlanningSetup {
+ public:
+  /// Builds the world of `task` and the checks over `plugins` (which must outlive the setup).
+  /// @throws InputError / ConfigError for files or values the world cannot use.
+  static PlanningSetup Build(const TaskSpec& task, const TaskPlugins& plugins);
+
+  const World& world() const { return *world_; }
+  const FeasibilityChecker& checker() const { return *checker_; }
+
+  /// Searches within the task's time budget, builds the plan and, where the task names an optimizer, refines
+  /// it (Level 3); an optimised plan that fails verification is dropped for the search's own, with a message.
+  /// The plan's metadata (seed, budget, versions) is filled in; task_file and plugins are left to the caller.
+  Plan MakePlan(const TaskSpec& task, const ProgressCallback& progress = {}) const;
+
+  VerifyReport Verify(const Plan& plan) const;
+
+ private:
+  PlanningSetup() = default;
+  const TaskPlugins* plugins_ = nullptr;
+  std::unique_ptr<World> world_;
+  std::unique_ptr<FeasibilityChecker> checker_;
+};
+
+/// The generator the world of a task is built with: a stream of its own, apart from the search's.
+Rng WorldRng(std::uint64_t seed);
+
+}  // namespace dexplan
