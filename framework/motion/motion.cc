@@ -203,6 +203,11 @@ ExtendResult ExtendWithContactMode(const WorldView& world, const Pose& start, co
         continue;
       }
       match = TrackContacts(current, now, options);
+      // The projection must not jump: the path stays continuous (steps of at most twice the step size).
+      if (PoseDistance(x, next, options.translation_weight, options.rotation_weight) > 2.0 * options.step) {
+        if (shrink_or_stop(StopReason::kProjectionFailed)) break;
+        continue;
+      }
     }
     if (lost_a_maintained_contact()) {
       if (shrink_or_stop(StopReason::kLostContact)) break;

@@ -76,11 +76,21 @@ VerifyReport VerifyPlan(const Plan& plan, const WorldView& world, const ObjectPr
       if (!robot.IsReachable(step.robot_contacts, step.object_pose)) fail(si, "the robot cannot reach its contacts");
       if (robot.InCollision(step.robot_contacts, step.object_pose, world)) fail(si, "the robot collides with the world");
     }
-    // The environment, recomputed: no penetration.
-    const std::vector<ContactPoint> environment = world.EnvironmentContacts(step.object_pose);
-    for (const auto& c : environment) {
+    // The environment, recomputed: no penetration anywhere.
+    for (const auto& c : world.EnvironmentContacts(step.object_pose)) {
       if (c.signed_distance < -options.penetration_limit) {
         fail(si, "the object penetrates the environment by " + Num(-c.signed_distance));
+        break;
+      }
+    }
+    // The recorded environment contacts are real: each is on the environment at this pose (within the contact
+    // threshold). The mechanics below are checked with them, in the mode the step's motion puts them in.
+    const std::vector<ContactPoint>& environment = step.environment_contacts;
+    for (std::size_t k = 0; k < environment.size(); ++k) {
+      const Vector3 at = step.object_pose.TransformPoint(environment[k].position);
+      const double gap = world.DistanceToEnvironment(Shape::Sphere(1e-6), Pose(at, Eigen::Quaterniond::Identity()));
+      if (gap > options.contact_gap_limit) {
+        fail(si, "environment contact " + std::to_string(k) + " is " + Num(gap) + " away from the environment");
         break;
       }
     }

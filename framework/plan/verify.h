@@ -21,6 +21,9 @@ struct VerifyOptions {
   /// The largest pose change between consecutive motion steps, in the plan's pose metric (the search integrates in
   /// steps of at most 0.04).
   double max_step = 0.1;
+  /// How far a recorded environment contact may be from the environment (the contact threshold, 0.02 by
+  /// default, with a margin).
+  double contact_gap_limit = 0.03;
   /// How far a robot contact may be from its surface point.
   double surface_tolerance = 1e-6;
 };

@@ -137,7 +137,8 @@ void ContactRrt::ExtendNode(int near, const Pose& target, Subtree& subtree, Rng&
                      target.position.x(), target.position.y(), target.position.z(), result.path.size(), static_cast<int>(result.reason),
                      result.path.back().position.x(), result.path.back().position.y(), result.path.back().position.z());
       }
-      if (result.path.size() <= 2) continue;
+      // A node needs progress: more than one step, or one step that touched something new.
+      if (result.path.size() < 2 || (result.path.size() == 2 && result.reason != StopReason::kNewContact)) continue;
       if (IsDuplicateChild(near, result.path.back(), result.contacts.size())) continue;
       RrtNode child;
       child.pose = result.path.back();
@@ -207,7 +208,13 @@ std::vector<int> ContactRrt::Explore(int root, int mode_index, Rng& rng, const D
       }
       if (near < 0) continue;
     }
-    const Pose steered = SteerTowards(node(near).pose, target, options_.extend_translation, options_.extend_rotation);
+    Pose steered = SteerTowards(node(near).pose, target, options_.extend_translation, options_.extend_rotation);
+    // A target touching the environment is put on it (zero gap), so that motions along surfaces aim along them.
+    if (const auto touching = checker_.world().EnvironmentContacts(steered); !touching.empty()) {
+      Pose projected = steered;
+      std::vector<ContactPoint> contacts;
+      if (ProjectToContactsMaintained(checker_.world(), touching, projected, contacts, options_.motion)) steered = projected;
+    }
     ExtendNode(near, steered, subtree, rng, deadline);
 
     const int best = Nearest(subtree, goal_, false);

@@ -227,6 +227,97 @@ void ReducePatch(const ObjectModel& object, const Matrix3& object_rotation_t, co
   for (int j : s.best) emit(s.kept[static_cast<std::size_t>(j)]);
 }
 
+// Edges of environment boxes touching the inside of a face of a box object (a wall's top edge under the face of a
+// block tipping over it). The object's own samples cannot see these: the touching point is on the environment's
+// edge, in the middle of the object's face. Each environment box edge is sampled where it passes near the object,
+// the samples within the threshold of a face interior are kept, and each run of them along the edge gives its two
+// ends (one point when short), with the face's inward normal.
+void AppendEnvironmentEdgeContacts(const ObjectModel& object, const Environment& environment, const Pose& object_pose,
+                                   const ContactDetectionOptions& options, std::vector<ContactPoint>& out) {
+  if (object.geometry().kind != GeometrySpec::Kind::kBox) return;
+  const Vector3 half = 0.5 * object.geometry().size;
+  const Matrix3 rotation_t = object_pose.Rotation().transpose();
+  const Vector3& origin = object_pose.position;
+  const double reach = object.bounding_radius() + options.threshold;
+  const double spacing = std::max(0.01, std::min(half.minCoeff() / 10.0, 0.05));
+  const double margin = options.merge_distance;
+  const std::size_t first_new = out.size();
+  for (std::size_t b = 0; b < environment.size(); ++b) {
+    const EnvironmentBodySpec& body = environment.body(b);
+    if (body.geometry.kind != GeometrySpec::Kind::kBox) continue;
+    if (environment.DistanceBound(b, origin, object.bounding_radius()) >= options.threshold) continue;
+    const Vector3 e = 0.5 * body.geometry.size;
+    const Matrix3 body_rotation = body.pose.Rotation();
+    for (int axis = 0; axis < 3; ++axis) {
+      const int u = (axis + 1) % 3, w = (axis + 2) % 3;
+      for (int corner = 0; corner < 4; ++corner) {
+        Vector3 a_local, b_local;
+        a_local[axis] = -e[axis];
+        b_local[axis] = e[axis];
+        a_local[u] = b_local[u] = (corner & 1) ? e[u] : -e[u];
+        a_local[w] = b_local[w] = (corner & 2) ? e[w] : -e[w];
+        const Vector3 a = body.pose.position + body_rotation * a_local;
+        const Vector3 d = body_rotation * (b_local - a_local);
+        const double length = d.norm();
+        // The part of the edge within `reach` of the object's origin.
+        const Vector3 dir = d / length;
+        const double along = (origin - a).dot(dir);
+        const double off2 = (origin - a - along * dir).squaredNorm();
+        if (off2 >= reach * reach) continue;
+        const double half_chord = std::sqrt(reach * reach - off2);
+        const double t0 = std::max(0.0, along - half_chord), t1 = std::min(length, along + half_chord);
+        if (t1 <= t0) continue;
+        const int n = std::min(400, static_cast<int>(std::ceil((t1 - t0) / spacing)) + 1);
+        bool in_run = false;
+        ContactPoint run_first, run_last;
+        auto close_run = [&] {
+          if (!in_run) return;
+          out.push_back(run_first);
+          if ((run_last.position - run_first.position).norm() >= margin) out.push_back(run_last);
+          in_run = false;
+        };
+        for (int k = 0; k < n; ++k) {
+          const double t = n == 1 ? t0 : t0 + (t1 - t0) * k / (n - 1);
+          const Vector3 p = rotation_t * (a + t * dir - origin);  // object frame
+          // The closest face of the box object, and whether p is over its interior.
+          const Vector3 q = p.cwiseAbs() - half;
+          int face = 0;
+          q.maxCoeff(&face);
+          bool interior = true;
+          for (int j = 0; j < 3; ++j) {
+            if (j != face && std::abs(p[j]) > half[j] - margin) interior = false;
+          }
+          const double gap = q[face];
+          if (!interior || !(gap < options.threshold) || gap < -half[face]) {
+            close_run();
+            continue;
+          }
+          ContactPoint c;
+          c.position = p;
+          c.position[face] = p[face] < 0 ? -half[face] : half[face];
+          c.normal = Vector3::Zero();
+          c.normal[face] = p[face] < 0 ? 1.0 : -1.0;  // into the object
+          c.signed_distance = gap;
+          if (!in_run) run_first = c;
+          run_last = c;
+          in_run = true;
+        }
+        close_run();
+      }
+    }
+  }
+  // Drop those that duplicate a contact found from the object's samples, or an earlier edge contact.
+  std::size_t kept = first_new;
+  for (std::size_t i = first_new; i < out.size(); ++i) {
+    bool duplicate = false;
+    for (std::size_t j = 0; j < kept && !duplicate; ++j) {
+      duplicate = (out[j].position - out[i].position).norm() < margin;
+    }
+    if (!duplicate) out[kept++] = out[i];
+  }
+  out.resize(kept);
+}
+
 }  // namespace
 
 std::vector<ContactPoint> DetectEnvironmentContacts(const ObjectModel& object, const Environment& environment,
@@ -325,6 +416,7 @@ std::vector<ContactPoint> DetectEnvironmentContacts(const ObjectModel& object, c
       if (!duplicate) out.emplace_back(point, rotation_t * normal, gap);
     }
   }
+  if (options.environment_edges) AppendEnvironmentEdgeContacts(object, environment, object_pose, options, out);
   return out;
 }
 

@@ -11,7 +11,8 @@
 /// placed at the pose, their signed distances to each nearby environment body are computed exactly, those within
 /// the threshold are kept, grouped into patches (same body, normals within an angle), and each patch is reduced to
 /// a few representatives: the corners of the convex hull of its points in the patch plane (a box face resting on a
-/// plane gives its 4 corners, a cylinder lying on its side the 2 ends of its line, a sphere 1 point).
+/// plane gives its 4 corners, a cylinder lying on its side the 2 ends of its line, a sphere 1 point). For box
+/// objects, the edges of environment boxes are sampled too, for an environment edge under the middle of a face.
 
 #include <vector>
 
@@ -30,6 +31,9 @@ struct ContactDetectionOptions {
   double patch_normal_angle_deg = 20.0;
   /// Hull corners closer than this to the previous kept one are merged (object units).
   double merge_distance = 0.05;
+  /// Also find the edges of environment boxes that touch the inside of a face of a box object (two points per
+  /// touching stretch of edge, with the face's normal).
+  bool environment_edges = true;
 };
 
 /// The environment contacts of the object at `object_pose`, in a deterministic order (by body, then patch, then
