@@ -15,5 +15,5 @@ start: [0, 0, 0.5, 0, 0, 0, 1]
 goal: [1, 0, 0.5, 0, 0, 0, 1]
 search:
   seed: 1
-  time_budget_s: 20
+  time_budget_s: 5
   rrt: {goal_threshold: 0.1, rotation_axis: [0, 0, 1]}

@@ -65,3 +65,17 @@ add_test(NAME conformance.names_the_unsound_mechanics_case
                  --gtest_filter=Mechanics/*.Case_no_contacts_at_rest)
 set_tests_properties(conformance.names_the_unsound_mechanics_case PROPERTIES
   PASS_REGULAR_EXPRESSION "case 'no_contacts_at_rest' \\(a free cube under gravity, at rest, with no contacts at all\\), CheckStep: a model that checks forces \\(Capabilities::checks_forces\\) must find it infeasible, but it was found feasible")
+
+# End to end: every task file in configs/ planned by the dexplan binary with the shipped plugins and the plan
+# verified again by `dexplan verify`; an unreachable goal ends within its budget; a seed reproduces its plan.
+if(DEXPLAN_BUILD_PLUGINS)
+  add_executable(dexplan_end_to_end_tests end_to_end_test.cc)
+  target_link_libraries(dexplan_end_to_end_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+  target_compile_definitions(dexplan_end_to_end_tests PRIVATE
+    DEXPLAN_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs"
+    DEXPLAN_EXE="$<TARGET_FILE:dexplan>")
+  add_dependencies(dexplan_end_to_end_tests dexplan robot_free_spheres mechanics_quasistatic mechanics_quasidynamic
+                   mechanics_force_closure task_extrinsic_dexterity task_inhand)
+  dexplan_warnings(dexplan_end_to_end_tests)
+  gtest_discover_tests(dexplan_end_to_end_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS end_to_end TIMEOUT 120)
+endif()

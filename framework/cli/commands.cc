@@ -281,7 +281,8 @@ int RunPlan(const PlanOptions& options) {
   const SearchStats& st = plan.stats;
   std::cout << "\nsearch       " << Fixed(st.total_time_s, 2) << " s, " << st.level1_iterations << " level-1 iterations, "
             << st.level1_nodes << " level-1 nodes, " << st.rrt_nodes << " RRT nodes, " << st.level2_searches
-            << " level-2 searches" << (st.stopped_by_budget ? " (stopped by the time budget)" : "") << "\n";
+            << " level-2 searches, " << setup.checker().counters().mechanics_calls << " mechanics checks"
+            << (st.stopped_by_budget ? " (stopped by the time budget)" : "") << "\n";
   if (!plan.found) {
     std::cout << "result       no plan found within " << Num(task.search.time_budget_s)
               << " s; try a larger --time-budget, another --seed, or check that the goal is reachable\n";

@@ -169,8 +169,11 @@ std::optional<Placement> FeasibilityChecker::FindFeasibleContacts(const Pose& po
                                                                  const ContactMode& mode, const Placement& previous,
                                                                  Rng& rng, const Placement* relocation_from) const {
   const auto reachable = has_contact_sampler_ ? std::vector<std::vector<int>>{} : ReachablePoints(pose);
+  std::vector<Placement> tried;  // a placement drawn twice is checked once
   for (int k = 0; k < sampling_.candidates; ++k) {
-    const Placement candidate = SampleContacts(pose, reachable, environment, previous, rng);
+    Placement candidate = SampleContacts(pose, reachable, environment, previous, rng);
+    if (std::find(tried.begin(), tried.end(), candidate) != tried.end()) continue;
+    tried.push_back(candidate);
     if (!StepFeasible(pose, twist, environment, mode, candidate)) continue;
     if (relocation_from != nullptr && !RelocationFeasible(pose, environment, *relocation_from, candidate)) continue;
     return candidate;

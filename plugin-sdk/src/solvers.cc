@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Cholesky>
 #include <Eigen/QR>
 
 #include "dexplan/sdk/errors.h"
@@ -40,8 +41,28 @@ bool PassiveLeastSquares(const typename NnlsTypes<MR, MC>::Mat& A, const typenam
   for (Eigen::Index j = 0; j < n; ++j) {
     if (passive[j]) Ap.col(k++) = A.col(j);
   }
-  Eigen::ColPivHouseholderQR<typename T::Passive> qr(Ap);
-  const typename T::VecP zp = qr.solve(b);
+  typename T::VecP zp;
+  bool solved = false;
+  if (count <= m) {
+    // The normal equations with a Cholesky factorisation: several times cheaper than a QR of A_P. Where the passive
+    // columns are close to dependent (a small pivot), the rank-revealing QR below decides instead.
+    using Gram = Eigen::Matrix<double, Dynamic, Dynamic, Eigen::ColMajor, MR, MR>;
+    Gram gram(count, count);
+    gram.setZero();
+    gram.template selfadjointView<Eigen::Lower>().rankUpdate(Ap.transpose());
+    const Eigen::LLT<Gram, Eigen::Lower> llt(gram);
+    if (llt.info() == Eigen::Success && count > 0) {
+      const auto diagonal = llt.matrixLLT().diagonal().cwiseAbs();
+      if (diagonal.minCoeff() > 1e-4 * diagonal.maxCoeff()) {
+        zp = llt.solve(Ap.transpose() * b);
+        solved = zp.allFinite();
+      }
+    }
+  }
+  if (!solved) {
+    Eigen::ColPivHouseholderQR<typename T::Passive> qr(Ap);
+    zp = qr.solve(b);
+  }
   z.setZero(n);
   k = 0;
   for (Eigen::Index j = 0; j < n; ++j) {

@@ -1,0 +1,186 @@
+// End to end: every task file in configs/ planned by the `dexplan` binary with the shipped plugins, the plan
+// written and checked again by `dexplan verify`; a task that cannot be solved ends within its budget; and a run is
+// reproducible from its seed.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kConfigs = DEXPLAN_CONFIGS_DIR;
+
+struct CommandResult {
+  int status = -1;
+  std::string output;  // stdout and stderr
+  double seconds = 0;  // wall clock
+};
+
+CommandResult Dexplan(const std::string& args) {
+  CommandResult r;
+  const std::string command = std::string(DEXPLAN_EXE) + " " + args + " 2>&1";
+  const auto start = std::chrono::steady_clock::now();
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return r;
+  char buffer[4096];
+  std::size_t n = 0;
+  while ((n = fread(buffer, 1, sizeof(buffer), pipe)) > 0) r.output.append(buffer, n);
+  const int status = pclose(pipe);
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string Quote(const fs::path& p) { return "'" + p.string() + "'"; }
+
+nlohmann::json ReadJson(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+// A fresh folder per test, removed afterwards.
+class TempDir {
+ public:
+  TempDir() {
+    const testing::TestInfo* info = testing::UnitTest::GetInstance()->current_test_info();
+    std::string name = std::string(info->test_suite_name()) + "_" + info->name();
+    for (char& c : name) {
+      if (c == '/') c = '_';
+    }
+    path_ = fs::temp_directory_path() / ("dexplan_e2e_" + std::to_string(getpid()) + "_" + name);
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+// One shipped task file, with a seed whose first plan comes well inside the budget (a plan is usually found in a
+// fraction of a second; the budget leaves room for a loaded machine or a sanitizer build).
+struct ConfigCase {
+  const char* name;  // configs/<name>.yaml
+  int seed;
+  double budget_s;
+};
+
+std::ostream& operator<<(std::ostream& os, const ConfigCase& c) { return os << c.name << " (seed " << c.seed << ")"; }
+
+const ConfigCase kConfigCases[] = {
+    {"pick_card", 1, 3},
+    {"bookshelf", 1, 3},
+    {"peg_out_hole", 3, 3},
+    {"flip_against_wall_quasistatic", 1, 3},
+    {"flip_against_wall_quasidynamic", 4, 3},
+    {"pushing", 1, 3},
+    {"push_along_wall", 2, 3},
+    {"inhand_3_fingers", 3, 3},
+    {"inhand_4_fingers", 1, 3},
+    {"inhand_5_fingers", 2, 3},
+};
+
+class ShippedConfig : public testing::TestWithParam<ConfigCase> {};
+
+TEST_P(ShippedConfig, PlansAndTheWrittenPlanVerifies) {
+  const ConfigCase& c = GetParam();
+  const fs::path config = fs::path(kConfigs) / (std::string(c.name) + ".yaml");
+  ASSERT_TRUE(fs::exists(config)) << config;
+  TempDir dir;
+  const fs::path out = dir.path() / "plan";
+
+  std::ostringstream args;
+  args << "plan " << Quote(config) << " --seed " << c.seed << " --time-budget " << c.budget_s << " -q --out "
+       << Quote(out);
+  const CommandResult plan = Dexplan(args.str());
+  ASSERT_EQ(plan.status, 0) << plan.output;
+  EXPECT_NE(plan.output.find("plan found"), std::string::npos) << plan.output;
+  ASSERT_TRUE(fs::is_regular_file(out / "plan.json")) << plan.output;
+  ASSERT_TRUE(fs::is_regular_file(out / "output.csv")) << plan.output;
+  EXPECT_GT(fs::file_size(out / "output.csv"), 0u);
+
+  const nlohmann::json json = ReadJson(out / "plan.json");
+  EXPECT_EQ(json.at("found"), true);
+  EXPECT_EQ(json.at("seed"), c.seed);
+  EXPECT_FALSE(json.at("steps").empty());
+
+  const CommandResult verify = Dexplan("verify " + Quote(out / "plan.json"));
+  EXPECT_EQ(verify.status, 0) << verify.output;
+  EXPECT_NE(verify.output.find("ok:"), std::string::npos) << verify.output;
+}
+
+INSTANTIATE_TEST_SUITE_P(Configs, ShippedConfig, testing::ValuesIn(kConfigCases),
+                         [](const testing::TestParamInfo<ConfigCase>& p) { return std::string(p.param.name); });
+
+TEST(ShippedConfigs, EveryTaskFileIsPlannedAbove) {
+  std::size_t yaml_files = 0;
+  for (const auto& entry : fs::directory_iterator(kConfigs)) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++yaml_files;
+    const std::string name = entry.path().stem().string();
+    bool listed = false;
+    for (const ConfigCase& c : kConfigCases) listed = listed || name == c.name;
+    EXPECT_TRUE(listed) << entry.path() << " has no end-to-end test: add it to kConfigCases";
+  }
+  EXPECT_EQ(yaml_files, std::size(kConfigCases));
+}
+
+TEST(UnreachableGoal, EndsWithoutAPlanWithinTheBudget) {
+  TempDir dir;
+  // The goal pose is inside the environment block, so no motion can reach it.
+  const fs::path task = dir.path() / "goal_in_block.yaml";
+  std::ofstream(task) << "object: {box: {size: [1, 1, 1]}, surface_points: 60}\n"
+                         "environment:\n"
+                         "  - box: {size: [8, 8, 1], at: [0, 0, -0.5]}\n"
+                         "  - box: {size: [1.5, 1.5, 1.5], at: [2, 0, 0.75]}\n"
+                         "robot: {plugin: free_spheres, config: {fingers: 1, radius: 0.1}}\n"
+                         "mechanics: {plugin: quasistatic}\n"
+                         "task: {plugin: extrinsic_dexterity}\n"
+                         "start: [0, 0, 0.5, 0, 0, 0, 1]\n"
+                         "goal: [2, 0, 0.5, 0, 0, 0, 1]\n"
+                         "search: {seed: 1, time_budget_s: 1, rrt: {rotation_axis: [0, 0, 1]}}\n";
+  const double budget_s = 1.0;
+  const CommandResult r = Dexplan("plan " + Quote(task) + " -q --out " + Quote(dir.path() / "plan"));
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("no plan found"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir.path() / "plan" / "plan.json"));
+  // A loose bound (start-up, loading plugins, a slow machine), not a speed test.
+  EXPECT_LT(r.seconds, budget_s + 5.0) << r.output;
+}
+
+TEST(Determinism, TheSameSeedGivesTheSamePlan) {
+  TempDir dir;
+  const fs::path config = fs::path(kConfigs) / "pushing.yaml";
+  nlohmann::json plans[2];
+  for (int run = 0; run < 2; ++run) {
+    const fs::path out = dir.path() / ("run" + std::to_string(run));
+    // A budget far above what the search needs: it ends by its iteration limits, never by the clock.
+    const CommandResult r = Dexplan("plan " + Quote(config) + " --seed 2 --time-budget 30 -q --out " + Quote(out));
+    ASSERT_EQ(r.status, 0) << r.output;
+    plans[run] = ReadJson(out / "plan.json");
+    ASSERT_TRUE(plans[run].contains("timings"));
+    ASSERT_EQ(plans[run]["timings"].at("stopped_by_budget"), false)
+        << "run " << run << " was cut by the time budget, so it need not be reproducible";
+    plans[run].erase("timings");
+  }
+  EXPECT_EQ(plans[0], plans[1]) << "the plans differ: " << nlohmann::json::diff(plans[0], plans[1]).dump(1);
+}
+
+}  // namespace
