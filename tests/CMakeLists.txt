@@ -73,6 +73,7 @@ if(DEXPLAN_BUILD_PLUGINS)
   target_link_libraries(dexplan_end_to_end_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
   target_compile_definitions(dexplan_end_to_end_tests PRIVATE
     DEXPLAN_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs"
+    DEXPLAN_SHARED_DIR="${DEXPLAN_SHARED_DIR}"
     DEXPLAN_EXE="$<TARGET_FILE:dexplan>")
   add_dependencies(dexplan_end_to_end_tests dexplan robot_free_spheres mechanics_quasistatic mechanics_quasidynamic
                    mechanics_force_closure task_extrinsic_dexterity task_inhand)

@@ -183,4 +183,54 @@ TEST(Determinism, TheSameSeedGivesTheSamePlan) {
   EXPECT_EQ(plans[0], plans[1]) << "the plans differ: " << nlohmann::json::diff(plans[0], plans[1]).dump(1);
 }
 
+// The original planner's task folders under ../shared (skipped when it is absent): every folder with a free-sphere
+// robot is read as it is, and a few plan and verify; the others say which robot is not supported.
+const fs::path kHidexTasks = fs::path(DEXPLAN_SHARED_DIR) / "hidex-tasks";
+
+#define DEXPLAN_REQUIRE_HIDEX_TASKS()                                                                          \
+  if (!fs::is_directory(kHidexTasks))                                                                          \
+  GTEST_SKIP() << "the shared folder " << kHidexTasks << " does not exist; this test reads the original planner's " \
+                  "task folders from there"
+
+TEST(OriginalTaskFolders, EveryFreeSphereFolderIsRead) {
+  DEXPLAN_REQUIRE_HIDEX_TASKS();
+  for (const char* name : {"pushing", "pick_card", "bookshelf", "peg_out_hole", "wall", "reorient",
+                           "reorient_quasidynamic", "inhand"}) {
+    const CommandResult r = Dexplan("plan --dry-run " + Quote(kHidexTasks / name));
+    EXPECT_EQ(r.status, 0) << name << ":\n" << r.output;
+    EXPECT_NE(r.output.find("robot        free_spheres"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("The task and its plugins are valid."), std::string::npos) << r.output;
+  }
+}
+
+TEST(OriginalTaskFolders, OtherRobotsAreNamedAsUnsupported) {
+  DEXPLAN_REQUIRE_HIDEX_TASKS();
+  const CommandResult r = Dexplan("plan " + Quote(kHidexTasks / "ddhand_tasks" / "ddhand_flip_pinch"));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("setup.yaml:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("'fixed_ddhand' robot is not supported"), std::string::npos) << r.output;
+}
+
+class OriginalTaskFolder : public testing::TestWithParam<ConfigCase> {};
+
+TEST_P(OriginalTaskFolder, PlansAndThePlanVerifies) {
+  DEXPLAN_REQUIRE_HIDEX_TASKS();
+  const ConfigCase& c = GetParam();
+  TempDir dir;
+  const fs::path out = dir.path() / "plan";
+  const CommandResult r = Dexplan("plan " + Quote(kHidexTasks / c.name) + " --seed " + std::to_string(c.seed) +
+                                  " --time-budget " + std::to_string(c.budget_s) + " -q --out " + Quote(out));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::exists(out / "output.csv"));
+  const CommandResult v = Dexplan("verify " + Quote(out / "plan.json"));
+  EXPECT_EQ(v.status, 0) << v.output;
+  EXPECT_NE(v.output.find(": ok:"), std::string::npos) << v.output;
+}
+
+const ConfigCase kOriginalCases[] = {
+    {"pushing", 1, 5}, {"pick_card", 1, 5}, {"bookshelf", 1, 5}, {"inhand", 1, 5}, {"reorient", 1, 5},
+};
+INSTANTIATE_TEST_SUITE_P(Folders, OriginalTaskFolder, testing::ValuesIn(kOriginalCases),
+                         [](const testing::TestParamInfo<ConfigCase>& p) { return std::string(p.param.name); });
+
 }  // namespace

@@ -167,11 +167,14 @@ TaskSpec LoadTask(const std::string& path, std::vector<std::string>* notes) {
   return LoadTaskFile(path);
 }
 
-std::string TaskName(const std::string& path) {
-  fs::path p = fs::path(path);
+// The default output folder: beside the task file (or the original's task folder), named after it:
+// configs/pushing.yaml -> configs/pushing.plan, tasks/wall/ -> tasks/wall.plan.
+std::string DefaultOutputFolder(const std::string& path) {
+  fs::path p = fs::absolute(fs::path(path)).lexically_normal();
   if (p.filename() == "setup.yaml") p = p.parent_path();
   if (p.filename().empty()) p = p.parent_path();  // a trailing slash
-  return p.stem().string().empty() ? "task" : p.stem().string();
+  const std::string name = p.stem().string().empty() ? "task" : p.stem().string();
+  return (p.parent_path() / (name + ".plan")).string();
 }
 
 void PrintTask(const TaskSpec& task, const TaskPlugins& plugins) {
@@ -254,7 +257,7 @@ int RunPlan(const PlanOptions& options) {
   }
 
   const PlanningSetup setup = PlanningSetup::Build(task, plugins);
-  const std::string out = options.out.empty() ? TaskName(options.task) + ".plan" : options.out;
+  const std::string out = options.out.empty() ? DefaultOutputFolder(options.task) : options.out;
   std::cout << "dexplan " << DEXPLAN_VERSION << ": planning " << task.file << "\n"
             << "  object " << DescribeGeometry(task.object.geometry) << " with " << setup.world().ObjectSurfacePoints().size()
             << " surface points; robot " << plugins.robot->plugin_id() << " (" << plugins.robot->NumFingers()
@@ -263,18 +266,19 @@ int RunPlan(const PlanOptions& options) {
             << "  seed " << task.search.seed << ", time budget " << Num(task.search.time_budget_s) << " s\n"
             << std::flush;
 
-  const bool show_progress = !options.quiet && isatty(STDERR_FILENO) != 0;
+  // Progress on one line, rewritten, only on a terminal (never in files or pipes).
+  const bool show_progress = !options.quiet && isatty(STDOUT_FILENO) != 0;
   ProgressCallback progress;
   if (show_progress) {
     progress = [](const SearchProgress& p) {
-      std::cerr << "\r  " << Fixed(p.elapsed_s, 1) << " s: " << p.level1_iterations << " level-1 iterations, "
+      std::cout << "\r  " << Fixed(p.elapsed_s, 1) << " s: " << p.level1_iterations << " level-1 iterations, "
                 << p.rrt_nodes << " RRT nodes, " << p.plans_evaluated << " paths evaluated, best reward "
                 << Fixed(p.best_reward, 3) << "   " << std::flush;
     };
   }
   Plan plan = setup.MakePlan(task, progress);
   plan.dexplan_version = DEXPLAN_VERSION;
-  if (show_progress) std::cerr << "\r" << std::string(100, ' ') << "\r" << std::flush;
+  if (show_progress) std::cout << "\r" << std::string(100, ' ') << "\r" << std::flush;
   plan.task_file = task.file;
   plan.plugins = PluginRecords(plugins);
 

@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
   plan_cmd->add_flag("--dry-run", plan.dry_run, "Only load and check the task and its plugins, and report what would run");
   plan_cmd->add_option("--seed", plan.seed, "The random seed (default: the task's search.seed)");
   plan_cmd->add_option("--time-budget", plan.time_budget_s, "Seconds to search (default: the task's search.time_budget_s)");
-  plan_cmd->add_option("-o,--out", plan.out, "Folder for plan.json and output.csv (default: ./<task name>.plan)");
+  plan_cmd->add_option("-o,--out", plan.out, "Folder for plan.json and output.csv (default: <task name>.plan beside the task)");
   plan_cmd->add_flag("-q,--quiet", plan.quiet, "No progress line");
 
   dexplan::cli::VerifyOptions verify;
