@@ -166,6 +166,16 @@ double Level1Search::Evaluate(int leaf, Rng& rng, const Deadline& deadline) {
   for (int n : pose_nodes) states.push_back(nodes_[static_cast<std::size_t>(n)].rrt_node);
   auto trajectory = MakeTrajectory(rrt_, states, options_.refine_distance);
   auto level2 = std::make_shared<Level2Search>(checker_, trajectory, options_.level2, initial_);
+  if (rrt_.options().keep_contacts) {
+    // The robot contacts the RRT carried are a candidate plan: the contacts of the edge each step belongs to.
+    std::vector<TimedPlacement> carried;
+    for (int t = 0; t + 1 < trajectory->size(); ++t) {
+      const auto edge = static_cast<std::size_t>(trajectory->level1_state[static_cast<std::size_t>(t)] + 1);
+      const Placement& p = rrt_.node(states[edge]).placement;
+      if (carried.empty() || carried.back().placement != p) carried.push_back({t, p});
+    }
+    level2->AddCandidatePath(carried);
+  }
   const RobotPlan plan = level2->Search(options_.level2_first_iterations, options_.level2_iterations, rng, deadline);
   ++evaluated_;
 

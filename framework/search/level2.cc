@@ -115,6 +115,43 @@ int Level2Search::Expand(int index, Rng& rng) {
   return -1;
 }
 
+bool Level2Search::AddCandidatePath(const std::vector<TimedPlacement>& path) {
+  int index = 0;
+  for (const TimedPlacement& step : path) {
+    const Node node = nodes_[static_cast<std::size_t>(index)];
+    if (step.placement == node.placement) continue;
+    const int t = step.timestep;
+    // The current placement must hold up to t (the root may be replaced at once), and the new one start there.
+    if (t < node.timestep || (node.parent >= 0 && node.t_max < t - 1) || t >= trajectory_->size()) return false;
+    int child_index = -1;
+    for (int c : node.children) {
+      const Node& child = nodes_[static_cast<std::size_t>(c)];
+      if (child.timestep == t && child.placement == step.placement) child_index = c;
+    }
+    if (child_index < 0) {
+      const Pose& pose = trajectory_->poses[static_cast<std::size_t>(t)];
+      const auto& env = trajectory_->contacts[static_cast<std::size_t>(t)];
+      if (!StepValid(step.placement, t) || !checker_.RelocationFeasible(pose, env, node.placement, step.placement)) {
+        return false;
+      }
+      Node child;
+      child.timestep = t;
+      child.placement = step.placement;
+      child.parent = index;
+      child.t_max = LastFeasibleTimestep(step.placement, t);
+      furthest_ = std::max(furthest_, child.t_max);
+      child_index = static_cast<int>(nodes_.size());
+      nodes_.push_back(std::move(child));
+      nodes_[static_cast<std::size_t>(index)].children.push_back(child_index);
+    }
+    index = child_index;
+  }
+  if (!IsTerminal(nodes_[static_cast<std::size_t>(index)]) || index == 0) return false;
+  const double reward = Evaluate(index);
+  Backpropagate(index, reward);
+  return nodes_[static_cast<std::size_t>(index)].t_max >= trajectory_->size() - 1;
+}
+
 int Level2Search::Select(int index, Rng& rng) {
   const Node& node = nodes_[static_cast<std::size_t>(index)];
   const double lambda_v = checker_.task().Level2ValueEstimate();

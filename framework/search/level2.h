@@ -63,6 +63,11 @@ class Level2Search {
   /// Returns the best complete plan found so far (found = false if none).
   RobotPlan Search(int first_iterations, int iterations, Rng& rng, const Deadline& deadline);
 
+  /// Adds a known placement sequence to the tree (the robot contacts the RRT carried along the trajectory, with
+  /// keep_contacts), each relocation checked as an action would be; a complete one is evaluated and backed up.
+  /// Returns whether it was complete and valid.
+  bool AddCandidatePath(const std::vector<TimedPlacement>& path);
+
   /// The furthest timestep any placement sequence found so far can hold the object to (-1 for none).
   int furthest_timestep() const { return furthest_; }
   const ObjectTrajectory& trajectory() const { return *trajectory_; }

@@ -122,6 +122,9 @@ void ContactRrt::ExtendNode(int near, const Pose& target, Subtree& subtree, Rng&
                                   const ContactMode& step_mode) {
         if (deadline.Expired()) return false;
         if (checker_.StepFeasible(pose, velocity, contacts, step_mode, placement)) return true;
+        // With keep_contacts the robot relocates at nodes only: the extension ends where its contacts stop
+        // working, so that Level 2 has a timestep to relocate at (the next extension starts with the relocation).
+        if (options_.keep_contacts) return false;
         const Placement before = placement;
         const auto found = checker_.FindFeasibleContacts(pose, velocity, contacts, step_mode, placement, rng,
                                                          options_.keep_contacts ? &before : nullptr);
