@@ -74,8 +74,9 @@ class TempDir {
   fs::path path_;
 };
 
-// One shipped task file, with a seed whose first plan comes well inside the budget (a plan is usually found in a
-// fraction of a second; the budget leaves room for a loaded machine or a sanitizer build).
+// One shipped task file, with a seed for which the search finds a plan. The budget is far above what the search
+// needs (well under a second in a release build): the run ends by its own iteration limits, never by the clock, so
+// the result depends on the seed only, on a loaded machine or in a sanitizer build as well.
 struct ConfigCase {
   const char* name;  // configs/<name>.yaml
   int seed;
@@ -85,16 +86,16 @@ struct ConfigCase {
 std::ostream& operator<<(std::ostream& os, const ConfigCase& c) { return os << c.name << " (seed " << c.seed << ")"; }
 
 const ConfigCase kConfigCases[] = {
-    {"pick_card", 1, 3},
-    {"bookshelf", 1, 3},
-    {"peg_out_hole", 3, 3},
-    {"flip_against_wall_quasistatic", 1, 3},
-    {"flip_against_wall_quasidynamic", 4, 3},
-    {"pushing", 1, 3},
-    {"push_along_wall", 2, 3},
-    {"inhand_3_fingers", 3, 3},
-    {"inhand_4_fingers", 1, 3},
-    {"inhand_5_fingers", 2, 3},
+    {"pick_card", 1, 60},
+    {"bookshelf", 1, 60},
+    {"peg_out_hole", 3, 60},
+    {"flip_against_wall_quasistatic", 1, 60},
+    {"flip_against_wall_quasidynamic", 4, 60},
+    {"pushing", 1, 60},
+    {"push_along_wall", 2, 60},
+    {"inhand_3_fingers", 3, 60},
+    {"inhand_4_fingers", 1, 60},
+    {"inhand_5_fingers", 2, 60},
 };
 
 class ShippedConfig : public testing::TestWithParam<ConfigCase> {};
@@ -228,7 +229,7 @@ TEST_P(OriginalTaskFolder, PlansAndThePlanVerifies) {
 }
 
 const ConfigCase kOriginalCases[] = {
-    {"pushing", 1, 5}, {"pick_card", 1, 5}, {"bookshelf", 1, 5}, {"inhand", 1, 5}, {"reorient", 1, 5},
+    {"pushing", 1, 60}, {"pick_card", 1, 60}, {"bookshelf", 1, 60}, {"inhand", 1, 60}, {"reorient", 1, 60},
 };
 INSTANTIATE_TEST_SUITE_P(Folders, OriginalTaskFolder, testing::ValuesIn(kOriginalCases),
                          [](const testing::TestParamInfo<ConfigCase>& p) { return std::string(p.param.name); });

@@ -306,16 +306,30 @@ void AppendEnvironmentEdgeContacts(const ObjectModel& object, const Environment&
       }
     }
   }
-  // Drop those that duplicate a contact found from the object's samples, or an earlier edge contact.
+  // Drop edge contacts that duplicate an earlier one.
   std::size_t kept = first_new;
   for (std::size_t i = first_new; i < out.size(); ++i) {
     bool duplicate = false;
-    for (std::size_t j = 0; j < kept && !duplicate; ++j) {
+    for (std::size_t j = first_new; j < kept && !duplicate; ++j) {
       duplicate = (out[j].position - out[i].position).norm() < margin;
     }
     if (!duplicate) out[kept++] = out[i];
   }
   out.resize(kept);
+  // Where a face also touches the body through samples (a face resting on a table and overhanging its edge), the
+  // edge points are the exact boundary of that patch: they replace the sample representatives next to them.
+  const double cos_patch = std::cos(options.patch_normal_angle_deg * world_internal::kPi / 180.0);
+  std::vector<ContactPoint> merged;
+  merged.reserve(out.size());
+  for (std::size_t j = 0; j < first_new; ++j) {
+    bool replaced = false;
+    for (std::size_t i = first_new; i < out.size() && !replaced; ++i) {
+      replaced = out[j].normal.dot(out[i].normal) > cos_patch && (out[j].position - out[i].position).norm() < 3 * margin;
+    }
+    if (!replaced) merged.push_back(out[j]);
+  }
+  merged.insert(merged.end(), out.begin() + static_cast<std::ptrdiff_t>(first_new), out.end());
+  out.swap(merged);
 }
 
 }  // namespace
