@@ -69,6 +69,14 @@ set_tests_properties(conformance.names_the_unsound_mechanics_case PROPERTIES
 # End to end: every task file in configs/ planned by the dexplan binary with the shipped plugins and the plan
 # verified again by `dexplan verify`; an unreachable goal ends within its budget; a seed reproduces its plan.
 if(DEXPLAN_BUILD_PLUGINS)
+  add_executable(dexplan_plan_verify_tests plan_verify_test.cc)
+  target_link_libraries(dexplan_plan_verify_tests PRIVATE dexplan_framework nlohmann_json::nlohmann_json GTest::gtest
+                        GTest::gtest_main)
+  target_compile_definitions(dexplan_plan_verify_tests PRIVATE DEXPLAN_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")
+  add_dependencies(dexplan_plan_verify_tests robot_free_spheres mechanics_quasidynamic task_extrinsic_dexterity)
+  dexplan_warnings(dexplan_plan_verify_tests)
+  gtest_discover_tests(dexplan_plan_verify_tests DISCOVERY_TIMEOUT 60)
+
   add_executable(dexplan_end_to_end_tests end_to_end_test.cc)
   target_link_libraries(dexplan_end_to_end_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
   target_compile_definitions(dexplan_end_to_end_tests PRIVATE

@@ -68,6 +68,12 @@ json FeaturesToJson(const Features& features) {
   return j;
 }
 
+Features FeaturesFromJson(const json& j) {
+  Features features;
+  for (auto it = j.begin(); it != j.end(); ++it) features.push_back({it.key(), it.value().get<double>()});
+  return features;
+}
+
 json ContactToJson(const ContactPoint& c) {
   return {{"position", Vec(c.position)}, {"normal", Vec(c.normal)}, {"signed_distance", c.signed_distance}};
 }
@@ -282,6 +288,24 @@ Plan PlanFromJson(const json& j, const std::string& file) {
     plan.level1_reward = j["rewards"].value("level1", 0.0);
     plan.level2_reward = j["rewards"].value("level2", 0.0);
   }
+  if (j.contains("features")) {
+    plan.level1_features = FeaturesFromJson(j["features"].value("level1", json::object()));
+    plan.level2_features = FeaturesFromJson(j["features"].value("level2", json::object()));
+  }
+  if (j.contains("search")) {
+    const json& search = j["search"];
+    plan.stats.level1_iterations = search.value("level1_iterations", 0);
+    plan.stats.level1_nodes = search.value("level1_nodes", 0);
+    plan.stats.rrt_nodes = search.value("rrt_nodes", 0);
+    plan.stats.level2_searches = search.value("level2_searches", 0);
+  }
+  if (j.contains("timings")) {
+    const json& timings = j["timings"];
+    plan.stats.time_to_first_plan_s = timings.value("time_to_first_plan_s", -1.0);
+    plan.stats.total_time_s = timings.value("total_time_s", 0.0);
+    plan.stats.stopped_by_budget = timings.value("stopped_by_budget", false);
+  }
+  plan.optimizer_message = j.value("optimizer", "");
   return plan;
 }
 

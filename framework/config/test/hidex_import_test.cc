@@ -1,0 +1,155 @@
+// Reading the original planner's task folders: a setup.yaml written here (no ../shared needed) maps onto the
+// same TaskSpec a task file gives, keys read differently are noted, and mistakes name their setup.yaml position.
+#include "config/hidex_import.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "dexplan/sdk/errors.h"
+
+namespace dexplan {
+namespace {
+
+namespace fs = std::filesystem;
+
+class OriginalFolder : public testing::Test {
+ protected:
+  OriginalFolder() {
+    dir_ = fs::temp_directory_path() / ("dexplan_hidex_" + std::to_string(getpid()) + "_" +
+                                        testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "assets");
+    std::ofstream(dir_ / "assets" / "points.csv") << "0.5,0,0,-1,0,0\n-0.5,0,0,1,0,0\n0,0,0.5,0,0,-1\n";
+  }
+  ~OriginalFolder() override { fs::remove_all(dir_); }
+
+  void Write(const std::string& text) { std::ofstream(dir_ / "setup.yaml") << text; }
+
+  static std::string Setup(const std::string& object, const std::string& robot) {
+    return object +
+           "maximum_surface_contact_points: 50\n"
+           "environment:\n"
+           "  block_1:\n"
+           "    dimension: [8, 8, 1]\n"
+           "    location: [0, 0, -0.5]\n"
+           "characteristic_length: 1\n"
+           "robot_object_friction_coefficient: 0.7\n"
+           "environment_object_friction_coefficient: 0.4\n"
+           "task_dynamics: \"quasistatic\"\n"
+           "object_weight: [0, 0, -1, 0, 0, 0]\n" +
+           robot +
+           "object_start_pose: [0, 0, 0.5, 0, 0, 0, 1]\n"
+           "object_goal_pose: [1, 0, 0.5, 0, 0, 0, 1]\n"
+           "random_seed: 7\n"
+           "rrt_options:\n"
+           "  max_samples: 40\n"
+           "  goal_biased_prob: 0.8\n"
+           "  goal_thr: 0.1\n"
+           "  extend_epsilon: {translation: 0.5, rotation_degree: 30}\n"
+           "  weight: {rotation: 0.5, translation: 1}\n"
+           "  sample:\n"
+           "    position_upper_bound: [2, 1, 1]\n"
+           "    position_lower_bound: [-1, -1, 0]\n"
+           "    rotation: {SO3_enabled: false, axis: [0, 0, 1]}\n"
+           "mcts_options:\n"
+           "  max_time: 3\n"
+           "  l1_1st_max_iterations: 6\n"
+           "  l1_max_iterations: 2\n"
+           "  l2_1st_max_iterations: 11\n"
+           "  l2_max_iterations: 4\n"
+           "  final_l2_1st_max_iterations: 21\n"
+           "  final_l2_max_iterations: 3\n"
+           "transition_pruning: true\n"
+           "my_extra_key: 3\n";
+  }
+  static std::string Box() {
+    return "box_object:\n  shape: [1, 2, 1]\n  contact_file: \"assets/points.csv\"\n  negate_contact_normal: false\n";
+  }
+  static std::string Spheres() {
+    return "free_sphere_robot:\n  number_of_contacts: 2\n  radius: 0.15\n  patch_contact: false\n";
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(OriginalFolder, MapsOntoTheSameTaskAsATaskFile) {
+  Write(Setup(Box(), Spheres()));
+  ASSERT_TRUE(IsOriginalTaskFolder(dir_.string()));
+  const ImportedTask imported = ImportOriginalTaskFolder(dir_.string());
+  const TaskSpec& t = imported.task;
+  EXPECT_EQ(t.object.geometry.kind, GeometrySpec::Kind::kBox);
+  EXPECT_EQ(t.object.geometry.size, Vector3(1, 2, 1));
+  EXPECT_EQ(fs::path(t.object.surface_points_file).filename(), "points.csv");
+  EXPECT_EQ(t.object.surface_points, 50);
+  ASSERT_EQ(t.environment.size(), 1u);
+  EXPECT_EQ(t.environment[0].geometry.size, Vector3(8, 8, 1));
+  EXPECT_DOUBLE_EQ(t.physics.robot_friction, 0.7);
+  EXPECT_DOUBLE_EQ(t.physics.environment_friction, 0.4);
+  EXPECT_EQ(t.robot.id, "free_spheres");
+  EXPECT_EQ(t.robot.config.At("fingers").AsInt(), 2);
+  EXPECT_EQ(t.robot.config.At("contact").AsString(), "point");
+  EXPECT_EQ(t.mechanics.id, "quasistatic");
+  EXPECT_EQ(t.task.id, "extrinsic_dexterity");
+  EXPECT_NEAR(t.goal.position.x(), 1.0, 1e-12);
+  EXPECT_EQ(t.search.seed, 7u);
+  EXPECT_DOUBLE_EQ(t.search.time_budget_s, 3.0);
+  EXPECT_EQ(t.search.rrt.max_samples, 40);
+  EXPECT_DOUBLE_EQ(t.search.rrt.goal_bias, 0.8);
+  EXPECT_DOUBLE_EQ(t.search.rrt.extend_rotation_deg, 30.0);
+  EXPECT_DOUBLE_EQ(t.search.rrt.rotation_weight, 0.5);
+  ASSERT_TRUE(t.search.rrt.rotation_axis.has_value());
+  EXPECT_EQ(t.search.rrt.bounds_upper, Vector3(2, 1, 1));
+  EXPECT_EQ(t.search.mcts.level1_first_iterations, 6);
+  EXPECT_EQ(t.search.mcts.final_level2_iterations, 3);
+  // Keys read differently or not at all are noted, each with its position.
+  bool pruning = false, unknown = false;
+  for (const auto& n : imported.notes) {
+    pruning = pruning || n.find("'transition_pruning: true' is not used") != std::string::npos;
+    unknown = unknown || (n.find("setup.yaml:") != std::string::npos && n.find("'my_extra_key' is not used") != std::string::npos);
+  }
+  EXPECT_TRUE(pruning);
+  EXPECT_TRUE(unknown);
+}
+
+TEST_F(OriginalFolder, UnsupportedRobotsAreNamedWithTheirPosition) {
+  Write(Setup(Box(), "delta_array:\n  finger_radius: 0.5\n"));
+  try {
+    ImportOriginalTaskFolder(dir_.string());
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("setup.yaml:"), std::string::npos) << what;
+    EXPECT_NE(what.find("'delta_array' robot is not supported"), std::string::npos) << what;
+  }
+}
+
+TEST_F(OriginalFolder, TwoObjectsAreAnError) {
+  Write(Setup(Box() + "ellipsoid_object:\n  semi_axis: [1, 1, 1]\n  contact_file: \"assets/points.csv\"\n", Spheres()));
+  EXPECT_THROW(ImportOriginalTaskFolder(dir_.string()), ConfigError);
+}
+
+TEST_F(OriginalFolder, AMissingContactFileIsNamed) {
+  std::string setup = Setup(Box(), Spheres());
+  setup.replace(setup.find("assets/points.csv"), 17, "assets/missing.csv");
+  Write(setup);
+  try {
+    ImportOriginalTaskFolder(dir_.string());
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("missing.csv"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(OriginalFolder, AFolderWithoutSetupYamlIsNotOne) {
+  EXPECT_FALSE(IsOriginalTaskFolder(dir_.string()));
+  EXPECT_THROW(ImportOriginalTaskFolder(dir_.string()), InputError);
+}
+
+}  // namespace
+}  // namespace dexplan
