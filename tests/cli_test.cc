@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 
 #include <gtest/gtest.h>
 
@@ -70,11 +69,15 @@ class PlanCommand : public testing::Test {
 TEST(PluginsCommand, ListsEveryPluginWithItsKind) {
   const CommandResult r = Dexplan("plugins --path " + kGood);
   EXPECT_EQ(r.status, 0) << r.output;
-  // The columns' widths follow the longest id, so match kind, id and version with any spacing.
-  for (const char* line : {"robot +template_robot +0\\.1\\.0", "mechanics +template_mechanics +0\\.1\\.0",
-                           "task +template_task +0\\.1\\.0", "optimizer +template_optimizer +0\\.1\\.0",
-                           "robot +free_spheres +1\\.0\\.0", "mechanics +quasistatic +"}) {
-    EXPECT_TRUE(std::regex_search(r.output, std::regex(line))) << "missing '" << line << "' in\n" << r.output;
+  // The columns' widths follow the longest id, so match kind, id and version with the spacing collapsed.
+  std::string collapsed;
+  for (char c : r.output) {
+    if (c != ' ' || collapsed.empty() || collapsed.back() != ' ') collapsed += c;
+  }
+  for (const char* line : {"\nrobot template_robot 0.1.0 ", "\nmechanics template_mechanics 0.1.0 ",
+                           "\ntask template_task 0.1.0 ", "\noptimizer template_optimizer 0.1.0 ",
+                           "\nrobot free_spheres 1.0.0 ", "\nmechanics quasistatic "}) {
+    EXPECT_NE(collapsed.find(line), std::string::npos) << "missing '" << line << "' in\n" << r.output;
   }
 }
 

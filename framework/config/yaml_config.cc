@@ -5,7 +5,6 @@
 #include <cstdlib>
 #include <fstream>
 #include <limits>
-#include <regex>
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
@@ -24,20 +23,54 @@ SourceLocation At(const YAML::Mark& mark, const std::string& file) {
   return where;
 }
 
+// What YAML's core schema calls an integer ([-+]?[0-9]+) and a float
+// ([-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)?), matched by hand (std::regex is slow to build and
+// trips GCC 12's -Wmaybe-uninitialized under the sanitizers).
+bool IsDigit(char c) { return c >= '0' && c <= '9'; }
+
+std::size_t Digits(const std::string& s, std::size_t i) {
+  while (i < s.size() && IsDigit(s[i])) ++i;
+  return i;
+}
+
+bool IsYamlInt(const std::string& s) {
+  const std::size_t start = !s.empty() && (s[0] == '-' || s[0] == '+') ? 1 : 0;
+  return start < s.size() && Digits(s, start) == s.size();
+}
+
+bool IsYamlFloat(const std::string& s) {
+  std::size_t i = !s.empty() && (s[0] == '-' || s[0] == '+') ? 1 : 0;
+  const std::size_t integer_end = Digits(s, i);
+  bool mantissa = integer_end > i;
+  i = integer_end;
+  if (i < s.size() && s[i] == '.') {
+    const std::size_t fraction_end = Digits(s, i + 1);
+    mantissa = mantissa || fraction_end > i + 1;
+    i = fraction_end;
+  }
+  if (!mantissa) return false;
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    std::size_t e = i + 1;
+    if (e < s.size() && (s[e] == '-' || s[e] == '+')) ++e;
+    const std::size_t exponent_end = Digits(s, e);
+    if (exponent_end == e) return false;
+    i = exponent_end;
+  }
+  return i == s.size();
+}
+
 Config PlainScalar(const std::string& s, const SourceLocation& where) {
   if (s.empty() || s == "~" || s == "null" || s == "Null" || s == "NULL") return Config();
   if (s == "true" || s == "True" || s == "TRUE") return Config::Bool(true, where);
   if (s == "false" || s == "False" || s == "FALSE") return Config::Bool(false, where);
-  static const std::regex kInt(R"([-+]?[0-9]+)");
-  static const std::regex kFloat(R"([-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)?)");
-  if (std::regex_match(s, kInt)) {
+  if (IsYamlInt(s)) {
     errno = 0;
     char* end = nullptr;
     const long long v = std::strtoll(s.c_str(), &end, 10);
     if (errno == 0) return Config::Int(v, where);
     throw ConfigError(where, "the integer " + s + " is too large");
   }
-  if (std::regex_match(s, kFloat)) return Config::Double(std::strtod(s.c_str(), nullptr), where);
+  if (IsYamlFloat(s)) return Config::Double(std::strtod(s.c_str(), nullptr), where);
   if (s == ".inf" || s == ".Inf" || s == ".INF" || s == "+.inf") {
     return Config::Double(std::numeric_limits<double>::infinity(), where);
   }

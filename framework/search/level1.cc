@@ -275,17 +275,7 @@ void Level1Search::Grow(int from, int iterations, Rng& rng, const Deadline& dead
   }
 }
 
-int Level1Search::BestChild(int index) const {
-  int best = -1;
-  double best_value = -1.0;
-  for (int c : nodes_[static_cast<std::size_t>(index)].children) {
-    if (nodes_[static_cast<std::size_t>(c)].value > best_value) {
-      best_value = nodes_[static_cast<std::size_t>(c)].value;
-      best = c;
-    }
-  }
-  return best;
-}
+int Level1Search::BestChild(int index) const { return BestChildByValue(nodes_, index); }
 
 SearchOutcome Level1Search::Run(Rng& rng, const Deadline& deadline, const ProgressCallback& progress) {
   started_ = Deadline::Clock::now();

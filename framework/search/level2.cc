@@ -218,17 +218,7 @@ void Level2Search::Grow(int from, int iterations, Rng& rng, const Deadline& dead
   }
 }
 
-int Level2Search::BestChild(int index) const {
-  int best = -1;
-  double best_value = -1.0;
-  for (int c : nodes_[static_cast<std::size_t>(index)].children) {
-    if (nodes_[static_cast<std::size_t>(c)].value > best_value) {
-      best_value = nodes_[static_cast<std::size_t>(c)].value;
-      best = c;
-    }
-  }
-  return best;
-}
+int Level2Search::BestChild(int index) const { return BestChildByValue(nodes_, index); }
 
 std::vector<TimedPlacement> Level2Search::PathTo(int index) const {
   std::vector<TimedPlacement> path;

@@ -18,4 +18,19 @@ void BackpropagateMean(std::vector<Node>& nodes, int index, double reward) {
   }
 }
 
+/// The child of `index` with the highest mean value (the first of equals), or -1 when it has none. Node needs
+/// `children` and `value`.
+template <class Node>
+int BestChildByValue(const std::vector<Node>& nodes, int index) {
+  int best = -1;
+  double best_value = -1.0;
+  for (int c : nodes[static_cast<std::size_t>(index)].children) {
+    if (nodes[static_cast<std::size_t>(c)].value > best_value) {
+      best_value = nodes[static_cast<std::size_t>(c)].value;
+      best = c;
+    }
+  }
+  return best;
+}
+
 }  // namespace dexplan
