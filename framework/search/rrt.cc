@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 
 #include "dexplan/sdk/math.h"
@@ -113,7 +111,6 @@ void ContactRrt::ExtendNode(int near, const Pose& target, Subtree& subtree, Rng&
       const Twist v = VelocityUnderMode(from.contacts, *mode, towards);
       if (v.norm() < 1e-6) continue;
       std::optional<Placement> start = StartContacts(near, v, *mode, rng);
-      if (!start && std::getenv("DEXPLAN_TRACE")) std::fprintf(stderr, "extend %d mode %s: no start contacts\n", near, mode->ToString().c_str());
       if (!start) continue;
       Placement placement = *start;
       // EXTEND-FEASIBILITY-CHECK along the way: the current robot contacts must keep working; when they fail,
@@ -134,12 +131,6 @@ void ContactRrt::ExtendNode(int near, const Pose& target, Subtree& subtree, Rng&
       };
       ExtendResult result = ExtendWithContactMode(checker_.world(), from.pose, from.contacts, target, *mode, check,
                                                   options_.motion);
-      if (std::getenv("DEXPLAN_TRACE")) {
-        std::fprintf(stderr, "extend %d [%s] mode %s from (%.2f %.2f %.2f) to (%.2f %.2f %.2f): %zu poses, reason %d, end (%.2f %.2f %.2f)\n",
-                     near, PlacementKey(*start).c_str(), mode->ToString().c_str(), from.pose.position.x(), from.pose.position.y(), from.pose.position.z(),
-                     target.position.x(), target.position.y(), target.position.z(), result.path.size(), static_cast<int>(result.reason),
-                     result.path.back().position.x(), result.path.back().position.y(), result.path.back().position.z());
-      }
       // A node needs progress: more than one step, or one step that touched something new.
       if (result.path.size() < 2 || (result.path.size() == 2 && result.reason != StopReason::kNewContact)) continue;
       if (IsDuplicateChild(near, result.path.back(), result.contacts.size())) continue;
