@@ -13,6 +13,7 @@
 
 #include "config/hidex_import.h"
 #include "config/task_file.h"
+#include "config/task_source.h"
 #include "plan/plan_io.h"
 #include "plan/session.h"
 #include "dexplan/sdk/errors.h"
@@ -151,22 +152,6 @@ int RunPlugins(const PluginsOptions& options) {
 
 namespace {
 
-// The task of a path: a dexplan task file, or one of the original planner's task folders (or its setup.yaml).
-TaskSpec LoadTask(const std::string& path, std::vector<std::string>* notes) {
-  std::error_code ec;
-  const bool is_setup_yaml = fs::path(path).filename() == "setup.yaml" && fs::is_regular_file(path, ec);
-  if (IsOriginalTaskFolder(path) || is_setup_yaml) {
-    ImportedTask imported = ImportOriginalTaskFolder(is_setup_yaml ? fs::path(path).parent_path().string() : path);
-    if (notes != nullptr) *notes = std::move(imported.notes);
-    return std::move(imported.task);
-  }
-  if (fs::is_directory(path, ec)) {
-    throw InputError(path + " is a folder without a setup.yaml; give a task file (.yaml) or one of the original "
-                            "planner's task folders");
-  }
-  return LoadTaskFile(path);
-}
-
 // The default output folder: beside the task file (or the original's task folder), named after it:
 // configs/pushing.yaml -> configs/pushing.plan, tasks/wall/ -> tasks/wall.plan.
 std::string DefaultOutputFolder(const std::string& path) {
@@ -238,7 +223,7 @@ std::string Fixed(double v, int digits) {
 
 int RunPlan(const PlanOptions& options) {
   std::vector<std::string> notes;
-  TaskSpec task = LoadTask(options.task, &notes);
+  TaskSpec task = LoadTaskSource(options.task, Config(), &notes);
   if (options.seed) task.search.seed = *options.seed;
   if (options.time_budget_s) {
     if (!(*options.time_budget_s >= 0.001 && *options.time_budget_s <= 1e6)) {
@@ -321,7 +306,7 @@ int RunVerify(const VerifyOptions& options) {
   const Plan plan = ReadPlanFile(options.plan);
   const std::string task_path = options.task.empty() ? plan.task_file : options.task;
   if (task_path.empty()) throw InputError(options.plan + " names no task file; give it with --task");
-  TaskSpec task = LoadTask(task_path, nullptr);
+  TaskSpec task = LoadTaskSource(task_path);
   task.search.seed = plan.seed;  // the world is built from the run's seed (surface point subsampling)
   const TaskPlugins plugins = CreateTaskPlugins(task);
   for (const auto& record : plan.plugins) {

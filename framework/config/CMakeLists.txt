@@ -1,4 +1,4 @@
-target_sources(dexplan_framework PRIVATE config_reader.cc hidex_import.cc task_file.cc yaml_config.cc)
+target_sources(dexplan_framework PRIVATE config_reader.cc hidex_import.cc task_file.cc task_source.cc yaml_config.cc)
 target_link_libraries(dexplan_framework PRIVATE yaml-cpp)
 if(DEXPLAN_BUILD_TESTS)
   add_subdirectory(test)

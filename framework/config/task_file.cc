@@ -25,17 +25,20 @@ std::string Num(double v) {
   return s.str();
 }
 
-// A path written in the task file, resolved against the task file's folder; it must exist.
+// A path written in the task file, resolved against the folder of the file it was written in (the task file, or
+// for an override, the suite or manifest); it must exist.
 std::string ResolveFile(const MapReader& r, const std::string& key, const std::string& task_file, bool directory) {
   const std::string written = r.RequiredString(key);
+  const std::string& source = r.Required(key).location().file;
+  const std::string base = source.empty() ? task_file : source;
   fs::path p(written);
-  if (p.is_relative()) p = fs::path(task_file).parent_path() / p;
+  if (p.is_relative()) p = fs::path(base).parent_path() / p;
   std::error_code ec;
   const bool ok = directory ? fs::is_directory(p, ec) : fs::is_regular_file(p, ec);
   if (!ok) {
     throw ConfigError(r.Required(key).location(),
                       std::string(directory ? "folder" : "file") + " '" + written + "' (" + r.context() + "." + key +
-                          ") does not exist" + (fs::path(written).is_relative() ? " (relative to the task file, so " +
+                          ") does not exist" + (fs::path(written).is_relative() ? " (relative to " + (source.empty() || source == task_file ? std::string("the task file") : base) + ", so " +
                                                                                        p.lexically_normal().string() + ")"
                                                                                  : ""));
   }

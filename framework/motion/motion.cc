@@ -156,13 +156,6 @@ ExtendResult ExtendWithContactMode(const WorldView& world, const Pose& start, co
       break;
     }
     if (size > step) v *= step / size;
-    if (since_check >= options.check_interval) {
-      if (!check(x, v, current, current_mode)) {
-        result.reason = StopReason::kInfeasible;
-        break;
-      }
-      since_check = 0.0;
-    }
 
     Pose next = IntegrateBodyTwist(x, v);
     std::vector<ContactPoint> now = world.EnvironmentContacts(next);
@@ -234,6 +227,17 @@ ExtendResult ExtendWithContactMode(const WorldView& world, const Pose& start, co
       }
       now.resize(kept);
       match.resize(kept);
+    }
+
+    // The step as made (after projection), in the mode its motion has: the same twist and mode that Level 2 and
+    // the verifier derive from the two poses, so a path the check passed passes there too.
+    if (since_check >= options.check_interval) {
+      const Twist made = BodyTwistTowards(x, next);
+      if (!check(x, made, current, ModeOfVelocity(current, made))) {
+        result.reason = StopReason::kInfeasible;
+        break;
+      }
+      since_check = 0.0;
     }
 
     // Follow the contacts into the new pose: each keeps its mode entry; contacts that separated away are gone.

@@ -58,8 +58,9 @@ enum class StopReason {
 };
 const char* StopReasonName(StopReason reason);
 
-/// Decides whether the object may make a step: at `pose`, moving with body twist `velocity` (one step's motion),
-/// with these environment contacts in this mode. The search plugs the mechanics and robot checks in here
+/// Decides whether the object may make a step: at `pose`, moving with body twist `velocity` (one step's motion,
+/// the twist from `pose` to the next pose as integrated and projected), with these environment contacts in the
+/// mode that motion has (ModeOfVelocity). The search plugs the mechanics and robot checks in here
 /// (EXTEND-FEASIBILITY-CHECK).
 using StepCheck = std::function<bool(const Pose& pose, const Twist& velocity, const std::vector<ContactPoint>& contacts,
                                      const ContactMode& mode)>;
@@ -75,8 +76,8 @@ struct ExtendResult {
 };
 
 /// EXTEND-WITH-CONTACT-MODE: from `start` (whose environment contacts are `contacts`) towards `target` under
-/// `mode`, by projected forward integration: each step follows VelocityUnderMode, is checked by `check`,
-/// integrated, and projected back onto the maintained contacts; the extension stops at the target, on a new
+/// `mode`, by projected forward integration: each step follows VelocityUnderMode, is integrated, projected back
+/// onto the maintained contacts, and then checked by `check` as made; the extension stops at the target, on a new
 /// contact, a lost contact that a smaller step cannot keep, a penetration, a refused step, or when the mode allows
 /// no more progress. Contacts that separate as the mode says are dropped from the mode as they leave.
 ExtendResult ExtendWithContactMode(const WorldView& world, const Pose& start, const std::vector<ContactPoint>& contacts,

@@ -108,29 +108,35 @@ void ContactRrt::ExtendNode(int near, const Pose& target, Subtree& subtree, Rng&
     for (const ContactMode* mode : {&sticking, &cs_mode}) {
       const RrtNode& from = node(near);
       const Twist towards = BodyTwistTowards(from.pose, target);
-      const Twist v = VelocityUnderMode(from.contacts, *mode, towards);
-      if (v.norm() < 1e-6) continue;
-      std::optional<Placement> start = StartContacts(near, v, *mode, rng);
-      if (!start) continue;
-      Placement placement = *start;
-      // EXTEND-FEASIBILITY-CHECK along the way: the current robot contacts must keep working; when they fail,
-      // new ones (any feasible ones, or with keep_contacts ones reachable by a valid relocation).
+      if (VelocityUnderMode(from.contacts, *mode, towards).norm() < 1e-6) continue;
+      // EXTEND-FEASIBILITY-CHECK on each step as made: the first finds the robot contacts to start with (kept
+      // ones, or new ones), later ones require the current contacts to keep working and, when they fail, find
+      // new ones (any feasible ones; with keep_contacts the robot relocates at nodes only, so the extension ends
+      // there and Level 2 has a timestep to relocate at: the next extension starts with the relocation).
+      std::optional<Placement> placement;
       const StepCheck check = [&](const Pose& pose, const Twist& velocity, const std::vector<ContactPoint>& contacts,
                                   const ContactMode& step_mode) {
         if (deadline.Expired()) return false;
-        if (checker_.StepFeasible(pose, velocity, contacts, step_mode, placement)) return true;
-        // With keep_contacts the robot relocates at nodes only: the extension ends where its contacts stop
-        // working, so that Level 2 has a timestep to relocate at (the next extension starts with the relocation).
+        if (!placement) {
+          placement = StartContacts(near, velocity, step_mode, rng);
+          return placement.has_value();
+        }
+        if (checker_.StepFeasible(pose, velocity, contacts, step_mode, *placement)) return true;
         if (options_.keep_contacts) return false;
-        const Placement before = placement;
-        const auto found = checker_.FindFeasibleContacts(pose, velocity, contacts, step_mode, placement, rng,
-                                                         options_.keep_contacts ? &before : nullptr);
+        const auto found = checker_.FindFeasibleContacts(pose, velocity, contacts, step_mode, *placement, rng);
         if (!found) return false;
         placement = *found;
         return true;
       };
       ExtendResult result = ExtendWithContactMode(checker_.world(), from.pose, from.contacts, target, *mode, check,
                                                   options_.motion);
+      // The contacts must also hold the object where the extension ends (Level 2 checks the end of each step).
+      while (placement && result.path.size() >= 2 && !checker_.RobotHolds(result.path.back(), *placement)) {
+        result.path.pop_back();
+        result.path_contacts.pop_back();
+        result.contacts = result.path_contacts.back();
+        result.reason = StopReason::kInfeasible;
+      }
       // A node needs progress: more than one step, or one step that touched something new.
       if (result.path.size() < 2 || (result.path.size() == 2 && result.reason != StopReason::kNewContact)) continue;
       if (IsDuplicateChild(near, result.path.back(), result.contacts.size())) continue;
@@ -143,7 +149,7 @@ void ContactRrt::ExtendNode(int near, const Pose& target, Subtree& subtree, Rng&
       child.edge_mode = *mode;
       child.edge_path = std::move(result.path);
       child.edge_contacts = std::move(result.path_contacts);
-      child.placement = placement;
+      child.placement = *placement;
       const int index = size();
       nodes_.push_back(std::move(child));
       children_.emplace_back();

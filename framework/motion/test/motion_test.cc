@@ -4,6 +4,7 @@
 
 #include "dexplan/sdk/errors.h"
 #include "dexplan/sdk/math.h"
+#include "modes/contact_modes.h"
 
 namespace dexplan {
 namespace {
@@ -146,6 +147,34 @@ TEST(ExtendWithContactMode, ARefusedStepStopsTheExtension) {
       ExtendWithContactMode(world, start, world.EnvironmentContacts(start), At(1, 0, 0.5), Cs("0000"), refuse_third);
   EXPECT_EQ(r.reason, StopReason::kInfeasible);
   EXPECT_EQ(r.path.size(), 3u);
+}
+
+TEST(ExtendWithContactMode, ChecksEachStepAsMadeWithTheModeOfItsMotion) {
+  // Level 2 and the verifier derive each step's twist and mode from consecutive poses: the check during the
+  // extension must see exactly those, or paths it passed fail there.
+  const CubeWorld world;
+  const Pose start = At(0, 0, 0.51);  // drifted off the floor: the first step is projected back onto it
+  std::vector<Pose> poses;
+  std::vector<Twist> twists;
+  std::vector<ContactMode> modes;
+  const StepCheck record = [&](const Pose& pose, const Twist& velocity, const std::vector<ContactPoint>& contacts,
+                               const ContactMode& mode) {
+    poses.push_back(pose);
+    twists.push_back(velocity);
+    modes.push_back(mode);
+    EXPECT_EQ(mode, ModeOfVelocity(contacts, velocity));
+    return true;
+  };
+  const ExtendResult r =
+      ExtendWithContactMode(world, start, world.EnvironmentContacts(start), At(0.5, 0, 0.5), Cs("0000"), record);
+  ASSERT_GE(r.path.size(), 3u);
+  ASSERT_EQ(twists.size(), r.path.size() - 1);
+  for (std::size_t j = 0; j + 1 < r.path.size(); ++j) {
+    EXPECT_TRUE(poses[j].position.isApprox(r.path[j].position, 1e-12));
+    EXPECT_TRUE(twists[j].isApprox(BodyTwistTowards(r.path[j], r.path[j + 1]), 1e-9)) << "step " << j;
+  }
+  // The first step moved down onto the floor as well as along it: its twist is not the unprojected one.
+  EXPECT_LT(twists[0][2], -1e-3);
 }
 
 TEST(ExtendWithContactMode, ProjectsDriftingContactsBackOntoTheFloor) {
