@@ -18,6 +18,7 @@ packages=(
   libspdlog-dev libfmt-dev                # logging
   nlohmann-json3-dev                      # plan.json, manifests
   libglpk-dev                             # LP reference in the solver property tests
+  parallel                                # GNU parallel: the batch test spreads a manifest over it
   libbenchmark-dev                        # dexplan's micro-benchmarks
 )
 

@@ -8,6 +8,7 @@ target_include_directories(dexplan_framework PUBLIC
 target_link_libraries(dexplan_framework PUBLIC dexplan::sdk PRIVATE ${CMAKE_DL_LIBS})
 set_target_properties(dexplan_framework PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 dexplan_warnings(dexplan_framework)
+target_compile_definitions(dexplan_framework PRIVATE DEXPLAN_FRAMEWORK_VERSION="${PROJECT_VERSION}")
 
 add_subdirectory(config)
 add_subdirectory(plugin_host)
@@ -16,8 +17,9 @@ add_subdirectory(modes)
 add_subdirectory(motion)
 add_subdirectory(search)
 add_subdirectory(plan)
+add_subdirectory(bench)
 
-add_executable(dexplan cli/main.cc cli/commands.cc)
+add_executable(dexplan cli/main.cc cli/commands.cc cli/bench_commands.cc)
 target_link_libraries(dexplan PRIVATE dexplan_framework CLI11::CLI11 spdlog::spdlog)
 target_compile_definitions(dexplan PRIVATE
   DEXPLAN_VERSION="${PROJECT_VERSION}"

@@ -87,4 +87,17 @@ if(DEXPLAN_BUILD_PLUGINS)
                    mechanics_force_closure task_extrinsic_dexterity task_inhand)
   dexplan_warnings(dexplan_end_to_end_tests)
   gtest_discover_tests(dexplan_end_to_end_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS end_to_end TIMEOUT 120)
+
+  # dexplan bench and batch through the binary: worker isolation (a crash, a hang), resuming, and a manifest spread
+  # over GNU parallel merging into the same results as one process.
+  add_executable(dexplan_batch_tests batch_test.cc)
+  target_link_libraries(dexplan_batch_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+  target_compile_definitions(dexplan_batch_tests PRIVATE
+    DEXPLAN_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs"
+    DEXPLAN_BAD_PLUGIN_DIR="${DEXPLAN_BAD_PLUGIN_DIR}"
+    DEXPLAN_EXE="$<TARGET_FILE:dexplan>")
+  add_dependencies(dexplan_batch_tests dexplan dexplan_bad_plugins robot_free_spheres mechanics_quasistatic
+                   mechanics_quasidynamic task_extrinsic_dexterity task_inhand)
+  dexplan_warnings(dexplan_batch_tests)
+  gtest_discover_tests(dexplan_batch_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS end_to_end TIMEOUT 300)
 endif()

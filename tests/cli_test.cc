@@ -8,30 +8,15 @@
 
 #include <gtest/gtest.h>
 
+#include "command_util.h"
+
 namespace {
 
 namespace fs = std::filesystem;
+using namespace dexplan_test;
 
 const std::string kGood = DEXPLAN_GOOD_PLUGIN_DIR;
 const std::string kBad = DEXPLAN_BAD_PLUGIN_DIR;
-
-struct CommandResult {
-  int status = -1;
-  std::string output;  // stdout and stderr
-};
-
-CommandResult Dexplan(const std::string& args) {
-  CommandResult r;
-  const std::string command = std::string(DEXPLAN_EXE) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  char buffer[4096];
-  std::size_t n = 0;
-  while ((n = fread(buffer, 1, sizeof(buffer), pipe)) > 0) r.output.append(buffer, n);
-  const int status = pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
 
 // A folder with a task file naming the template plugins, built in the test tree.
 class PlanCommand : public testing::Test {

@@ -15,64 +15,19 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "command_util.h"
+
 namespace {
 
 namespace fs = std::filesystem;
+using namespace dexplan_test;
 
 const std::string kConfigs = DEXPLAN_CONFIGS_DIR;
-
-struct CommandResult {
-  int status = -1;
-  std::string output;  // stdout and stderr
-  double seconds = 0;  // wall clock
-};
-
-CommandResult Dexplan(const std::string& args) {
-  CommandResult r;
-  const std::string command = std::string(DEXPLAN_EXE) + " " + args + " 2>&1";
-  const auto start = std::chrono::steady_clock::now();
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  char buffer[4096];
-  std::size_t n = 0;
-  while ((n = fread(buffer, 1, sizeof(buffer), pipe)) > 0) r.output.append(buffer, n);
-  const int status = pclose(pipe);
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-std::string Quote(const fs::path& p) { return "'" + p.string() + "'"; }
 
 nlohmann::json ReadJson(const fs::path& p) {
   std::ifstream in(p);
   return nlohmann::json::parse(in);
 }
-
-// A fresh folder per test, removed afterwards.
-class TempDir {
- public:
-  TempDir() {
-    const testing::TestInfo* info = testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string(info->test_suite_name()) + "_" + info->name();
-    for (char& c : name) {
-      if (c == '/') c = '_';
-    }
-    path_ = fs::temp_directory_path() / ("dexplan_e2e_" + std::to_string(getpid()) + "_" + name);
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
 
 // One shipped task file, with a seed for which the search finds a plan. The budget is far above what the search
 // needs (well under a second in a release build): the run ends by its own iteration limits, never by the clock, so
@@ -96,6 +51,9 @@ const ConfigCase kConfigCases[] = {
     {"inhand_3_fingers", 3, 60},
     {"inhand_4_fingers", 1, 60},
     {"inhand_5_fingers", 2, 60},
+    {"inhand_protocol_3_fingers", 1, 60},
+    {"inhand_protocol_4_fingers", 1, 60},
+    {"inhand_protocol_5_fingers", 1, 60},
 };
 
 class ShippedConfig : public testing::TestWithParam<ConfigCase> {};
@@ -104,7 +62,7 @@ TEST_P(ShippedConfig, PlansAndTheWrittenPlanVerifies) {
   const ConfigCase& c = GetParam();
   const fs::path config = fs::path(kConfigs) / (std::string(c.name) + ".yaml");
   ASSERT_TRUE(fs::exists(config)) << config;
-  TempDir dir;
+  TempDir dir("dexplan_e2e_");
   const fs::path out = dir.path() / "plan";
 
   std::ostringstream args;
@@ -144,7 +102,7 @@ TEST(ShippedConfigs, EveryTaskFileIsPlannedAbove) {
 }
 
 TEST(UnreachableGoal, EndsWithoutAPlanWithinTheBudget) {
-  TempDir dir;
+  TempDir dir("dexplan_e2e_");
   // The goal pose is inside the environment block, so no motion can reach it.
   const fs::path task = dir.path() / "goal_in_block.yaml";
   std::ofstream(task) << "object: {box: {size: [1, 1, 1]}, surface_points: 60}\n"
@@ -167,7 +125,7 @@ TEST(UnreachableGoal, EndsWithoutAPlanWithinTheBudget) {
 }
 
 TEST(Determinism, TheSameSeedGivesTheSamePlan) {
-  TempDir dir;
+  TempDir dir("dexplan_e2e_");
   const fs::path config = fs::path(kConfigs) / "pushing.yaml";
   nlohmann::json plans[2];
   for (int run = 0; run < 2; ++run) {
@@ -217,7 +175,7 @@ class OriginalTaskFolder : public testing::TestWithParam<ConfigCase> {};
 TEST_P(OriginalTaskFolder, PlansAndThePlanVerifies) {
   DEXPLAN_REQUIRE_HIDEX_TASKS();
   const ConfigCase& c = GetParam();
-  TempDir dir;
+  TempDir dir("dexplan_e2e_");
   const fs::path out = dir.path() / "plan";
   const CommandResult r = Dexplan("plan " + Quote(kHidexTasks / c.name) + " --seed " + std::to_string(c.seed) +
                                   " --time-budget " + std::to_string(c.budget_s) + " -q --out " + Quote(out));

@@ -198,21 +198,6 @@ void PrintTask(const TaskSpec& task, const TaskPlugins& plugins) {
             << mcts.final_level2_first_iterations << "/" << mcts.final_level2_iterations << " iterations\n";
 }
 
-std::vector<PluginRecord> PluginRecords(const TaskPlugins& plugins) {
-  std::vector<PluginRecord> records;
-  auto add = [&](const char* kind, const auto& p) {
-    if (!p) return;
-    const auto& library = p.get_deleter().library;
-    const PluginInfo* info = library ? library->Find(p->plugin_id()) : nullptr;
-    records.push_back({kind, p->plugin_id(), info ? info->version : "", p->config()});
-  };
-  add("robot", plugins.robot);
-  add("mechanics", plugins.mechanics);
-  add("task", plugins.task);
-  add("optimizer", plugins.optimizer);
-  return records;
-}
-
 std::string Fixed(double v, int digits) {
   std::ostringstream s;
   s << std::fixed << std::setprecision(digits) << v;

@@ -39,4 +39,27 @@ struct NewPluginOptions {
 };
 int RunNewPlugin(const NewPluginOptions& options);
 
+struct BenchOptions {
+  std::string suite;                    ///< the suite file (empty with --report)
+  std::vector<std::string> report;      ///< --report: results JSONL files or folders to report on instead
+  std::optional<int> seeds;
+  int jobs = 0;                         ///< 0: the number of cores
+  std::optional<double> time_budget_s;
+  std::optional<double> timeout_s;
+  std::string out;                      ///< default: <suite name>.bench in the current folder
+  std::string compare;                  ///< another results JSONL (or folder) to compare with
+  std::string write_manifest;           ///< only write the suite's problems as a manifest here
+};
+int RunBench(const BenchOptions& options);
+
+struct BatchOptions {
+  std::string manifest;
+  std::string shard;                    ///< "i/n"
+  std::optional<std::size_t> index;
+  int jobs = 1;
+  bool in_process = false;              ///< internal: run the one problem in this process (a worker)
+  bool rerun = false;                   ///< run problems again even when their result.json exists
+};
+int RunBatch(const BatchOptions& options);
+
 }  // namespace dexplan::cli

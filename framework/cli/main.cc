@@ -31,6 +31,31 @@ int main(int argc, char** argv) {
   verify_cmd->add_option("plan", verify.plan, "The plan.json to check")->required();
   verify_cmd->add_option("--task", verify.task, "The task it was made for (default: the task file the plan names)");
 
+  dexplan::cli::BenchOptions bench;
+  auto* bench_cmd = app.add_subcommand("bench", "Run a suite of tasks x seeds in worker processes and report on it");
+  bench_cmd->add_option("suite", bench.suite, "The suite file (.yaml), e.g. configs/suites/env.yaml");
+  bench_cmd->add_option("--report", bench.report,
+                        "Report on these results instead (results.jsonl files or folders of result.json files)");
+  bench_cmd->add_option("--seeds", bench.seeds, "Seeds per task (default: the suite's)")->check(CLI::PositiveNumber);
+  bench_cmd->add_option("-j,--jobs", bench.jobs, "Worker processes at once (default: the number of cores)")
+      ->check(CLI::NonNegativeNumber);
+  bench_cmd->add_option("--time-budget", bench.time_budget_s, "Every run's search budget in seconds (default: each task's)");
+  bench_cmd->add_option("--timeout", bench.timeout_s, "Kill a run still going after this many seconds (default: 3 x budget + 30, at least 60)");
+  bench_cmd->add_option("-o,--out", bench.out, "Output folder (default: <suite name>.bench here; an existing one is resumed)");
+  bench_cmd->add_option("--compare", bench.compare, "Put these results (JSONL or folder) side by side with ours");
+  bench_cmd->add_option("--write-manifest", bench.write_manifest,
+                        "Only write the suite's problems to this manifest (JSONL) for dexplan batch");
+
+  dexplan::cli::BatchOptions batch;
+  auto* batch_cmd = app.add_subcommand("batch", "Run problems of a manifest (JSONL), printing one JSON line each");
+  batch_cmd->add_option("manifest", batch.manifest, "The manifest: one JSON problem per line")->required();
+  auto* shard_opt = batch_cmd->add_option("--shard", batch.shard, "Run shard i of n (0 <= i < n): lines i, i+n, i+2n, ...");
+  batch_cmd->add_option("--index", batch.index, "Run only problem k (0-based, counting problem lines)")->excludes(shard_opt);
+  batch_cmd->add_option("-j,--jobs", batch.jobs, "Worker processes at once (default 1)")->check(CLI::PositiveNumber);
+  batch_cmd->add_flag("--rerun", batch.rerun, "Run problems again even when their result.json exists");
+  batch_cmd->add_flag("--in-process", batch.in_process, "Run the problem in this process (what each worker does)")
+      ->group("");
+
   dexplan::cli::NewPluginOptions new_plugin;
   auto* new_cmd = app.add_subcommand("new-plugin", "Make a new plugin folder from a template");
   new_cmd->add_option("kind", new_plugin.kind, "robot, mechanics, task or optimizer")
@@ -51,6 +76,8 @@ int main(int argc, char** argv) {
     if (*plan_cmd) return dexplan::cli::RunPlan(plan);
     if (*verify_cmd) return dexplan::cli::RunVerify(verify);
     if (*new_cmd) return dexplan::cli::RunNewPlugin(new_plugin);
+    if (*bench_cmd) return dexplan::cli::RunBench(bench);
+    if (*batch_cmd) return dexplan::cli::RunBatch(batch);
   } catch (const dexplan::Error& e) {
     std::cerr << "dexplan: " << dexplan::ErrorKindName(e.kind()) << ": " << e.what() << "\n";
     return e.exit_code();

@@ -17,6 +17,17 @@ void MergeConfig(Config& base, const Config& over) {
   }
   for (const auto& [key, value] : over.Entries()) {
     const Config* mine = base.Find(key);
+    if (value.IsNull()) {
+      // null removes the key (to replace one shape by another, say).
+      if (mine == nullptr) continue;
+      std::vector<Config::Entry> kept;
+      for (const auto& entry : base.Entries()) {
+        if (entry.first != key) kept.push_back(entry);
+      }
+      const SourceLocation where = base.location();
+      base = Config::Map(std::move(kept), where);
+      continue;
+    }
     if (mine != nullptr && mine->IsMap() && value.IsMap()) {
       Config merged = *mine;
       MergeConfig(merged, value);

@@ -11,8 +11,8 @@
 
 namespace dexplan {
 
-/// Merges `over` into `base`: maps key by key, recursively; anything else (a value, a list) replaces what `base`
-/// has. Each value keeps the location it was written at.
+/// Merges `over` into `base`: maps key by key, recursively; a null value removes the key; anything else (a value,
+/// a list) replaces what `base` has. Each value keeps the location it was written at.
 void MergeConfig(Config& base, const Config& over);
 
 /// Loads the task at `path`. `set` (null, or a map in the task file's layout, e.g. {object: {mesh: {file: x.stl}}})

@@ -73,4 +73,19 @@ VerifyReport PlanningSetup::Verify(const Plan& plan) const {
   return VerifyPlan(plan, *world_, checker_->object(), *plugins_->robot, *plugins_->mechanics);
 }
 
+std::vector<PluginRecord> PluginRecords(const TaskPlugins& plugins) {
+  std::vector<PluginRecord> records;
+  auto add = [&](const char* kind, const auto& p) {
+    if (!p) return;
+    const auto& library = p.get_deleter().library;
+    const PluginInfo* info = library ? library->Find(p->plugin_id()) : nullptr;
+    records.push_back({kind, p->plugin_id(), info ? info->version : "", p->config()});
+  };
+  add("robot", plugins.robot);
+  add("mechanics", plugins.mechanics);
+  add("task", plugins.task);
+  add("optimizer", plugins.optimizer);
+  return records;
+}
+
 }  // namespace dexplan

@@ -7,6 +7,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "config/task_file.h"
 #include "plan/plan.h"
@@ -39,6 +40,9 @@ class PlanningSetup {
   std::unique_ptr<World> world_;
   std::unique_ptr<FeasibilityChecker> checker_;
 };
+
+/// What each plugin of a task is: kind, id, version and config (for plan.json and run records).
+std::vector<PluginRecord> PluginRecords(const TaskPlugins& plugins);
 
 /// The generator the world of a task is built with: a stream of its own, apart from the search's.
 Rng WorldRng(std::uint64_t seed);

@@ -37,3 +37,8 @@ add_custom_target(dexplan_bad_plugins DEPENDS
 # mechanics tier).
 bad_plugin(unsound_mechanics unsound_mechanics mechanics unsound_mechanics unsound_mechanics.cc)
 add_dependencies(dexplan_bad_plugins bad_unsound_mechanics)
+
+# Mechanics plugins that segfault or hang in their first check (for the process isolation of bench and batch).
+dexplan_add_plugin(bad_crashing_mechanics KIND mechanics SOURCES crashing_mechanics.cc
+                   PLUGINS crashing_mechanics hanging_mechanics OUTPUT_DIRECTORY ${root}/crashing_mechanics NO_INSTALL)
+add_dependencies(dexplan_bad_plugins bad_crashing_mechanics)

@@ -1,0 +1,5 @@
+target_sources(dexplan_framework PRIVATE results.cc report.cc suite.cc runner.cc)
+target_link_libraries(dexplan_framework PRIVATE nlohmann_json::nlohmann_json)
+if(DEXPLAN_BUILD_TESTS)
+  add_subdirectory(test)
+endif()

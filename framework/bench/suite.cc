@@ -1,0 +1,294 @@
+#include "bench/suite.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "config/config_reader.h"
+#include "config/task_source.h"
+#include "config/yaml_config.h"
+#include "dexplan/sdk/errors.h"
+#include "dexplan/sdk/random.h"
+#include "plan/plan_io.h"
+
+namespace dexplan::bench {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+json ConfigToJson(const Config& c) {
+  switch (c.type()) {
+    case Config::Type::kNull: return nullptr;
+    case Config::Type::kBool: return c.AsBool();
+    case Config::Type::kInt: return c.AsInt();
+    case Config::Type::kDouble: return c.AsDouble();
+    case Config::Type::kString: return c.AsString();
+    case Config::Type::kList: {
+      json list = json::array();
+      for (const auto& item : c.AsList()) list.push_back(ConfigToJson(item));
+      return list;
+    }
+    case Config::Type::kMap: {
+      json map = json::object();
+      for (const auto& [key, value] : c.Entries()) map[key] = ConfigToJson(value);
+      return map;
+    }
+  }
+  return nullptr;
+}
+
+// Every value of the tree now counts as written in `file` (at no known line), so relative paths in it resolve
+// against that file's folder.
+void Relocate(Config& c, const std::string& file) {
+  c.set_location(SourceLocation{file, 0, 0});
+  if (c.IsList()) {
+    std::vector<Config> items = c.AsList();
+    for (auto& item : items) Relocate(item, file);
+    c = Config::List(std::move(items), c.location());
+  } else if (c.IsMap()) {
+    std::vector<Config::Entry> entries = c.Entries();
+    for (auto& [key, value] : entries) Relocate(value, file);
+    c = Config::Map(std::move(entries), c.location());
+  }
+}
+
+std::string Relative(const std::string& path, const std::string& folder) {
+  const fs::path p = fs::path(path).lexically_normal();
+  const fs::path rel = p.lexically_relative(fs::path(folder).lexically_normal());
+  if (!rel.empty() && *rel.begin() != "..") return rel.string();
+  return p.string();
+}
+
+std::string Absolute(const std::string& path, const std::string& folder) {
+  fs::path p(path);
+  if (p.is_relative()) p = fs::path(folder) / p;
+  return p.lexically_normal().string();
+}
+
+Pose ReadPoseValue(const MapReader& r, const std::string& key) {
+  const Eigen::VectorXd v = r.RequiredVector(key, 7);
+  if (std::abs(v.tail<4>().norm() - 1.0) > 1e-3) {
+    throw ConfigError(r.Required(key).location(),
+                      "'" + key + "' is [x, y, z, qx, qy, qz, qw]; its quaternion must be a unit quaternion");
+  }
+  return Pose::FromVector(v);
+}
+
+json PoseJson(const Pose& p) {
+  const auto v = p.ToVector();
+  return json(std::vector<double>(v.data(), v.data() + v.size()));
+}
+
+// The overrides a suite entry and a manifest line share.
+void ReadOverrides(const MapReader& r, Problem& p) {
+  if (r.Has("time_budget_s")) p.time_budget_s = r.RequiredNumber("time_budget_s", 0.001, 1e6);
+  if (r.Has("start")) p.start = ReadPoseValue(r, "start");
+  if (r.Has("goal")) p.goal = ReadPoseValue(r, "goal");
+  if (r.Has("goal_threshold")) p.goal_threshold = r.RequiredNumber("goal_threshold", 0.0, 1e6);
+  if (r.Has("timeout_s")) p.timeout_s = r.RequiredNumber("timeout_s", 1.0, 1e7);
+  if (const Config* set = r.Optional("set")) {
+    if (!set->IsMap()) throw ConfigError(set->location(), "'set' must be a map in the task file's layout");
+    p.set = *set;
+  }
+}
+
+}  // namespace
+
+double DefaultTimeout(double time_budget_s) { return std::max(60.0, 3.0 * time_budget_s + 30.0); }
+
+json ProblemToJson(const Problem& p, const std::string& manifest_folder) {
+  json j;
+  j["id"] = p.id;
+  j["group"] = p.group;
+  j["task"] = Relative(p.task, manifest_folder);
+  j["seed"] = p.seed;
+  if (p.time_budget_s) j["time_budget_s"] = *p.time_budget_s;
+  if (p.start) j["start"] = PoseJson(*p.start);
+  if (p.goal) j["goal"] = PoseJson(*p.goal);
+  if (p.goal_threshold) j["goal_threshold"] = *p.goal_threshold;
+  if (!p.set.IsNull()) {
+    j["set"] = ConfigToJson(p.set);
+    if (!p.set_file.empty()) j["set_file"] = Relative(p.set_file, manifest_folder);
+  }
+  j["out"] = Relative(p.out, manifest_folder);
+  if (p.timeout_s > 0) j["timeout_s"] = p.timeout_s;
+  return j;
+}
+
+std::vector<Problem> ReadManifest(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("cannot read the manifest " + path + "; give a JSONL file with one problem per line");
+  const std::string folder = fs::absolute(fs::path(path)).parent_path().string();
+  std::vector<Problem> problems;
+  std::set<std::string> ids;
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    const std::string where = path + ":" + std::to_string(number);
+    if (line[first] != '{') throw InputError(where + ": a manifest line is one JSON object, {\"task\": ..., \"seed\": ...}");
+    // Parsed as YAML (JSON is YAML's flow style) so values keep file:line:column for messages.
+    const Config root = ParseYaml(std::string(static_cast<std::size_t>(number - 1), '\n') + line, path);
+    const MapReader r(root, "the manifest line",
+                      {"id", "group", "task", "seed", "time_budget_s", "start", "goal", "goal_threshold", "set",
+                       "set_file", "out", "timeout_s"});
+    Problem p;
+    p.task = Absolute(r.RequiredString("task"), folder);
+    p.seed = static_cast<std::uint64_t>(r.Integer("seed", 1, 0, 9.007e15));
+    const std::string stem = fs::path(p.task).filename() == "setup.yaml" ? fs::path(p.task).parent_path().filename().string()
+                                                                         : fs::path(p.task).stem().string();
+    p.group = r.String("group", stem);
+    p.id = r.String("id", p.group + "/" + std::to_string(p.seed));
+    ReadOverrides(r, p);
+    if (r.Has("set_file")) {
+      p.set_file = Absolute(r.RequiredString("set_file"), folder);
+      Relocate(p.set, p.set_file);
+    }
+    p.out = Absolute(r.String("out", "runs/" + p.id), folder);
+    if (!ids.insert(p.id).second) {
+      throw InputError(where + ": the id '" + p.id + "' is used twice; every problem needs its own id (and out)");
+    }
+    problems.push_back(std::move(p));
+  }
+  return problems;
+}
+
+void WriteManifest(const std::string& path, const std::vector<Problem>& problems) {
+  const std::string folder = fs::absolute(fs::path(path)).parent_path().string();
+  std::string text;
+  for (const auto& p : problems) text += ProblemToJson(p, folder).dump() + "\n";
+  WriteFileAtomically(path, text);
+}
+
+TaskSpec LoadProblemTask(const Problem& problem) {
+  TaskSpec task = LoadTaskSource(problem.task, problem.set);
+  task.search.seed = problem.seed;
+  if (problem.time_budget_s) task.search.time_budget_s = *problem.time_budget_s;
+  if (problem.start) task.start = *problem.start;
+  if (problem.goal) task.goal = *problem.goal;
+  if (problem.goal_threshold) task.search.rrt.goal_threshold = *problem.goal_threshold;
+  return task;
+}
+
+namespace {
+
+struct Entry {
+  Problem base;
+  int seeds = 0;
+  std::uint64_t first_seed = 1;
+  bool random_orientations = false;
+  std::optional<double> goal_threshold_deg;
+};
+
+void ReadSuite(const std::string& file, std::vector<Entry>& entries, std::vector<std::string>& stack) {
+  const std::string absolute = fs::weakly_canonical(fs::absolute(file)).string();
+  if (std::find(stack.begin(), stack.end(), absolute) != stack.end()) {
+    throw InputError("the suite " + file + " includes itself (through " + stack.back() + ")");
+  }
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) throw InputError("suite file " + file + " does not exist");
+  stack.push_back(absolute);
+  const Config root = LoadYamlFile(file);
+  const MapReader r(root, "the suite", {"name", "seeds", "first_seed", "time_budget_s", "include", "tasks"});
+  const std::string folder = fs::path(absolute).parent_path().string();
+  const int default_seeds = static_cast<int>(r.Integer("seeds", 20, 1, 1e6));
+  const auto default_first = static_cast<std::uint64_t>(r.Integer("first_seed", 1, 0, 9.007e15));
+  std::optional<double> default_budget;
+  if (r.Has("time_budget_s")) default_budget = r.RequiredNumber("time_budget_s", 0.001, 1e6);
+  for (const std::string& include : r.StringList("include")) {
+    ReadSuite(Absolute(include, folder), entries, stack);
+  }
+  if (const Config* tasks = r.Optional("tasks")) {
+    if (!tasks->IsList()) throw ConfigError(tasks->location(), "'tasks' must be a list of {task: file, ...}");
+    for (const Config& item : tasks->AsList()) {
+      const MapReader t(item, "a suite task",
+                        {"task", "name", "seeds", "first_seed", "time_budget_s", "start", "goal", "goal_threshold",
+                         "goal_threshold_deg", "random", "set", "timeout_s"});
+      Entry e;
+      const std::string written = t.RequiredString("task");
+      e.base.task = Absolute(written, folder);
+      if (!fs::exists(e.base.task, ec)) {
+        throw ConfigError(t.Required("task").location(),
+                          "task '" + written + "' does not exist (relative to the suite, so " + e.base.task + ")");
+      }
+      const fs::path tp(e.base.task);
+      const std::string stem = fs::is_directory(tp, ec) ? tp.filename().string()
+                               : tp.filename() == "setup.yaml" ? tp.parent_path().filename().string()
+                                                               : tp.stem().string();
+      e.base.group = t.String("name", stem);
+      e.seeds = static_cast<int>(t.Integer("seeds", default_seeds, 1, 1e6));
+      e.first_seed = static_cast<std::uint64_t>(t.Integer("first_seed", static_cast<double>(default_first), 0, 9.007e15));
+      e.base.time_budget_s = default_budget;
+      ReadOverrides(t, e.base);
+      if (!e.base.set.IsNull()) e.base.set_file = absolute;
+      if (t.Has("goal_threshold_deg")) e.goal_threshold_deg = t.RequiredNumber("goal_threshold_deg", 0.0, 180.0);
+      if (const Config* random = t.Optional("random")) {
+        const MapReader rr(*random, "'random'", {"orientations"});
+        rr.RequiredString("orientations", {"so3"});
+        e.random_orientations = true;
+      }
+      for (const Entry& other : entries) {
+        if (other.base.group == e.base.group) {
+          throw ConfigError(t.Required("task").location(),
+                            "two suite tasks are named '" + e.base.group + "'; give one of them a 'name'");
+        }
+      }
+      entries.push_back(std::move(e));
+    }
+  }
+  stack.pop_back();
+}
+
+}  // namespace
+
+std::vector<Problem> ExpandSuite(const std::string& suite_file, const std::string& out_folder,
+                                 const ExpandOptions& options) {
+  std::vector<Entry> entries;
+  std::vector<std::string> stack;
+  ReadSuite(suite_file, entries, stack);
+  if (entries.empty()) throw InputError("the suite " + suite_file + " lists no tasks; add 'tasks: [{task: file}]'");
+  const std::string out = fs::absolute(out_folder).lexically_normal().string();
+  std::vector<Problem> problems;
+  for (const Entry& e : entries) {
+    // The goal threshold as an angle needs the task's rotation weight, random orientations its start and goal.
+    std::optional<TaskSpec> task;
+    if (e.goal_threshold_deg || e.random_orientations) task = LoadTaskSource(e.base.task, e.base.set);
+    const int seeds = options.seeds.value_or(e.seeds);
+    for (int k = 0; k < seeds; ++k) {
+      Problem p = e.base;
+      p.seed = e.first_seed + static_cast<std::uint64_t>(k);
+      p.id = p.group + "/" + std::to_string(p.seed);
+      p.out = (fs::path(out) / "runs" / p.group / std::to_string(p.seed)).string();
+      if (options.time_budget_s) p.time_budget_s = options.time_budget_s;
+      if (options.timeout_s) p.timeout_s = *options.timeout_s;
+      if (e.goal_threshold_deg) {
+        p.goal_threshold = task->search.rrt.rotation_weight * *e.goal_threshold_deg * M_PI / 180.0;
+      }
+      if (e.random_orientations) {
+        // Drawn from the run's seed on a stream of their own, and written into the manifest, so that the
+        // manifest alone reproduces the run.
+        Rng rng(p.seed ^ 0x9e3779b97f4a7c15ULL);
+        Pose start = p.start.value_or(task->start);
+        Pose goal = p.goal.value_or(task->goal);
+        start.orientation = rng.UniformRotation();
+        goal.orientation = rng.UniformRotation();
+        p.start = start;
+        p.goal = goal;
+      }
+      problems.push_back(std::move(p));
+    }
+  }
+  return problems;
+}
+
+}  // namespace dexplan::bench
