@@ -208,13 +208,21 @@ json PlanToJson(const Plan& plan, bool include_timings) {
   j["summary"] = {{"steps", plan.steps.size()},
                   {"relocations", plan.relocations},
                   {"environment_contact_changes", plan.environment_contact_changes}};
+  json history = json::array();
+  json history_s = json::array();
+  for (const RewardSample& r : plan.stats.reward_history) {
+    history.push_back({r.iteration, r.reward, r.best_reward});
+    history_s.push_back(r.seconds);
+  }
   j["search"] = {{"level1_iterations", plan.stats.level1_iterations}, {"level1_nodes", plan.stats.level1_nodes},
-                 {"rrt_nodes", plan.stats.rrt_nodes}, {"level2_searches", plan.stats.level2_searches}};
+                 {"rrt_nodes", plan.stats.rrt_nodes}, {"level2_searches", plan.stats.level2_searches},
+                 {"reward_history", history}};
   if (!plan.optimizer_message.empty()) j["optimizer"] = plan.optimizer_message;
   if (include_timings) {
     j["timings"] = {{"time_to_first_plan_s", plan.stats.time_to_first_plan_s},
                     {"total_time_s", plan.stats.total_time_s},
-                    {"stopped_by_budget", plan.stats.stopped_by_budget}};
+                    {"stopped_by_budget", plan.stats.stopped_by_budget},
+                    {"reward_history_s", history_s}};
   }
   return j;
 }
@@ -298,12 +306,20 @@ Plan PlanFromJson(const json& j, const std::string& file) {
     plan.stats.level1_nodes = search.value("level1_nodes", 0);
     plan.stats.rrt_nodes = search.value("rrt_nodes", 0);
     plan.stats.level2_searches = search.value("level2_searches", 0);
+    for (const json& r : search.value("reward_history", json::array())) {
+      if (!r.is_array() || r.size() != 3) throw InputError(file + ": search.reward_history entries are [iteration, reward, best]");
+      plan.stats.reward_history.push_back({r[0].get<int>(), r[1].get<double>(), r[2].get<double>(), 0.0});
+    }
   }
   if (j.contains("timings")) {
     const json& timings = j["timings"];
     plan.stats.time_to_first_plan_s = timings.value("time_to_first_plan_s", -1.0);
     plan.stats.total_time_s = timings.value("total_time_s", 0.0);
     plan.stats.stopped_by_budget = timings.value("stopped_by_budget", false);
+    const json seconds = timings.value("reward_history_s", json::array());
+    for (std::size_t k = 0; k < seconds.size() && k < plan.stats.reward_history.size(); ++k) {
+      plan.stats.reward_history[k].seconds = seconds[k].get<double>();
+    }
   }
   plan.optimizer_message = j.value("optimizer", "");
   return plan;

@@ -267,7 +267,9 @@ void Level1Search::Grow(int from, int iterations, Rng& rng, const Deadline& dead
       }
       node = best;
     }
-    Backpropagate(node, Evaluate(node, rng, deadline));
+    const double reward = Evaluate(node, rng, deadline);
+    Backpropagate(node, reward);
+    reward_history_.push_back({iterations_, reward, std::max(reward, best_.found ? best_.reward : 0.0), Seconds(started_)});
     if (progress_ && Seconds(last_progress_) > 0.25) {
       last_progress_ = Deadline::Clock::now();
       progress_({Seconds(started_), iterations_, rrt_.size(), evaluated_, best_.reward});
@@ -313,6 +315,7 @@ SearchOutcome Level1Search::Run(Rng& rng, const Deadline& deadline, const Progre
   best_.stats.level1_nodes = static_cast<int>(nodes_.size());
   best_.stats.rrt_nodes = rrt_.size();
   best_.stats.level2_searches = evaluated_;
+  best_.stats.reward_history = reward_history_;
   return best_;
 }
 

@@ -44,6 +44,14 @@ struct SearchProgress {
 };
 using ProgressCallback = std::function<void(const SearchProgress&)>;
 
+/// The reward of one Level-1 iteration (0 when its rollout reached no plan), and the best so far.
+struct RewardSample {
+  int iteration = 0;
+  double reward = 0.0;
+  double best_reward = 0.0;
+  double seconds = 0.0;  ///< since the start of the search
+};
+
 struct SearchStats {
   double time_to_first_plan_s = -1.0;
   double total_time_s = 0.0;
@@ -52,6 +60,8 @@ struct SearchStats {
   int rrt_nodes = 0;
   int level2_searches = 0;
   bool stopped_by_budget = false;
+  /// One sample per Level-1 iteration, in order.
+  std::vector<RewardSample> reward_history;
 };
 
 struct SearchOutcome {
@@ -118,6 +128,7 @@ class Level1Search {
   Deadline::Clock::time_point started_;
   int iterations_ = 0;
   int evaluated_ = 0;
+  std::vector<RewardSample> reward_history_;
   ProgressCallback progress_;
   Deadline::Clock::time_point last_progress_;
 };

@@ -78,8 +78,10 @@ Twist BodyTwistTowards(const Pose& from, const Pose& to) {
 }
 
 double AngleBetween(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
-  const double d = std::abs(a.normalized().dot(b.normalized()));
-  return 2.0 * std::acos(std::min(1.0, d));
+  // From the relative rotation's vector and scalar parts: atan2 stays exact near zero, where acos of a dot product
+  // rounded just below 1 would give an angle of about 1e-8 between a rotation and itself.
+  const Eigen::Quaterniond r = a.normalized().conjugate() * b.normalized();
+  return 2.0 * std::atan2(r.vec().norm(), std::abs(r.w()));
 }
 
 double PoseDistance(const Pose& a, const Pose& b, double translation_weight, double rotation_weight) {

@@ -76,5 +76,21 @@ TEST(Se3, DistanceAndSteering) {
   EXPECT_NEAR(AngleBetween(a.orientation, Eigen::Quaterniond(-1, 0, 0, 0)), 0.0, 1e-12);  // q and -q
 }
 
+TEST(AngleBetween, IsExactlyZeroBetweenARotationAndItself) {
+  // The verifier requires a relocation to leave the object exactly where it is (within 1e-9): the angle between a
+  // rotation and itself must not come out as acos(1 - eps) ~ 1e-8.
+  Rng rng(7);
+  for (int k = 0; k < 1000; ++k) {
+    const Eigen::Quaterniond q = rng.UniformRotation();
+    EXPECT_EQ(AngleBetween(q, q), 0.0);
+    EXPECT_EQ(PoseDistance(Pose(Vector3(1, 2, 3), q), Pose(Vector3(1, 2, 3), q), 1.0, 1.0), 0.0);
+    EXPECT_NEAR(AngleBetween(q, Eigen::Quaterniond(-q.coeffs())), 0.0, 1e-15);  // q and -q
+  }
+  const Eigen::Quaterniond a(Eigen::AngleAxisd(0.3, Vector3(1, 2, 2).normalized()));
+  const Eigen::Quaterniond b = a * Eigen::Quaterniond(Eigen::AngleAxisd(1e-7, Vector3::UnitX()));
+  EXPECT_NEAR(AngleBetween(a, b), 1e-7, 1e-15);
+  EXPECT_NEAR(AngleBetween(a, a * Eigen::Quaterniond(Eigen::AngleAxisd(M_PI - 1e-3, Vector3::UnitY()))), M_PI - 1e-3, 1e-12);
+}
+
 }  // namespace
 }  // namespace dexplan
