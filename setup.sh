@@ -20,7 +20,13 @@ packages=(
   libglpk-dev                             # LP reference in the solver property tests
   parallel                                # GNU parallel: the batch test spreads a manifest over it
   libbenchmark-dev                        # dexplan's micro-benchmarks
+  chromium                                # the plan viewer's browser test (headless)
 )
+# Node.js bundles the plan viewer at build time: Debian's nodejs and npm, unless a Node with npm is installed
+# already (from another package source, say).
+if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
+  packages+=(nodejs npm)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -28,8 +34,22 @@ for p in "${packages[@]}"; do
   [ "$status" = "install ok installed" ] || missing+=("$p")
 done
 
+here=$(cd "$(dirname "$0")" && pwd)
+# The viewer's npm packages, exactly as pinned in its package-lock.json, into framework/viewer/node_modules.
+install_viewer_packages() {
+  local viewer="$here/framework/viewer"
+  local stamp="$viewer/node_modules/.package-lock.json"
+  if [ -f "$stamp" ] && [ "$stamp" -nt "$viewer/package-lock.json" ]; then
+    echo "setup: the viewer's npm packages are installed"
+    return
+  fi
+  echo "setup: installing the viewer's npm packages (npm ci)"
+  (cd "$viewer" && npm ci --no-audit --no-fund --loglevel=error)
+}
+
 if [ ${#missing[@]} -eq 0 ]; then
   echo "setup: all ${#packages[@]} packages are installed"
+  install_viewer_packages
   exit 0
 fi
 
@@ -42,4 +62,5 @@ echo "setup: installing ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
 $sudo apt-get update -q
 $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+install_viewer_packages
 echo "setup: done"

@@ -6,3 +6,13 @@ if(DEXPLAN_BUILD_TESTS AND DEXPLAN_BUILD_PLUGINS)
   add_test(NAME examples.plan_a_task COMMAND plan_a_task ${PROJECT_SOURCE_DIR}/configs/pushing.yaml)
   set_tests_properties(examples.plan_a_task PROPERTIES PASS_REGULAR_EXPRESSION "ok: [0-9]+ steps verified")
 endif()
+
+# The GNU parallel example on its tiny suite: the merged report must count all four runs as found.
+if(DEXPLAN_BUILD_TESTS AND DEXPLAN_BUILD_PLUGINS)
+  add_test(NAME examples.batch_run_parallel
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch/run-parallel.sh ${CMAKE_CURRENT_SOURCE_DIR}/batch/tiny-suite.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/batch-example 2)
+  set_tests_properties(examples.batch_run_parallel PROPERTIES
+    ENVIRONMENT "DEXPLAN=$<TARGET_FILE:dexplan>"
+    PASS_REGULAR_EXPRESSION "\\| all \\| 4 \\| 100\\.0 % \\(4/4\\)" TIMEOUT 300)
+endif()

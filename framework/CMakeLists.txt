@@ -18,6 +18,7 @@ add_subdirectory(motion)
 add_subdirectory(search)
 add_subdirectory(plan)
 add_subdirectory(bench)
+add_subdirectory(viewer)
 
 add_executable(dexplan cli/main.cc cli/commands.cc cli/bench_commands.cc)
 target_link_libraries(dexplan PRIVATE dexplan_framework CLI11::CLI11 spdlog::spdlog)

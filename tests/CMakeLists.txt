@@ -100,4 +100,12 @@ if(DEXPLAN_BUILD_PLUGINS)
                    mechanics_quasidynamic task_extrinsic_dexterity task_inhand)
   dexplan_warnings(dexplan_batch_tests)
   gtest_discover_tests(dexplan_batch_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS end_to_end TIMEOUT 300)
+
+  # The plan viewer in Debian's chromium, headless (skipped, saying why, without chromium). Its screenshot of the
+  # last step is the one in the README (docs/images/viewer.png).
+  add_test(NAME viewer.browser
+           COMMAND ${DEXPLAN_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/browser_test.mjs $<TARGET_FILE:dexplan>
+                   ${PROJECT_SOURCE_DIR}/configs/pick_card.yaml ${CMAKE_CURRENT_BINARY_DIR}/viewer-test
+                   ${CMAKE_CURRENT_BINARY_DIR}/viewer-test.png)
+  set_tests_properties(viewer.browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS end_to_end)
 endif()

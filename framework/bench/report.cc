@@ -546,13 +546,46 @@ std::string SuccessCurveSvg(const std::vector<RunRecord>& records, const std::st
   return svg;
 }
 
+namespace {
+
+// Links to each run's plan page (plan.html in its folder), relative to the report, a line per group; runs without
+// a page (no plan, a crash) are listed by seed and status.
+std::string RunLinks(const std::vector<RunRecord>& records, const std::string& folder) {
+  std::vector<std::string> groups;
+  for (const auto& r : records) {
+    if (std::find(groups.begin(), groups.end(), r.group) == groups.end()) groups.push_back(r.group);
+  }
+  std::string text = "\n## Runs\n\nEach run's plan, in the viewer (`plan.html` in the run's folder):\n\n";
+  const fs::path base = fs::absolute(folder).lexically_normal();
+  for (const auto& group : groups) {
+    text += "- " + Cell(group) + ":";
+    for (const auto& r : records) {
+      if (r.group != group) continue;
+      const std::string seed = std::to_string(r.seed);
+      const fs::path page = fs::path(r.out) / "plan.html";
+      std::error_code ec;
+      if (!r.out.empty() && r.status == RunStatus::kFound && fs::is_regular_file(page, ec)) {
+        fs::path link = page.lexically_normal().lexically_relative(base);
+        if (link.empty()) link = page;
+        text += " [" + seed + "](" + link.generic_string() + ")";
+      } else {
+        text += " " + seed + " (" + RunStatusName(r.status) + ")";
+      }
+    }
+    text += "\n";
+  }
+  return text;
+}
+
+}  // namespace
+
 void WriteReport(const std::vector<RunRecord>& records, const std::vector<RunRecord>* compare,
                  const std::string& folder, const std::string& title) {
   std::error_code ec;
   fs::create_directories(folder, ec);
   if (ec) throw InputError("cannot create the report folder " + folder + ": " + ec.message());
   const fs::path dir(folder);
-  WriteFileAtomically((dir / "report.md").string(), ReportMarkdown(records, compare, title));
+  WriteFileAtomically((dir / "report.md").string(), ReportMarkdown(records, compare, title) + RunLinks(records, folder));
   // Names that are not UTF-8 (from hand-made records) are replaced rather than failing the whole report.
   WriteFileAtomically((dir / "report.json").string(),
                       ReportJson(records, compare).dump(2, ' ', false, json::error_handler_t::replace) + "\n");

@@ -19,6 +19,7 @@
 #include "plan/plan_io.h"
 #include "plan/session.h"
 #include "plugin_host/task_plugins.h"
+#include "viewer/view.h"
 
 extern char** environ;
 
@@ -95,6 +96,7 @@ RunRecord RunProblemInProcess(const Problem& problem) {
       r.message = "the plan found fails verification (" + report.Summary(3) + "); kept as rejected-plan.json";
     } else {
       WritePlanFiles(plan, problem.out);
+      WritePlanHtml(plan, setup.world(), (fs::path(problem.out) / "plan.html").string());
       r.status = RunStatus::kFound;
       r.exit_code = 0;
       r.time_to_first_plan_s = plan.stats.time_to_first_plan_s;

@@ -1,10 +1,12 @@
 // dexplan bench and dexplan batch.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <thread>
 
 #include "bench/report.h"
 #include "bench/results.h"
@@ -147,10 +149,9 @@ int RunBench(const BenchOptions& options) {
   for (std::size_t k = 0; k < indices.size(); ++k) indices[k] = k;
 
   PoolOptions pool;
-  pool.jobs = options.jobs;
-  std::cout << "dexplan bench: " << problems.size() << " runs of " << options.suite << " with "
-            << (options.jobs > 0 ? std::to_string(options.jobs) : std::string("one per core")) << " worker"
-            << (options.jobs == 1 ? "" : "s") << "; results in " << out << std::endl;
+  pool.jobs = options.jobs > 0 ? options.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  std::cout << "dexplan bench: " << problems.size() << " runs of " << options.suite << " with " << pool.jobs
+            << " worker process" << (pool.jobs == 1 ? "" : "es") << "; results in " << out << std::endl;
   std::size_t done = 0;
   pool.on_done = [&](const RunRecord& r, bool skipped) {
     ++done;

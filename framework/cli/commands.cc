@@ -19,6 +19,8 @@
 #include "dexplan/sdk/errors.h"
 #include "plugin_host/plugin_host.h"
 #include "plugin_host/task_plugins.h"
+#include "viewer/view.h"
+#include "world/world.h"
 
 extern char** environ;
 
@@ -273,6 +275,7 @@ int RunPlan(const PlanOptions& options) {
     return 3;
   }
   WritePlanFiles(plan, out);
+  WritePlanHtml(plan, setup.world(), (fs::path(out) / "plan.html").string());
   std::cout << "result       plan found: " << plan.steps.size() << " steps, " << plan.relocations
             << " finger relocation" << (plan.relocations == 1 ? "" : "s") << ", "
             << plan.environment_contact_changes << " environment contact change"
@@ -283,7 +286,7 @@ int RunPlan(const PlanOptions& options) {
             << "verified     " << report.Summary() << "\n";
   if (!plan.optimizer_message.empty()) std::cout << "optimizer    " << plan.optimizer_message << "\n";
   std::cout << "written      " << (fs::path(out) / "plan.json").string() << ", "
-            << (fs::path(out) / "output.csv").string() << "\n";
+            << (fs::path(out) / "output.csv").string() << ", " << (fs::path(out) / "plan.html").string() << "\n";
   return 0;
 }
 
@@ -344,6 +347,31 @@ int RunNewPlugin(const NewPluginOptions& options) {
   int status = 0;
   waitpid(pid, &status, 0);
   return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? 0 : 2;
+}
+
+int RunView(const ViewOptions& options) {
+  const Plan plan = ReadPlanFile(options.plan);
+  const std::string task_path = options.task.empty() ? plan.task_file : options.task;
+  if (task_path.empty()) throw InputError(options.plan + " names no task file; give it with --task");
+  TaskSpec task = LoadTaskSource(task_path);
+  task.search.seed = plan.seed;  // the world of the run (surface points are drawn from its seed)
+  Rng rng = WorldRng(task.search.seed);
+  const std::unique_ptr<World> world = World::Build(task, rng);
+  const std::string out =
+      options.out.empty() ? (fs::path(options.plan).parent_path() / "plan.html").string() : options.out;
+  WritePlanHtml(plan, *world, out);
+  std::cout << "written      " << out << "\n";
+  if (!options.open) return 0;
+  // The desktop's browser, detached: dexplan does not wait for it.
+  std::vector<std::string> args = {"xdg-open", out};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawnp(&pid, "xdg-open", nullptr, nullptr, argv.data(), environ) != 0) {
+    std::cout << "open it in a browser: file://" << fs::absolute(out).string() << " (xdg-open is not available)\n";
+  }
+  return 0;
 }
 
 }  // namespace dexplan::cli

@@ -39,6 +39,14 @@ struct NewPluginOptions {
 };
 int RunNewPlugin(const NewPluginOptions& options);
 
+struct ViewOptions {
+  std::string plan;
+  std::string task;  ///< the task the plan was made for; default: the one plan.json names
+  std::string out;   ///< default: plan.html beside plan.json
+  bool open = false; ///< open it with xdg-open
+};
+int RunView(const ViewOptions& options);
+
 struct BenchOptions {
   std::string suite;                    ///< the suite file (empty with --report)
   std::vector<std::string> report;      ///< --report: results JSONL files or folders to report on instead

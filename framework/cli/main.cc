@@ -31,6 +31,13 @@ int main(int argc, char** argv) {
   verify_cmd->add_option("plan", verify.plan, "The plan.json to check")->required();
   verify_cmd->add_option("--task", verify.task, "The task it was made for (default: the task file the plan names)");
 
+  dexplan::cli::ViewOptions view;
+  auto* view_cmd = app.add_subcommand("view", "Write a plan's self-contained HTML page (3D, plots), and open it");
+  view_cmd->add_option("plan", view.plan, "The plan.json to show")->required();
+  view_cmd->add_option("--task", view.task, "The task it was made for (default: the task file the plan names)");
+  view_cmd->add_option("-o,--out", view.out, "The page to write (default: plan.html beside plan.json)");
+  view_cmd->add_flag("--open", view.open, "Open the page in the desktop's browser (xdg-open)");
+
   dexplan::cli::BenchOptions bench;
   auto* bench_cmd = app.add_subcommand("bench", "Run a suite of tasks x seeds in worker processes and report on it");
   bench_cmd->add_option("suite", bench.suite, "The suite file (.yaml), e.g. configs/suites/env.yaml");
@@ -76,6 +83,7 @@ int main(int argc, char** argv) {
     if (*plan_cmd) return dexplan::cli::RunPlan(plan);
     if (*verify_cmd) return dexplan::cli::RunVerify(verify);
     if (*new_cmd) return dexplan::cli::RunNewPlugin(new_plugin);
+    if (*view_cmd) return dexplan::cli::RunView(view);
     if (*bench_cmd) return dexplan::cli::RunBench(bench);
     if (*batch_cmd) return dexplan::cli::RunBatch(batch);
   } catch (const dexplan::Error& e) {

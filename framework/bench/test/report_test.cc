@@ -377,7 +377,16 @@ TEST(WriteReport, WritesTheThreeFilesIntoANewFolder) {
     text << in.rdbuf();
     return text.str();
   };
-  EXPECT_EQ(read("report.md"), ReportMarkdown(ours, &theirs, "weekly"));
+  // The tables, then a line per group linking each run's plan page (runs without one by seed and status).
+  const std::string markdown = read("report.md");
+  const std::string tables = ReportMarkdown(ours, &theirs, "weekly");
+  EXPECT_EQ(markdown.substr(0, tables.size()), tables);
+  EXPECT_NE(markdown.find("\n## Runs\n"), std::string::npos) << markdown;
+  const std::size_t peg = markdown.find("\n- peg: ");
+  ASSERT_NE(peg, std::string::npos) << markdown;
+  const std::string peg_line = markdown.substr(peg + 1, markdown.find('\n', peg + 1) - peg - 1);
+  EXPECT_NE(peg_line.find(" (crash)"), std::string::npos) << peg_line;
+  EXPECT_NE(peg_line.find(" (timeout)"), std::string::npos) << peg_line;
   EXPECT_EQ(read("success.svg"), SuccessCurveSvg(ours, "weekly"));
   const std::string report = read("report.json");
   EXPECT_EQ(json::parse(report), ReportJson(ours, &theirs));

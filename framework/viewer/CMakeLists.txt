@@ -1,0 +1,26 @@
+# The plan viewer: the page's script (src/, npm packages pinned in package-lock.json, installed by setup.sh) bundled
+# by esbuild into one file at build time and compiled into the library as a string.
+find_program(DEXPLAN_NODE node)
+if(NOT DEXPLAN_NODE)
+  message(FATAL_ERROR "dexplan's plan viewer is bundled with Node.js, which was not found: run ./setup.sh (it installs "
+                      "Node and the viewer's npm packages), or install nodejs and run 'npm ci' in framework/viewer")
+endif()
+if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/node_modules/esbuild)
+  message(FATAL_ERROR "the viewer's npm packages are not installed: run ./setup.sh, or 'npm ci' in "
+                      "${CMAKE_CURRENT_SOURCE_DIR}")
+endif()
+file(GLOB viewer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*)
+set(bundle_js ${CMAKE_CURRENT_BINARY_DIR}/viewer_bundle.js)
+set(bundle_cc ${CMAKE_CURRENT_BINARY_DIR}/viewer_bundle.cc)
+add_custom_command(OUTPUT ${bundle_js}
+  COMMAND ${DEXPLAN_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/build.mjs --out ${bundle_js}
+  DEPENDS ${viewer_sources} ${CMAKE_CURRENT_SOURCE_DIR}/build.mjs ${CMAKE_CURRENT_SOURCE_DIR}/package-lock.json
+  COMMENT "Bundling the plan viewer's script")
+add_custom_command(OUTPUT ${bundle_cc}
+  COMMAND ${CMAKE_COMMAND} -DIN=${bundle_js} -DOUT=${bundle_cc} -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_bundle.cmake
+  DEPENDS ${bundle_js} ${CMAKE_CURRENT_SOURCE_DIR}/embed_bundle.cmake
+  COMMENT "Embedding the plan viewer's script")
+# The library is defined one folder up: the rule runs through a target of this folder.
+add_custom_target(dexplan_viewer_bundle DEPENDS ${bundle_cc})
+add_dependencies(dexplan_framework dexplan_viewer_bundle)
+target_sources(dexplan_framework PRIVATE view.cc ${bundle_cc})

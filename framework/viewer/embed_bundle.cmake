@@ -1,0 +1,17 @@
+# Writes the bundled viewer script into a C++ source: cmake -DIN=bundle.js -DOUT=bundle.cc -P embed_bundle.cmake
+file(READ "${IN}" script)
+string(FIND "${script}" ")dexplan_js\"" clash)
+if(NOT clash EQUAL -1)
+  message(FATAL_ERROR "${IN} contains the raw string delimiter )dexplan_js\"")
+endif()
+# Raw string literals have an implementation limit per piece on some compilers: split into 16 KB pieces.
+string(LENGTH "${script}" length)
+set(pieces "")
+set(offset 0)
+while(offset LESS length)
+  string(SUBSTRING "${script}" ${offset} 16000 piece)
+  string(APPEND pieces "R\"dexplan_js(${piece})dexplan_js\"\n")
+  math(EXPR offset "${offset} + 16000")
+endwhile()
+file(WRITE "${OUT}.tmp" "// Generated from ${IN} by embed_bundle.cmake; do not edit.\nnamespace dexplan::viewer_internal {\nextern const char* const kBundle;\nconst char* const kBundle =\n${pieces};\n}  // namespace dexplan::viewer_internal\n")
+file(RENAME "${OUT}.tmp" "${OUT}")
