@@ -166,6 +166,14 @@ double Level1Search::Evaluate(int leaf, Rng& rng, const Deadline& deadline) {
   for (int n : pose_nodes) states.push_back(nodes_[static_cast<std::size_t>(n)].rrt_node);
   auto trajectory = MakeTrajectory(rrt_, states, options_.refine_distance);
   auto level2 = std::make_shared<Level2Search>(checker_, trajectory, options_.level2, initial_);
+  // Each timestep's hint: the contacts the RRT held the edge it belongs to with (the edge's last placement).
+  std::vector<Placement> hints;
+  for (int t = 0; t < trajectory->size(); ++t) {
+    const auto edge = std::min(static_cast<std::size_t>(trajectory->level1_state[static_cast<std::size_t>(t)] + 1),
+                               states.size() - 1);
+    hints.push_back(rrt_.node(states[edge]).placement);
+  }
+  level2->SetHints(std::move(hints));
   if (rrt_.options().keep_contacts) {
     // The robot contacts the RRT carried are a candidate plan: the contacts of the edge each step belongs to.
     std::vector<TimedPlacement> carried;

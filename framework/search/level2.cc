@@ -76,6 +76,33 @@ int Level2Search::Expand(int index, Rng& rng) {
   t = std::min(t, last);
   const Pose& pose = trajectory_->poses[static_cast<std::size_t>(t)];
   const auto& env = trajectory_->contacts[static_cast<std::size_t>(t)];
+  auto is_child = [&](const Placement& candidate) {
+    for (int c : node.children) {
+      const Node& child = nodes_[static_cast<std::size_t>(c)];
+      if (child.timestep == t && child.placement == candidate) return true;
+    }
+    return false;
+  };
+  auto add_child = [&](const Placement& candidate) {
+    Node child;
+    child.timestep = t;
+    child.placement = candidate;
+    child.parent = index;
+    child.t_max = LastFeasibleTimestep(candidate, t);
+    furthest_ = std::max(furthest_, child.t_max);
+    const int child_index = static_cast<int>(nodes_.size());
+    nodes_.push_back(std::move(child));
+    nodes_[static_cast<std::size_t>(index)].children.push_back(child_index);
+    return child_index;
+  };
+  // The contacts the RRT found for this part of the path, first: random placements of many fingers rarely work.
+  if (static_cast<std::size_t>(t) < hints_.size()) {
+    const Placement& hint = hints_[static_cast<std::size_t>(t)];
+    if (!hint.empty() && hint != node.placement && !is_child(hint) && StepValid(hint, t) &&
+        checker_.RelocationFeasible(pose, env, node.placement, hint)) {
+      return add_child(hint);
+    }
+  }
   // Equation 5: candidate placements weighted by the task, drawn without replacement until one is valid.
   std::vector<Placement> candidates;
   std::vector<double> weights;
@@ -94,23 +121,9 @@ int Level2Search::Expand(int index, Rng& rng) {
     const std::size_t k = rng.Discrete(weights);
     weights[k] = 0.0;
     const Placement& candidate = candidates[k];
-    bool duplicate = false;
-    for (int c : node.children) {
-      const Node& child = nodes_[static_cast<std::size_t>(c)];
-      duplicate = duplicate || (child.timestep == t && child.placement == candidate);
-    }
-    if (duplicate || !StepValid(candidate, t)) continue;
+    if (is_child(candidate) || !StepValid(candidate, t)) continue;
     if (!checker_.RelocationFeasible(pose, env, node.placement, candidate)) continue;
-    Node child;
-    child.timestep = t;
-    child.placement = candidate;
-    child.parent = index;
-    child.t_max = LastFeasibleTimestep(candidate, t);
-    furthest_ = std::max(furthest_, child.t_max);
-    const int child_index = static_cast<int>(nodes_.size());
-    nodes_.push_back(std::move(child));
-    nodes_[static_cast<std::size_t>(index)].children.push_back(child_index);
-    return child_index;
+    return add_child(candidate);
   }
   return -1;
 }

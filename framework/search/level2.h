@@ -68,6 +68,10 @@ class Level2Search {
   /// Returns whether it was complete and valid.
   bool AddCandidatePath(const std::vector<TimedPlacement>& path);
 
+  /// Placements known to work somewhere near each timestep (the contacts the RRT used on the edge a timestep
+  /// belongs to): an action relocating at timestep t tries hints[t] before the sampled candidates.
+  void SetHints(std::vector<Placement> hints) { hints_ = std::move(hints); }
+
   /// The furthest timestep any placement sequence found so far can hold the object to (-1 for none).
   int furthest_timestep() const { return furthest_; }
   const ObjectTrajectory& trajectory() const { return *trajectory_; }
@@ -111,6 +115,7 @@ class Level2Search {
   int furthest_ = -1;
   RobotPlan best_;
   std::unordered_map<std::string, bool> step_valid_;
+  std::vector<Placement> hints_;
   std::vector<std::optional<std::vector<std::vector<int>>>> reachable_;
 };
 
