@@ -3,7 +3,6 @@ project(dexplan VERSION 0.1.0 DESCRIPTION "Dexterous manipulation planning by hi
 
 option(DEXPLAN_BUILD_TESTS "Build the unit, cross-module and conformance tests" ON)
 option(DEXPLAN_BUILD_PLUGINS "Build the plugins shipped with dexplan" ON)
-option(DEXPLAN_BUILD_VIEWER "Build the HTML plan viewer" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
