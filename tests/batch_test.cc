@@ -133,7 +133,9 @@ TEST(Batch, ACrashOrAHangIsRecordedAndTheRestGoOn) {
   for (const json& line : JsonLines(r.output)) by_id[line.at("id").get<std::string>()] = line;
   ASSERT_EQ(by_id.size(), 4u) << r.output;
   EXPECT_EQ(by_id["crash"]["status"], "crash") << by_id["crash"].dump();
-  EXPECT_EQ(by_id["crash"]["signal"], SIGSEGV);
+  // A segfault; under AddressSanitizer (abort_on_error) its report ends in an abort instead.
+  const int signal = by_id["crash"]["signal"].get<int>();
+  EXPECT_TRUE(signal == SIGSEGV || signal == SIGABRT) << "signal " << signal;
   EXPECT_EQ(by_id["hang"]["status"], "timeout") << by_id["hang"].dump();
   EXPECT_EQ(by_id["hang"]["signal"], SIGKILL);
   EXPECT_EQ(by_id["fine"]["status"], "found") << by_id["fine"].dump();

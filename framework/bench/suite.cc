@@ -24,27 +24,6 @@ using nlohmann::json;
 
 namespace {
 
-json ConfigToJson(const Config& c) {
-  switch (c.type()) {
-    case Config::Type::kNull: return nullptr;
-    case Config::Type::kBool: return c.AsBool();
-    case Config::Type::kInt: return c.AsInt();
-    case Config::Type::kDouble: return c.AsDouble();
-    case Config::Type::kString: return c.AsString();
-    case Config::Type::kList: {
-      json list = json::array();
-      for (const auto& item : c.AsList()) list.push_back(ConfigToJson(item));
-      return list;
-    }
-    case Config::Type::kMap: {
-      json map = json::object();
-      for (const auto& [key, value] : c.Entries()) map[key] = ConfigToJson(value);
-      return map;
-    }
-  }
-  return nullptr;
-}
-
 // Every value of the tree now counts as written in `file` (at no known line), so relative paths in it resolve
 // against that file's folder.
 void Relocate(Config& c, const std::string& file) {

@@ -25,27 +25,6 @@ json Vec(const Eigen::VectorXd& v) {
   return j;
 }
 
-json ConfigToJson(const Config& c) {
-  switch (c.type()) {
-    case Config::Type::kNull: return nullptr;
-    case Config::Type::kBool: return c.AsBool();
-    case Config::Type::kInt: return c.AsInt();
-    case Config::Type::kDouble: return c.AsDouble();
-    case Config::Type::kString: return c.AsString();
-    case Config::Type::kList: {
-      json j = json::array();
-      for (const auto& item : c.AsList()) j.push_back(ConfigToJson(item));
-      return j;
-    }
-    case Config::Type::kMap: {
-      json j = json::object();
-      for (const auto& [k, v] : c.Entries()) j[k] = ConfigToJson(v);
-      return j;
-    }
-  }
-  return nullptr;
-}
-
 Config JsonToConfig(const json& j) {
   if (j.is_null()) return Config();
   if (j.is_boolean()) return Config::Bool(j.get<bool>());
@@ -148,6 +127,27 @@ void AppendNumber(std::string& out, double v) {
 }
 
 }  // namespace
+
+json ConfigToJson(const Config& c) {
+  switch (c.type()) {
+    case Config::Type::kNull: return nullptr;
+    case Config::Type::kBool: return c.AsBool();
+    case Config::Type::kInt: return c.AsInt();
+    case Config::Type::kDouble: return c.AsDouble();
+    case Config::Type::kString: return c.AsString();
+    case Config::Type::kList: {
+      json j = json::array();
+      for (const auto& item : c.AsList()) j.push_back(ConfigToJson(item));
+      return j;
+    }
+    case Config::Type::kMap: {
+      json j = json::object();
+      for (const auto& [k, v] : c.Entries()) j[k] = ConfigToJson(v);
+      return j;
+    }
+  }
+  return nullptr;
+}
 
 json PlanToJson(const Plan& plan, bool include_timings) {
   json j;

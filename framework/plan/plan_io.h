@@ -11,6 +11,9 @@
 
 namespace dexplan {
 
+/// A Config tree as JSON (maps keep their key order).
+nlohmann::json ConfigToJson(const Config& config);
+
 /// plan.json as a JSON value. With `include_timings` false, the fields that differ between runs of the same seed
 /// (timings) are left out, so that the same seed gives the same bytes.
 nlohmann::json PlanToJson(const Plan& plan, bool include_timings = true);
