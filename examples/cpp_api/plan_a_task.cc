@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
     const dexplan::TaskPlugins plugins = dexplan::CreateTaskPlugins(task);
     const dexplan::PlanningSetup setup = dexplan::PlanningSetup::Build(task, plugins);
 
-    dexplan::Plan plan = setup.MakePlan(task);
+    const dexplan::Plan plan = setup.MakePlan(task);
     if (!plan.found) {
       std::cout << "no plan within " << task.search.time_budget_s << " s\n";
       return 1;
@@ -33,7 +33,6 @@ int main(int argc, char** argv) {
     const dexplan::Pose& last = plan.steps.back().object_pose;
     std::cout << "ends at (" << last.position.transpose() << ")\n";
     if (argc > 2 && report.ok) {
-      plan.task_file = task.file;
       dexplan::WritePlanFiles(plan, argv[2]);
       std::cout << "written to " << argv[2] << "\n";
     }

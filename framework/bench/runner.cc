@@ -19,7 +19,6 @@
 #include "plan/plan_io.h"
 #include "plan/session.h"
 #include "plugin_host/task_plugins.h"
-#include "viewer/view.h"
 
 extern char** environ;
 
@@ -38,7 +37,8 @@ double PeakMemoryMib(int who) {
   return static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
 }
 
-std::string ResultFile(const Problem& p) { return (fs::path(p.out) / "result.json").string(); }
+std::string ResultFile(const std::string& out) { return (fs::path(out) / "result.json").string(); }
+std::string ResultFile(const Problem& p) { return ResultFile(p.out); }
 
 RunRecord RecordOf(const Problem& p) {
   RunRecord r;
@@ -55,7 +55,7 @@ RunRecord RecordOf(const Problem& p) {
 
 void Store(const RunRecord& r) {
   fs::create_directories(r.out);
-  WriteFileAtomically((fs::path(r.out) / "result.json").string(), RunRecordLine(r) + "\n");
+  WriteFileAtomically(ResultFile(r.out), RunRecordLine(r) + "\n");
 }
 
 double TimeLimit(const Problem& p) {
@@ -78,25 +78,17 @@ RunRecord RunProblemInProcess(const Problem& problem) {
     }
     r.plugins = described;
     const PlanningSetup setup = PlanningSetup::Build(task, plugins);
-    Plan plan = setup.MakePlan(task);
-    plan.dexplan_version = DEXPLAN_FRAMEWORK_VERSION;
-    plan.task_file = task.file;
-    plan.plugins = PluginRecords(plugins);
+    const Plan plan = setup.MakePlan(task);
     r.total_time_s = plan.stats.total_time_s;
     if (!plan.found) {
       r.status = RunStatus::kNoPlan;
       r.exit_code = 1;
       r.message = "no plan within the budget";
-    } else if (const VerifyReport report = setup.Verify(plan); !report.ok) {
-      // A planner bug: the plan is kept for the report, never as the plan.
-      fs::create_directories(problem.out);
-      WriteFileAtomically((fs::path(problem.out) / "rejected-plan.json").string(), PlanJsonText(plan));
+    } else if (const PlanningSetup::Written written = setup.VerifyAndWrite(plan, problem.out); !written.ok) {
       r.status = RunStatus::kPluginError;
       r.exit_code = 3;
-      r.message = "the plan found fails verification (" + report.Summary(3) + "); kept as rejected-plan.json";
+      r.message = "the plan found fails verification (" + written.report.Summary(3) + "); kept as rejected-plan.json";
     } else {
-      WritePlanFiles(plan, problem.out);
-      WritePlanHtml(plan, setup.world(), (fs::path(problem.out) / "plan.html").string());
       r.status = RunStatus::kFound;
       r.exit_code = 0;
       r.time_to_first_plan_s = plan.stats.time_to_first_plan_s;

@@ -248,11 +248,8 @@ int RunPlan(const PlanOptions& options) {
                 << Fixed(p.best_reward, 3) << "   " << std::flush;
     };
   }
-  Plan plan = setup.MakePlan(task, progress);
-  plan.dexplan_version = DEXPLAN_VERSION;
+  const Plan plan = setup.MakePlan(task, progress);
   if (show_progress) std::cout << "\r" << std::string(100, ' ') << "\r" << std::flush;
-  plan.task_file = task.file;
-  plan.plugins = PluginRecords(plugins);
 
   const SearchStats& st = plan.stats;
   std::cout << "\nsearch       " << Fixed(st.total_time_s, 2) << " s, " << st.level1_iterations << " level-1 iterations, "
@@ -264,18 +261,13 @@ int RunPlan(const PlanOptions& options) {
               << " s; try a larger --time-budget, another --seed, or check that the goal is reachable\n";
     return 1;
   }
-  const VerifyReport report = setup.Verify(plan);
-  if (!report.ok) {
-    // A plan that fails the independent check is a planner bug: keep it for the report, never as the plan.
-    const std::string rejected = (fs::path(out) / "rejected-plan.json").string();
-    fs::create_directories(out);
-    WriteFileAtomically(rejected, PlanJsonText(plan));
+  const PlanningSetup::Written written = setup.VerifyAndWrite(plan, out);
+  const VerifyReport& report = written.report;
+  if (!written.ok) {
     std::cout << "result       the plan found fails verification (" << report.Summary(5)
-              << ")\n             kept as " << rejected << " for a bug report; no plan was written\n";
+              << ")\n             kept as " << written.rejected_file << " for a bug report; no plan was written\n";
     return 3;
   }
-  WritePlanFiles(plan, out);
-  WritePlanHtml(plan, setup.world(), (fs::path(out) / "plan.html").string());
   std::cout << "result       plan found: " << plan.steps.size() << " steps, " << plan.relocations
             << " finger relocation" << (plan.relocations == 1 ? "" : "s") << ", "
             << plan.environment_contact_changes << " environment contact change"

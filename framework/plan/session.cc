@@ -1,8 +1,11 @@
 #include "plan/session.h"
 
 #include <algorithm>
+#include <filesystem>
 
 #include "dexplan/sdk/version.h"
+#include "plan/plan_io.h"
+#include "viewer/view.h"
 
 namespace dexplan {
 
@@ -26,7 +29,10 @@ Plan PlanningSetup::MakePlan(const TaskSpec& task, const ProgressCallback& progr
   const SearchOutcome outcome = RunPlanner(*checker_, task.start, task.goal, options, deadline, progress);
   Plan plan = BuildPlan(*checker_, outcome, task.goal, options.rrt.goal_threshold, options.rrt.translation_weight,
                         options.rrt.rotation_weight);
+  plan.dexplan_version = DEXPLAN_FRAMEWORK_VERSION;
   plan.sdk_version = DEXPLAN_SDK_VERSION_STRING;
+  plan.task_file = task.file;
+  plan.plugins = PluginRecords(*plugins_);
   plan.seed = task.search.seed;
   plan.time_budget_s = task.search.time_budget_s;
   if (!plan.found || !plugins_->optimizer) return plan;
@@ -71,6 +77,21 @@ Plan PlanningSetup::MakePlan(const TaskSpec& task, const ProgressCallback& progr
 
 VerifyReport PlanningSetup::Verify(const Plan& plan) const {
   return VerifyPlan(plan, *world_, checker_->object(), *plugins_->robot, *plugins_->mechanics);
+}
+
+PlanningSetup::Written PlanningSetup::VerifyAndWrite(const Plan& plan, const std::string& folder) const {
+  Written w;
+  w.report = Verify(plan);
+  if (!w.report.ok) {
+    std::filesystem::create_directories(folder);
+    w.rejected_file = (std::filesystem::path(folder) / "rejected-plan.json").string();
+    WriteFileAtomically(w.rejected_file, PlanJsonText(plan));
+    return w;
+  }
+  WritePlanFiles(plan, folder);
+  WritePlanHtml(plan, *world_, (std::filesystem::path(folder) / "plan.html").string());
+  w.ok = true;
+  return w;
 }
 
 std::vector<PluginRecord> PluginRecords(const TaskPlugins& plugins) {

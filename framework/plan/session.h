@@ -29,10 +29,21 @@ class PlanningSetup {
 
   /// Searches within the task's time budget, builds the plan and, where the task names an optimizer, refines
   /// it (Level 3); an optimised plan that fails verification is dropped for the search's own, with a message.
-  /// The plan's metadata (seed, budget, versions) is filled in; task_file and plugins are left to the caller.
+  /// The plan's metadata (seed, budget, versions, the task file, the plugins with their configs) is filled in.
   Plan MakePlan(const TaskSpec& task, const ProgressCallback& progress = {}) const;
 
   VerifyReport Verify(const Plan& plan) const;
+
+  /// What VerifyAndWrite did with a plan.
+  struct Written {
+    bool ok = false;            ///< the plan verified, and plan.json, output.csv and plan.html are in the folder
+    VerifyReport report;
+    std::string rejected_file;  ///< when it failed verification: rejected-plan.json, where it was kept instead
+  };
+  /// Verifies a found plan and writes plan.json, output.csv and plan.html into `folder` (created if needed). A plan
+  /// that fails its own verification is a planner bug: it is kept as rejected-plan.json for the report, never
+  /// written as the plan.
+  Written VerifyAndWrite(const Plan& plan, const std::string& folder) const;
 
  private:
   PlanningSetup() = default;

@@ -166,24 +166,23 @@ double Level1Search::Evaluate(int leaf, Rng& rng, const Deadline& deadline) {
   for (int n : pose_nodes) states.push_back(nodes_[static_cast<std::size_t>(n)].rrt_node);
   auto trajectory = MakeTrajectory(rrt_, states, options_.refine_distance);
   auto level2 = std::make_shared<Level2Search>(checker_, trajectory, options_.level2, initial_);
-  // Each timestep's hint: the contacts the RRT held the edge it belongs to with (the edge's last placement).
-  std::vector<Placement> hints;
+  // The contacts the RRT held each timestep's edge with (the last timestep: those of the last edge). Level 2
+  // tries them first at each timestep; with keep_contacts they are a candidate plan as they stand.
+  std::vector<Placement> edge_contacts;
   for (int t = 0; t < trajectory->size(); ++t) {
     const auto edge = std::min(static_cast<std::size_t>(trajectory->level1_state[static_cast<std::size_t>(t)] + 1),
                                states.size() - 1);
-    hints.push_back(rrt_.node(states[edge]).placement);
+    edge_contacts.push_back(rrt_.node(states[edge]).placement);
   }
-  level2->SetHints(std::move(hints));
+  std::vector<TimedPlacement> carried;
   if (rrt_.options().keep_contacts) {
-    // The robot contacts the RRT carried are a candidate plan: the contacts of the edge each step belongs to.
-    std::vector<TimedPlacement> carried;
     for (int t = 0; t + 1 < trajectory->size(); ++t) {
-      const auto edge = static_cast<std::size_t>(trajectory->level1_state[static_cast<std::size_t>(t)] + 1);
-      const Placement& p = rrt_.node(states[edge]).placement;
+      const Placement& p = edge_contacts[static_cast<std::size_t>(t)];
       if (carried.empty() || carried.back().placement != p) carried.push_back({t, p});
     }
-    level2->AddCandidatePath(carried);
   }
+  level2->SetHints(std::move(edge_contacts));
+  if (!carried.empty()) level2->AddCandidatePath(carried);
   const RobotPlan plan = level2->Search(options_.level2_first_iterations, options_.level2_iterations, rng, deadline);
   ++evaluated_;
 
@@ -277,7 +276,8 @@ void Level1Search::Grow(int from, int iterations, Rng& rng, const Deadline& dead
     }
     const double reward = Evaluate(node, rng, deadline);
     Backpropagate(node, reward);
-    reward_history_.push_back({iterations_, reward, std::max(reward, best_.found ? best_.reward : 0.0), Seconds(started_)});
+    best_.stats.reward_history.push_back(
+        {iterations_, reward, std::max(reward, best_.found ? best_.reward : 0.0), Seconds(started_)});
     if (progress_ && Seconds(last_progress_) > 0.25) {
       last_progress_ = Deadline::Clock::now();
       progress_({Seconds(started_), iterations_, rrt_.size(), evaluated_, best_.reward});
@@ -323,7 +323,6 @@ SearchOutcome Level1Search::Run(Rng& rng, const Deadline& deadline, const Progre
   best_.stats.level1_nodes = static_cast<int>(nodes_.size());
   best_.stats.rrt_nodes = rrt_.size();
   best_.stats.level2_searches = evaluated_;
-  best_.stats.reward_history = reward_history_;
   return best_;
 }
 

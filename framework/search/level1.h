@@ -128,7 +128,6 @@ class Level1Search {
   Deadline::Clock::time_point started_;
   int iterations_ = 0;
   int evaluated_ = 0;
-  std::vector<RewardSample> reward_history_;
   ProgressCallback progress_;
   Deadline::Clock::time_point last_progress_;
 };
