@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -54,7 +55,39 @@ const ConfigCase kConfigCases[] = {
     {"inhand_protocol_3_fingers", 1, 60},
     {"inhand_protocol_4_fingers", 1, 60},
     {"inhand_protocol_5_fingers", 1, 60},
+    {"ddhand_flip_pinch", 1, 60},
+    {"ddhand_occluded_grasp", 1, 60},
+    {"ddhand_peg_in_hole_upward", 1, 60},
+    {"ddhand_push_reorient", 1, 60},
+    {"delta_planar_reorient", 1, 60},
+    {"delta_pass_block", 1, 60},
 };
+
+// The robots that plan their fingers' paths and export joints: every relocation step carries its path, and
+// execution.csv has a row per step plus the waypoints.
+bool HasExecution(const std::string& name) { return name.rfind("ddhand", 0) == 0 || name.rfind("delta", 0) == 0; }
+
+void ExpectExecution(const fs::path& out) {
+  const nlohmann::json json = ReadJson(out / "plan.json");
+  ASSERT_TRUE(json.contains("execution")) << "plan.json has no execution trajectory";
+  const auto& rows = json.at("execution").at("rows");
+  std::size_t travelling = 0;
+  for (const auto& row : rows) travelling += row.at("travelling").get<bool>() ? 1 : 0;
+  EXPECT_EQ(rows.size() - travelling, json.at("steps").size());
+  for (const auto& step : json.at("steps")) {
+    if (!step.at("relocation").get<bool>()) continue;
+    ASSERT_TRUE(step.contains("relocation_path")) << step.dump();
+    EXPECT_TRUE(step.at("relocation_path").at("found").get<bool>());
+  }
+  ASSERT_TRUE(fs::is_regular_file(out / "execution.csv"));
+  std::ifstream csv(out / "execution.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("step,travelling,", 0), 0u) << header;
+  std::size_t lines = 0;
+  while (std::getline(csv, line)) ++lines;
+  EXPECT_EQ(lines, rows.size());
+}
 
 class ShippedConfig : public testing::TestWithParam<ConfigCase> {};
 
@@ -79,6 +112,12 @@ TEST_P(ShippedConfig, PlansAndTheWrittenPlanVerifies) {
   EXPECT_EQ(json.at("found"), true);
   EXPECT_EQ(json.at("seed"), c.seed);
   EXPECT_FALSE(json.at("steps").empty());
+
+  if (HasExecution(c.name)) {
+    ExpectExecution(out);
+  } else {
+    EXPECT_FALSE(fs::exists(out / "execution.csv"));
+  }
 
   const CommandResult verify = Dexplan("verify " + Quote(out / "plan.json"));
   EXPECT_EQ(verify.status, 0) << verify.output;
@@ -162,12 +201,19 @@ TEST(OriginalTaskFolders, EveryFreeSphereFolderIsRead) {
   }
 }
 
-TEST(OriginalTaskFolders, OtherRobotsAreNamedAsUnsupported) {
+TEST(OriginalTaskFolders, EveryRobotFolderMapsOntoItsPlugin) {
   DEXPLAN_REQUIRE_HIDEX_TASKS();
-  const CommandResult r = Dexplan("plan " + Quote(kHidexTasks / "ddhand_tasks" / "ddhand_flip_pinch"));
-  EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("setup.yaml:"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("'fixed_ddhand' robot is not supported"), std::string::npos) << r.output;
+  const std::pair<const char*, const char*> folders[] = {
+      {"ddhand_tasks/ddhand_flip_pinch", "ddhand"},          {"ddhand_tasks/ddhand_occluded_grasp", "ddhand"},
+      {"ddhand_tasks/ddhand_peg_in_hole_upward", "ddhand"},  {"ddhand_tasks/ddhand_push_reorient", "ddhand"},
+      {"delta_array_tasks/planar_reorient", "delta_array"},
+  };
+  for (const auto& [name, robot] : folders) {
+    const CommandResult r = Dexplan("plan --dry-run " + Quote(kHidexTasks / name));
+    EXPECT_EQ(r.status, 0) << name << ":\n" << r.output;
+    EXPECT_NE(r.output.find(std::string("robot        ") + robot), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("The task and its plugins are valid."), std::string::npos) << r.output;
+  }
 }
 
 class OriginalTaskFolder : public testing::TestWithParam<ConfigCase> {};
@@ -181,6 +227,7 @@ TEST_P(OriginalTaskFolder, PlansAndThePlanVerifies) {
                                   " --time-budget " + std::to_string(c.budget_s) + " -q --out " + Quote(out));
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(fs::exists(out / "output.csv"));
+  if (std::string(c.name).find('/') != std::string::npos) ExpectExecution(out);  // the DDHand and delta folders
   const CommandResult v = Dexplan("verify " + Quote(out / "plan.json"));
   EXPECT_EQ(v.status, 0) << v.output;
   EXPECT_NE(v.output.find(": ok:"), std::string::npos) << v.output;
@@ -188,8 +235,13 @@ TEST_P(OriginalTaskFolder, PlansAndThePlanVerifies) {
 
 const ConfigCase kOriginalCases[] = {
     {"pushing", 1, 60}, {"pick_card", 1, 60}, {"bookshelf", 1, 60}, {"inhand", 1, 60}, {"reorient", 1, 60},
+    {"ddhand_tasks/ddhand_push_reorient", 1, 60}, {"delta_array_tasks/planar_reorient", 1, 60},
 };
 INSTANTIATE_TEST_SUITE_P(Folders, OriginalTaskFolder, testing::ValuesIn(kOriginalCases),
-                         [](const testing::TestParamInfo<ConfigCase>& p) { return std::string(p.param.name); });
+                         [](const testing::TestParamInfo<ConfigCase>& p) {
+                           std::string name = p.param.name;
+                           std::replace(name.begin(), name.end(), '/', '_');
+                           return name;
+                         });
 
 }  // namespace

@@ -239,13 +239,62 @@ ImportedTask ImportOriginalTaskFolder(const std::string& folder) {
     }
     for (const auto& k : r.Unread()) note(r.node().At(k), "'free_sphere_robot." + k + "' is not used");
     t.robot = Plugin("free_spheres", config, r.node().location());
-  } else if (root.Has("fixed_ddhand") || root.Has("delta_array")) {
-    const std::string key = root.Has("fixed_ddhand") ? "fixed_ddhand" : "delta_array";
-    throw ConfigError(root.Get(key).location(),
-                      "the '" + key + "' robot is not supported by this version of dexplan; folders with "
-                      "'free_sphere_robot' are");
+  } else if (root.Has("fixed_ddhand")) {
+    // The two-finger direct-drive hand (algorithm.md 8.3).
+    Reader r = root.Child("fixed_ddhand");
+    Config config = Config::Map();
+    config.Set("hand_pose", Config::Vector(r.Vector("hand_pose", 7), r.Get("hand_pose").location()));
+    config.Set("finger_type", Config::String(r.String("finger_type"), r.Get("finger_type").location()));
+    config.Set("scale", Config::Double(r.Number("scale"), r.Get("scale").location()));
+    if (r.Has("relocation_distance_to_surface")) {
+      config.Set("relocation_distance", Config::Double(r.Number("relocation_distance_to_surface"),
+                                                       r.Get("relocation_distance_to_surface").location()));
+    }
+    for (const char* key : {"calibration_location", "default_locations"}) {
+      if (r.Has(key)) {
+        note(r.Get(key), std::string("'fixed_ddhand.") + key + "' is not used: it placed the original's first two "
+                         "output rows; dexplan's execution.csv starts at the plan's first step");
+      }
+    }
+    if (r.Has("initial_contact_locations")) {
+      note(r.Get("initial_contact_locations"),
+           "'initial_contact_locations' is not used: the search places the first fingers itself (the original "
+           "ignored them too, algorithm.md 9.4)");
+    }
+    for (const auto& k : r.Unread()) note(r.node().At(k), "'fixed_ddhand." + k + "' is not used");
+    t.robot = Plugin("ddhand", config, r.node().location());
+  } else if (root.Has("delta_array")) {
+    // An array of delta robots (algorithm.md 8.2): one finger per robot.
+    Reader r = root.Child("delta_array");
+    Config config = Config::Map();
+    Reader locations = r.Child("locations");
+    Config list = Config::List();
+    for (int i = 1; locations.Has("robot_" + std::to_string(i)); ++i) {
+      const std::string key = "robot_" + std::to_string(i);
+      list.Append(Config::Vector(locations.Vector(key.c_str(), 3), locations.Get(key.c_str()).location()));
+    }
+    if (list.AsList().empty()) {
+      throw ConfigError(locations.node().location(), "'delta_array.locations' has no robot_1; give robot_1, robot_2, "
+                                                     "... as [x, y, z], the bottom centre of each workspace");
+    }
+    for (const auto& k : locations.Unread()) {
+      note(locations.node().At(k), "'delta_array.locations." + k + "' is not used: robots are read as robot_1, "
+                                   "robot_2, ... up to the first missing one");
+    }
+    config.Set("locations", list);
+    for (const char* key : {"finger_radius", "workspace_radius", "workspace_height"}) {
+      config.Set(key, Config::Double(r.Number(key), r.Get(key).location()));
+    }
+    config.Set("contact", Config::String(r.Bool("patch_contact", true) ? "patch" : "point"));
+    if (r.Has("initial_contact_locations")) {
+      note(r.Get("initial_contact_locations"),
+           "'initial_contact_locations' is not used: the search places the first fingers itself (the original "
+           "ignored them too, algorithm.md 9.4)");
+    }
+    for (const auto& k : r.Unread()) note(r.node().At(k), "'delta_array." + k + "' is not used");
+    t.robot = Plugin("delta_array", config, r.node().location());
   } else {
-    throw ConfigError(root_config.location(), "setup.yaml has no robot (free_sphere_robot)");
+    throw ConfigError(root_config.location(), "setup.yaml has no robot (free_sphere_robot, fixed_ddhand or delta_array)");
   }
 
   // --- the task design ---

@@ -112,7 +112,7 @@ GeometrySpec ReadGeometry(const MapReader& outer, const std::string& kind, const
 ObjectSpec ReadObject(const Config& node, const std::string& file) {
   MapReader r(node, "object",
               {"box", "cylinder", "ellipsoid", "mesh", "surface_points", "surface_points_file", "negate_normals",
-               "disabled_normal_directions", "mass", "inertia"});
+               "disabled_normal_directions", "surface_points_plane", "mass", "inertia"});
   ObjectSpec o;
   const std::string kind = r.OneOf({"box", "cylinder", "ellipsoid", "mesh"});
   o.geometry = ReadGeometry(r, kind, file, false, nullptr);
@@ -120,6 +120,17 @@ ObjectSpec ReadObject(const Config& node, const std::string& file) {
   if (r.Has("surface_points_file")) o.surface_points_file = ResolveFile(r, "surface_points_file", file, false);
   o.negate_normals = r.Bool("negate_normals", false);
   for (const auto& d : r.VectorList("disabled_normal_directions", 3)) o.disabled_normal_directions.push_back(Vec3(d));
+  if (r.Has("surface_points_plane")) {
+    if (r.Has("surface_points_file")) {
+      throw ConfigError(r.Required("surface_points_plane").location(),
+                        "'surface_points_plane' samples the object's outline; it cannot be used with 'surface_points_file'");
+    }
+    const Vector3 normal = Vec3(r.RequiredVector("surface_points_plane", 3));
+    if (normal.norm() < 1e-9) {
+      throw ConfigError(r.Required("surface_points_plane").location(), "'surface_points_plane' (the plane's normal) must not be zero");
+    }
+    o.surface_points_plane = normal.normalized();
+  }
   o.mass = r.Number("mass", 1.0, 1e-12, kInf);
   if (r.Has("inertia")) {
     const Eigen::VectorXd v = r.RequiredVector("inertia", -1);
@@ -234,8 +245,11 @@ RrtSpec ReadRrt(const Config& node, const Pose& start, const Pose& goal) {
     if (axis.norm() < 1e-9) throw ConfigError(r.Required("rotation_axis").location(), "'rotation_axis' must not be zero");
     s.rotation_axis = axis.normalized();
   }
-  const std::string feasibility = r.String("feasibility", "any_contacts", {"any_contacts", "keep_contacts"});
-  s.feasibility = feasibility == "keep_contacts" ? RrtSpec::Feasibility::kKeepContacts : RrtSpec::Feasibility::kAnyContacts;
+  const std::string feasibility =
+      r.String("feasibility", "any_contacts", {"any_contacts", "keep_contacts", "chain_contacts"});
+  s.feasibility = feasibility == "keep_contacts"    ? RrtSpec::Feasibility::kKeepContacts
+                  : feasibility == "chain_contacts" ? RrtSpec::Feasibility::kChainContacts
+                                                    : RrtSpec::Feasibility::kAnyContacts;
   s.refine_distance = r.Number("refine_distance", s.refine_distance, 0.0, kInf);
   return s;
 }

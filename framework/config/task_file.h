@@ -53,6 +53,9 @@ struct ObjectSpec {
   bool negate_normals = false;
   /// Surface points whose normal n has n . d > 0.9 for one of these d are dropped.
   std::vector<Vector3> disabled_normal_directions;
+  /// When set: sample the surface points evenly along the object's outline in the plane through its origin with
+  /// this normal (object frame), for planar hands such as the DDHand, instead of over its whole surface.
+  std::optional<Vector3> surface_points_plane;
   double mass = 1.0;
   /// The 6x6 spatial inertia; empty to derive it from the shape with uniform density.
   std::optional<Matrix6> inertia;
@@ -94,7 +97,8 @@ struct RrtSpec {
   std::optional<Vector3> rotation_axis;
   /// EXTEND-FEASIBILITY-CHECK option (appendix III): keep robot contacts on the tree and resample when they fail,
   /// or accept any feasible robot contacts.
-  enum class Feasibility { kKeepContacts, kAnyContacts };
+  /// chain_contacts: any contacts, preferring the held ones and those a valid relocation reaches from them.
+  enum class Feasibility { kKeepContacts, kAnyContacts, kChainContacts };
   Feasibility feasibility = Feasibility::kAnyContacts;
   /// Spacing of the object trajectory handed to Level 2 (0: the Level-1 states only).
   double refine_distance = 0.0;

@@ -26,6 +26,61 @@ PlanStep MakeStep(const FeasibilityChecker& checker, const Pose& pose, const Twi
 
 }  // namespace
 
+RobotContacts ContactsBefore(const Plan& plan, std::size_t i) {
+  return i > 0 ? plan.steps[i - 1].robot_contacts : RobotContacts(static_cast<std::size_t>(plan.num_fingers));
+}
+
+std::vector<RelocationMotion> PlanRelocationMotions(const Robot& robot, const WorldView& world, const Plan& plan) {
+  std::vector<RelocationMotion> motions;
+  if (!robot.GetCapabilities().relocation_planner) return motions;
+  for (std::size_t i = 0; i < plan.steps.size(); ++i) {
+    if (!plan.steps[i].relocation) continue;
+    RelocationRequest request;
+    request.object_pose = plan.steps[i].object_pose;
+    request.from = ContactsBefore(plan, i);
+    request.to = plan.steps[i].robot_contacts;
+    motions.push_back({static_cast<int>(i), robot.PlanRelocation(request, world, Deadline::Never())});
+  }
+  return motions;
+}
+
+ExecutionTrajectory ExportExecution(const Robot& robot, const Plan& plan) {
+  ExecutionTrajectory out;
+  if (!robot.GetCapabilities().joint_export || plan.steps.empty()) return out;
+  std::vector<ExecutionStep> rows;
+  std::size_t m = 0;
+  for (std::size_t i = 0; i < plan.steps.size(); ++i) {
+    const PlanStep& step = plan.steps[i];
+    while (m < plan.relocation_motions.size() && plan.relocation_motions[m].step < static_cast<int>(i)) ++m;
+    if (step.relocation && m < plan.relocation_motions.size() && plan.relocation_motions[m].step == static_cast<int>(i)) {
+      // The planner moves the fingers one after another in finger order: those before the moving one are on
+      // their new contacts, those after on their old ones.
+      const RelocationPath& path = plan.relocation_motions[m].path;
+      const RobotContacts before = ContactsBefore(plan, i);
+      for (std::size_t f = 0; path.found && f < path.fingertip_waypoints.size(); ++f) {
+        for (const Vector3& tip : path.fingertip_waypoints[f]) {
+          ExecutionStep row;
+          row.object_pose = step.object_pose;
+          row.contacts = RobotContacts(before.size());
+          for (std::size_t g = 0; g < before.size(); ++g) {
+            row.contacts.fingers[g] = g < f ? step.robot_contacts.fingers[g] : before.fingers[g];
+          }
+          row.free_fingertips.assign(before.size(), std::nullopt);
+          row.free_fingertips[f] = tip;
+          rows.push_back(std::move(row));
+          out.steps.push_back(static_cast<int>(i));
+          out.travelling.push_back(true);
+        }
+      }
+    }
+    rows.push_back({step.object_pose, step.robot_contacts, {}});
+    out.steps.push_back(static_cast<int>(i));
+    out.travelling.push_back(false);
+  }
+  out.joints = robot.ExportJointTrajectory(rows);
+  return out;
+}
+
 Plan BuildPlan(const FeasibilityChecker& checker, const SearchOutcome& outcome, const Pose& goal,
                double goal_threshold, double translation_weight, double rotation_weight) {
   Plan plan;
@@ -87,6 +142,8 @@ Plan BuildPlan(const FeasibilityChecker& checker, const SearchOutcome& outcome, 
       plan.joints.positions.push_back(q ? *q : VectorX::Zero(checker.robot().NumJoints()));
     }
   }
+  plan.relocation_motions = PlanRelocationMotions(checker.robot(), checker.world(), plan);
+  plan.execution = ExportExecution(checker.robot(), plan);
   return plan;
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dexplan/sdk/config.h"
+#include "dexplan/sdk/robot.h"
 #include "dexplan/sdk/task.h"
 #include "dexplan/sdk/types.h"
 #include "search/checks.h"
@@ -21,6 +22,22 @@ struct PluginRecord {
   std::string id;
   std::string version;
   Config config;
+};
+
+/// How the fingers travel at one relocation step, from the robot's relocation planner.
+struct RelocationMotion {
+  int step = -1;  ///< the relocation step (its contacts are the new ones; the step before holds the old ones)
+  RelocationPath path;
+};
+
+/// The joint trajectory that executes a plan, from the robot's joint export: one row per plan step (fingers on
+/// their contacts, pushed in by the contact-force offset), and before each relocation step the rows of the
+/// fingers travelling to their new contacts.
+struct ExecutionTrajectory {
+  JointTrajectory joints;
+  std::vector<int> steps;         ///< the plan step each row belongs to
+  std::vector<bool> travelling;   ///< the row is a relocation waypoint (a finger between contacts)
+  bool empty() const { return joints.positions.empty(); }
 };
 
 struct Plan {
@@ -48,6 +65,8 @@ struct Plan {
   std::vector<int> timesteps;         ///< the Level-2 timestep each step belongs to
   JointTrajectory joints;             ///< robot joint values per step (empty when the robot has none)
   std::vector<double> step_times;     ///< seconds from the start per step, where a Level-3 optimizer timed the plan
+  std::vector<RelocationMotion> relocation_motions;  ///< per relocation step, for robots with a relocation planner
+  ExecutionTrajectory execution;      ///< for robots with a joint export
 
   // How good it is.
   Features level1_features;
@@ -65,6 +84,16 @@ struct Plan {
 /// Builds the dense plan of a search outcome: the motion steps along every edge of the object trajectory with the
 /// placement holding them, a relocation step wherever Level 2 changes placement, the contact forces of each step
 /// from the mechanics, and the robot's joints by inverse kinematics.
+/// The fingers' contacts just before step `i` (none before the first step).
+RobotContacts ContactsBefore(const Plan& plan, std::size_t i);
+
+/// The relocation paths of every relocation step of `plan`, from the robot's planner (empty when it has none).
+std::vector<RelocationMotion> PlanRelocationMotions(const Robot& robot, const WorldView& world, const Plan& plan);
+
+/// The execution trajectory of `plan` with its relocation motions, from the robot's joint export (empty when it
+/// has none).
+ExecutionTrajectory ExportExecution(const Robot& robot, const Plan& plan);
+
 Plan BuildPlan(const FeasibilityChecker& checker, const SearchOutcome& outcome, const Pose& goal,
                double goal_threshold, double translation_weight, double rotation_weight);
 

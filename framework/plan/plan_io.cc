@@ -128,6 +128,44 @@ void AppendNumber(std::string& out, double v) {
 
 }  // namespace
 
+namespace {
+
+json RelocationPathToJson(const RelocationPath& path) {
+  json tips = json::array();
+  for (const auto& finger : path.fingertip_waypoints) {
+    json w = json::array();
+    for (const auto& p : finger) w.push_back(Vec(p));
+    tips.push_back(w);
+  }
+  json joints = json::array();
+  for (const auto& q : path.joint_waypoints) joints.push_back(Vec(q));
+  json j = {{"found", path.found}, {"fingertips", tips}, {"joints", joints}};
+  if (!path.found) j["failure"] = path.failure;
+  return j;
+}
+
+VectorX DynamicVec(const json& j, const std::string& what) {
+  if (!j.is_array()) throw InputError(what + " is not a list of numbers");
+  VectorX v(static_cast<Eigen::Index>(j.size()));
+  for (std::size_t k = 0; k < j.size(); ++k) v[static_cast<Eigen::Index>(k)] = j[k].get<double>();
+  return v;
+}
+
+RelocationPath RelocationPathFrom(const json& j, const std::string& what) {
+  RelocationPath path;
+  path.found = Field(j, "found", what).get<bool>();
+  path.failure = j.value("failure", "");
+  for (const auto& finger : Field(j, "fingertips", what)) {
+    std::vector<Vector3> w;
+    for (const auto& p : finger) w.push_back(FixedVec<3>(p, what + ".fingertips"));
+    path.fingertip_waypoints.push_back(std::move(w));
+  }
+  for (const auto& q : Field(j, "joints", what)) path.joint_waypoints.push_back(DynamicVec(q, what + ".joints"));
+  return path;
+}
+
+}  // namespace
+
 json ConfigToJson(const Config& c) {
   switch (c.type()) {
     case Config::Type::kNull: return nullptr;
@@ -199,10 +237,22 @@ json PlanToJson(const Plan& plan, bool include_timings) {
     step["robot_forces"] = rf;
     if (i < plan.joints.positions.size()) step["joints"] = Vec(plan.joints.positions[i]);
     if (i < plan.step_times.size()) step["time_s"] = plan.step_times[i];
+    for (const RelocationMotion& m : plan.relocation_motions) {
+      if (m.step == static_cast<int>(i)) step["relocation_path"] = RelocationPathToJson(m.path);
+    }
     steps.push_back(step);
   }
   j["steps"] = steps;
   j["joint_names"] = plan.joints.joint_names;
+  if (!plan.execution.empty()) {
+    json rows = json::array();
+    for (std::size_t r = 0; r < plan.execution.joints.positions.size(); ++r) {
+      rows.push_back({{"step", plan.execution.steps[r]},
+                      {"travelling", static_cast<bool>(plan.execution.travelling[r])},
+                      {"joints", Vec(plan.execution.joints.positions[r])}});
+    }
+    j["execution"] = {{"joint_names", plan.execution.joints.joint_names}, {"rows", rows}};
+  }
   j["features"] = {{"level1", FeaturesToJson(plan.level1_features)}, {"level2", FeaturesToJson(plan.level2_features)}};
   j["rewards"] = {{"level1", plan.level1_reward}, {"level2", plan.level2_reward}};
   j["summary"] = {{"steps", plan.steps.size()},
@@ -284,11 +334,24 @@ Plan PlanFromJson(const json& j, const std::string& file) {
       plan.joints.positions.push_back(v);
     }
     if (s.contains("time_s")) plan.step_times.push_back(s.at("time_s").get<double>());
+    if (s.contains("relocation_path")) {
+      plan.relocation_motions.push_back({static_cast<int>(i), RelocationPathFrom(s.at("relocation_path"), what + ".relocation_path")});
+    }
     plan.timesteps.push_back(s.value("timestep", 0));
     plan.placements.push_back(placement);
     plan.steps.push_back(std::move(step));
   }
   plan.joints.joint_names = j.value("joint_names", std::vector<std::string>{});
+  if (j.contains("execution")) {
+    const json& e = j.at("execution");
+    const std::string what = Where(file, "execution");
+    plan.execution.joints.joint_names = Field(e, "joint_names", what).get<std::vector<std::string>>();
+    for (const json& row : Field(e, "rows", what)) {
+      plan.execution.steps.push_back(Field(row, "step", what).get<int>());
+      plan.execution.travelling.push_back(row.value("travelling", false));
+      plan.execution.joints.positions.push_back(DynamicVec(Field(row, "joints", what), what + ".rows"));
+    }
+  }
   const json& summary = Field(j, "summary", file);
   plan.relocations = summary.value("relocations", 0);
   plan.environment_contact_changes = summary.value("environment_contact_changes", 0);
@@ -403,6 +466,28 @@ void WritePlanFiles(const Plan& plan, const std::string& folder) {
   if (ec) throw InputError("cannot create the output folder " + folder + ": " + ec.message());
   WriteFileAtomically((fs::path(folder) / "plan.json").string(), PlanJsonText(plan));
   WriteFileAtomically((fs::path(folder) / "output.csv").string(), OutputCsv(plan));
+  const fs::path execution = fs::path(folder) / "execution.csv";
+  if (!plan.execution.empty()) {
+    WriteFileAtomically(execution.string(), ExecutionCsv(plan));
+  } else {
+    fs::remove(execution, ec);  // a stale one from an earlier run with another robot
+  }
+}
+
+std::string ExecutionCsv(const Plan& plan) {
+  std::string out = "step,travelling";
+  for (const auto& name : plan.execution.joints.joint_names) out += "," + name;
+  out += "\n";
+  for (std::size_t r = 0; r < plan.execution.joints.positions.size(); ++r) {
+    out += std::to_string(plan.execution.steps[r]) + (plan.execution.travelling[r] ? ",1" : ",0");
+    const VectorX& q = plan.execution.joints.positions[r];
+    for (Eigen::Index k = 0; k < q.size(); ++k) {
+      out += ",";
+      AppendNumber(out, q[k]);
+    }
+    out += "\n";
+  }
+  return out;
 }
 
 }  // namespace dexplan

@@ -34,7 +34,11 @@ std::string OutputCsv(const Plan& plan);
 /// complete or absent. @throws InputError when the folder cannot be written.
 void WriteFileAtomically(const std::string& path, const std::string& text);
 
-/// Writes plan.json and output.csv into `folder` (created if needed).
+/// execution.csv (robots with a joint export): a header `step,travelling,<joint names>`, then one row per row of
+/// the execution trajectory: the plan step, 1 for a relocation waypoint (0 for a step on the contacts), the joints.
+std::string ExecutionCsv(const Plan& plan);
+
+/// Writes plan.json, output.csv and (robots with a joint export) execution.csv into `folder` (created if needed).
 void WritePlanFiles(const Plan& plan, const std::string& folder);
 
 }  // namespace dexplan

@@ -1,5 +1,6 @@
 #include "plan/verify.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -97,6 +98,7 @@ VerifyReport VerifyPlan(const Plan& plan, const WorldView& world, const ObjectPr
     MechanicsQuery query;
     query.object_pose = step.object_pose;
     query.environment_contacts = environment;
+    query.need_forces = false;  // the verdicts only
     if (step.relocation) {
       // The object stays put (the step before brought it here, the next one starts here); the fingers present
       // throughout (staying or newly placed) and the environment hold it.
@@ -114,6 +116,21 @@ VerifyReport VerifyPlan(const Plan& plan, const WorldView& world, const ObjectPr
       if (present.NumActive() > 0) query.robot_contacts = robot.PointContacts(present, step.object_pose);
       query.environment_mode = ContactMode::AllSticking(environment.size());
       if (!mechanics.CheckRelocation(query, object).feasible) fail(si, "the remaining contacts cannot hold the object during the relocation");
+      if (robot.GetCapabilities().relocation_planner) {
+        // The fingers must be able to get there: the robot's planner finds a collision-free, reachable path now,
+        // and the plan carries it.
+        RelocationRequest request;
+        request.object_pose = step.object_pose;
+        request.from = before;
+        request.to = step.robot_contacts;
+        const RelocationPath path = robot.PlanRelocation(request, world, Deadline::Never());
+        if (!path.found) fail(si, "the robot finds no relocation path: " + path.failure);
+        const auto recorded = std::find_if(plan.relocation_motions.begin(), plan.relocation_motions.end(),
+                                           [&](const RelocationMotion& m) { return m.step == si; });
+        if (recorded == plan.relocation_motions.end() || !recorded->path.found) {
+          fail(si, "the plan carries no relocation path for this step");
+        }
+      }
       continue;
     }
     if (step.robot_contacts.NumActive() > 0) query.robot_contacts = robot.PointContacts(step.robot_contacts, step.object_pose);
@@ -129,6 +146,23 @@ VerifyReport VerifyPlan(const Plan& plan, const WorldView& world, const ObjectPr
     query.object_twist = BodyTwistTowards(step.object_pose, next->object_pose);
     query.environment_mode = ModeOfVelocity(environment, query.object_twist);
     if (!mechanics.CheckStep(query, object).feasible) fail(si, "the mechanics do not allow this step with these contacts");
+  }
+  // The execution trajectory is the robot's export of these steps.
+  if (robot.GetCapabilities().joint_export) {
+    const ExecutionTrajectory expected = ExportExecution(robot, plan);
+    const auto& rows = plan.execution.joints.positions;
+    if (rows.size() != expected.joints.positions.size() || plan.execution.steps != expected.steps) {
+      fail(-1, "the execution trajectory has " + std::to_string(rows.size()) + " rows; the robot's export of this plan has " +
+                   std::to_string(expected.joints.positions.size()));
+    } else {
+      for (std::size_t r = 0; r < rows.size(); ++r) {
+        if (rows[r].size() != expected.joints.positions[r].size() ||
+            (rows[r] - expected.joints.positions[r]).cwiseAbs().maxCoeff() > 1e-6) {
+          fail(plan.execution.steps[r], "execution row " + std::to_string(r) + " differs from the robot's export");
+          break;
+        }
+      }
+    }
   }
   const double to_goal = PoseDistance(plan.steps.back().object_pose, plan.goal, plan.translation_weight, plan.rotation_weight);
   if (to_goal > plan.goal_threshold + 1e-9) {

@@ -53,6 +53,7 @@ bool FeasibilityChecker::MechanicsAllow(const Pose& pose, const Twist& twist,
   query.environment_contacts = environment;
   query.environment_mode = mode;
   if (!IsEmpty(placement)) query.robot_contacts = robot_.PointContacts(ToRobotContacts(placement), pose);
+  query.need_forces = forces != nullptr;
   MechanicsResult result = mechanics_.CheckStep(query, object_);
   if (forces != nullptr) *forces = result;
   return result.feasible;
@@ -67,9 +68,11 @@ bool FeasibilityChecker::RelocationFeasible(const Pose& pose, const std::vector<
                                             const Placement& before, const Placement& after) const {
   Placement present(static_cast<std::size_t>(num_fingers_), -1);
   bool relocates = false;
+  bool changes = false;
   for (std::size_t f = 0; f < present.size(); ++f) {
     const int b = f < before.size() ? before[f] : -1;
     const int a = f < after.size() ? after[f] : -1;
+    changes = changes || a != b;
     if (a == b) {
       present[f] = a;  // stays (or stays free)
     } else if (b < 0) {
@@ -79,18 +82,23 @@ bool FeasibilityChecker::RelocationFeasible(const Pose& pose, const std::vector<
     }
   }
   if (!RobotHolds(pose, after)) return false;
-  if (!relocates) return true;
-  ++counters_.mechanics_calls;
-  MechanicsQuery query;
-  query.object_pose = pose;
-  query.environment_contacts = environment;
-  query.environment_mode = ContactMode::AllSticking(environment.size());
-  if (!IsEmpty(present)) query.robot_contacts = robot_.PointContacts(ToRobotContacts(present), pose);
-  if (!mechanics_.CheckRelocation(query, object_).feasible) return false;
-  if (has_relocation_planner_) {
+  if (relocates) {
+    ++counters_.mechanics_calls;
+    MechanicsQuery query;
+    query.object_pose = pose;
+    query.environment_contacts = environment;
+    query.environment_mode = ContactMode::AllSticking(environment.size());
+    if (!IsEmpty(present)) query.robot_contacts = robot_.PointContacts(ToRobotContacts(present), pose);
+    query.need_forces = false;
+    if (!mechanics_.CheckRelocation(query, object_).feasible) return false;
+  }
+  // A robot with a relocation planner must also find the fingers' path, placing new fingers included.
+  if (has_relocation_planner_ && changes) {
+    Placement from(static_cast<std::size_t>(num_fingers_), -1);
+    for (std::size_t f = 0; f < from.size() && f < before.size(); ++f) from[f] = before[f];
     RelocationRequest request;
     request.object_pose = pose;
-    request.from = ToRobotContacts(before);
+    request.from = ToRobotContacts(from);
     request.to = ToRobotContacts(after);
     if (!robot_.PlanRelocation(request, world_, Deadline::Never()).found) return false;
   }

@@ -25,11 +25,17 @@ std::shared_ptr<ObjectTrajectory> MakeTrajectory(const ContactRrt& rrt, const st
     const RrtNode& n = rrt.node(nodes[k]);
     const auto& path = n.edge_path;
     const auto& contacts = n.edge_contacts;
+    const auto& placements = n.edge_placements;
     std::size_t begin = 0;
     for (std::size_t j = 1; j < path.size(); ++j) {
       const bool end = j + 1 == path.size();
-      const bool split = refine_distance > 0 && rrt.Distance(path[begin], path[j]) >= refine_distance;
+      // A timestep where the RRT changed the robot contacts, so that Level 2 can relocate there.
+      // (chain_contacts; otherwise a step's contacts are those the edge ended with).
+      const bool chain = rrt.options().chain_contacts && placements.size() + 1 == path.size();
+      const bool changed = chain && placements[j - 1] != placements[std::min(j, placements.size() - 1)];
+      const bool split = changed || (refine_distance > 0 && rrt.Distance(path[begin], path[j]) >= refine_distance);
       if (!end && !split) continue;
+      t->step_placements.push_back(chain ? placements[begin] : n.placement);
       t->step_paths.emplace_back(path.begin() + static_cast<std::ptrdiff_t>(begin),
                                  path.begin() + static_cast<std::ptrdiff_t>(j + 1));
       t->step_contacts.emplace_back(contacts.begin() + static_cast<std::ptrdiff_t>(begin),
@@ -168,14 +174,10 @@ double Level1Search::Evaluate(int leaf, Rng& rng, const Deadline& deadline) {
   auto level2 = std::make_shared<Level2Search>(checker_, trajectory, options_.level2, initial_);
   // The contacts the RRT held each timestep's edge with (the last timestep: those of the last edge). Level 2
   // tries them first at each timestep; with keep_contacts they are a candidate plan as they stand.
-  std::vector<Placement> edge_contacts;
-  for (int t = 0; t < trajectory->size(); ++t) {
-    const auto edge = std::min(static_cast<std::size_t>(trajectory->level1_state[static_cast<std::size_t>(t)] + 1),
-                               states.size() - 1);
-    edge_contacts.push_back(rrt_.node(states[edge]).placement);
-  }
+  std::vector<Placement> edge_contacts = trajectory->step_placements;
+  if (!edge_contacts.empty()) edge_contacts.push_back(edge_contacts.back());
   std::vector<TimedPlacement> carried;
-  if (rrt_.options().keep_contacts) {
+  if (rrt_.options().keep_contacts || rrt_.options().chain_contacts) {
     for (int t = 0; t + 1 < trajectory->size(); ++t) {
       const Placement& p = edge_contacts[static_cast<std::size_t>(t)];
       if (carried.empty() || carried.back().placement != p) carried.push_back({t, p});

@@ -26,6 +26,8 @@ struct ObjectTrajectory {
   std::vector<std::vector<std::vector<ContactPoint>>> step_contacts;
   /// For each timestep, the index of the Level-1 state it belongs to (refinement adds timesteps inside edges).
   std::vector<int> level1_state;
+  /// For each step: the robot contacts the RRT checked it with (empty where it recorded none).
+  std::vector<Placement> step_placements;
 
   int size() const { return static_cast<int>(poses.size()); }
 };

@@ -20,6 +20,7 @@ PlannerOptions PlannerOptionsFromTask(const TaskSpec& task) {
   o.rrt.bounds_upper = r.bounds_upper;
   o.rrt.rotation_axis = r.rotation_axis;
   o.rrt.keep_contacts = r.feasibility == RrtSpec::Feasibility::kKeepContacts;
+  o.rrt.chain_contacts = r.feasibility == RrtSpec::Feasibility::kChainContacts;
   const MctsSpec& m = task.search.mcts;
   o.level1.eta = m.eta1;
   o.level1.level2.eta = m.eta2;

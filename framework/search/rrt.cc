@@ -81,9 +81,20 @@ bool ContactRrt::IsDuplicateChild(int parent, const Pose& pose, std::size_t cont
   return false;
 }
 
+std::optional<Placement> ContactRrt::ChainedContacts(const Pose& pose, const Twist& velocity,
+                                                     const std::vector<ContactPoint>& contacts, const ContactMode& mode,
+                                                     const Placement& held, Rng& rng) const {
+  if (auto chained = checker_.FindFeasibleContacts(pose, velocity, contacts, mode, held, rng, &held)) return chained;
+  return checker_.FindFeasibleContacts(pose, velocity, contacts, mode, held, rng);
+}
+
 std::optional<Placement> ContactRrt::StartContacts(int near, const Twist& velocity, const ContactMode& mode,
                                                    Rng& rng) const {
   const RrtNode& n = node(near);
+  if (options_.chain_contacts && !checker_.IsEmpty(n.placement)) {
+    if (checker_.StepFeasible(n.pose, velocity, n.contacts, mode, n.placement)) return n.placement;
+    return ChainedContacts(n.pose, velocity, n.contacts, mode, n.placement, rng);
+  }
   if (!options_.keep_contacts || checker_.IsEmpty(n.placement)) {
     return checker_.FindFeasibleContacts(n.pose, velocity, n.contacts, mode, n.placement, rng);
   }
@@ -114,18 +125,23 @@ void ContactRrt::ExtendNode(int near, const Pose& target, Subtree& subtree, Rng&
       // new ones (any feasible ones; with keep_contacts the robot relocates at nodes only, so the extension ends
       // there and Level 2 has a timestep to relocate at: the next extension starts with the relocation).
       std::optional<Placement> placement;
+      std::vector<std::pair<Pose, Placement>> changes;  // where each new placement took over
       const StepCheck check = [&](const Pose& pose, const Twist& velocity, const std::vector<ContactPoint>& contacts,
                                   const ContactMode& step_mode) {
         if (deadline.Expired()) return false;
         if (!placement) {
           placement = StartContacts(near, velocity, step_mode, rng);
+          if (placement) changes.emplace_back(pose, *placement);
           return placement.has_value();
         }
         if (checker_.StepFeasible(pose, velocity, contacts, step_mode, *placement)) return true;
         if (options_.keep_contacts) return false;
-        const auto found = checker_.FindFeasibleContacts(pose, velocity, contacts, step_mode, *placement, rng);
+        const auto found = options_.chain_contacts
+                               ? ChainedContacts(pose, velocity, contacts, step_mode, *placement, rng)
+                               : checker_.FindFeasibleContacts(pose, velocity, contacts, step_mode, *placement, rng);
         if (!found) return false;
         placement = *found;
+        changes.emplace_back(pose, *placement);
         return true;
       };
       ExtendResult result = ExtendWithContactMode(checker_.world(), from.pose, from.contacts, target, *mode, check,
@@ -150,6 +166,17 @@ void ContactRrt::ExtendNode(int near, const Pose& target, Subtree& subtree, Rng&
       child.edge_path = std::move(result.path);
       child.edge_contacts = std::move(result.path_contacts);
       child.placement = *placement;
+      // Each step's placement: the latest that took over at or before the step's first pose.
+      child.edge_placements.reserve(child.edge_path.size() - 1);
+      std::size_t c = 0;
+      for (std::size_t j = 0; j + 1 < child.edge_path.size(); ++j) {
+        const Pose& at = child.edge_path[j];
+        while (c + 1 < changes.size() && changes[c + 1].first.position == at.position &&
+               changes[c + 1].first.orientation.coeffs() == at.orientation.coeffs()) {
+          ++c;
+        }
+        child.edge_placements.push_back(changes.empty() ? *placement : changes[c].second);
+      }
       const int index = size();
       nodes_.push_back(std::move(child));
       children_.emplace_back();

@@ -30,6 +30,9 @@ struct RrtOptions {
   /// EXTEND-FEASIBILITY-CHECK: keep the robot contacts along the tree and resample them (with a valid
   /// relocation) when they fail; or accept any feasible robot contacts at each step.
   bool keep_contacts = false;
+  /// With any contacts: prefer the contacts the tree holds, then ones a valid relocation reaches from them,
+  /// before any feasible ones, so that the contacts along a path chain into a Level-2 plan.
+  bool chain_contacts = false;
   MotionOptions motion;
 };
 
@@ -48,8 +51,11 @@ struct RrtNode {
   /// The CS mode the contacts here were moving in when the edge ended (tracked onto these contacts): the
   /// "previous mode" of equation 4.
   ContactMode arrival_mode;
-  /// The robot contacts the tree carries here (with keep_contacts).
+  /// The robot contacts the tree carries here (with keep_contacts), or held the object with at the end of the
+  /// edge.
   Placement placement;
+  /// The robot contacts each step of the edge was checked with (edge_path.size() - 1 of them).
+  std::vector<Placement> edge_placements;
   bool extended_to_goal = false;
   /// On a path already handed to Level 1.
   bool explored = false;
@@ -83,6 +89,10 @@ class ContactRrt {
   void ExtendNode(int near, const Pose& target, Subtree& subtree, Rng& rng, const Deadline& deadline);
   /// EXTEND-FEASIBILITY-CHECK at the start of an extension: the robot contacts to start with, or nothing.
   std::optional<Placement> StartContacts(int near, const Twist& velocity, const ContactMode& mode, Rng& rng) const;
+  /// chain_contacts: feasible contacts a valid relocation reaches from `held`, else any feasible ones.
+  std::optional<Placement> ChainedContacts(const Pose& pose, const Twist& velocity,
+                                           const std::vector<ContactPoint>& contacts, const ContactMode& mode,
+                                           const Placement& held, Rng& rng) const;
   bool IsDuplicateChild(int parent, const Pose& pose, std::size_t contacts) const;
 
   const FeasibilityChecker& checker_;

@@ -47,6 +47,45 @@ bool ParseCsvLine(std::string_view line, double (&values)[6]) {
   return count == 6;
 }
 
+// `count` points spaced evenly by length along the outline where the plane through the origin with unit normal
+// `normal` cuts the mesh, each with the inward normal of its triangle projected into the plane. Deterministic.
+std::vector<ContactPoint> SampleOutline(const TriangleMesh& mesh, const Vector3& normal, int count) {
+  struct Segment {
+    Vector3 a, b, inward;
+  };
+  std::vector<Segment> segments;
+  double length = 0.0;
+  for (const auto& t : mesh.triangles) {
+    const Vector3 v[3] = {mesh.vertices[static_cast<std::size_t>(t[0])], mesh.vertices[static_cast<std::size_t>(t[1])],
+                          mesh.vertices[static_cast<std::size_t>(t[2])]};
+    const double d[3] = {normal.dot(v[0]), normal.dot(v[1]), normal.dot(v[2])};
+    std::vector<Vector3> cut;
+    for (int i = 0; i < 3; ++i) {
+      const int j = (i + 1) % 3;
+      if ((d[i] < 0.0) != (d[j] < 0.0)) cut.push_back(v[i] + (d[i] / (d[i] - d[j])) * (v[j] - v[i]));
+    }
+    if (cut.size() != 2) continue;  // the plane misses the triangle (or only touches a vertex)
+    Vector3 inward = -(v[1] - v[0]).cross(v[2] - v[0]);
+    inward -= normal.dot(inward) * normal;
+    if (inward.norm() < 1e-12 || (cut[1] - cut[0]).norm() < 1e-12) continue;
+    segments.push_back({cut[0], cut[1], inward.normalized()});
+    length += (cut[1] - cut[0]).norm();
+  }
+  std::vector<ContactPoint> out;
+  if (segments.empty() || count <= 0) return out;
+  const double spacing = length / count;
+  double next = 0.5 * spacing, walked = 0.0;
+  for (const Segment& s : segments) {
+    const double l = (s.b - s.a).norm();
+    while (next < walked + l && static_cast<int>(out.size()) < count) {
+      out.emplace_back(s.a + ((next - walked) / l) * (s.b - s.a), s.inward);
+      next += spacing;
+    }
+    walked += l;
+  }
+  return out;
+}
+
 bool IsDisabled(const Vector3& n, const std::vector<Vector3>& disabled) {
   for (const Vector3& d : disabled) {
     if (n.dot(d) > 0.9) return true;
@@ -330,6 +369,16 @@ ObjectModel ObjectModel::Build(const ObjectSpec& spec, const PhysicsSpec& physic
       points.swap(kept);
     }
     o.surface_points_ = std::move(points);
+  } else if (spec.surface_points_plane) {
+    for (const ContactPoint& c : SampleOutline(o.mesh_, *spec.surface_points_plane, spec.surface_points)) {
+      if (!IsDisabled(c.normal, spec.disabled_normal_directions)) o.surface_points_.push_back(c);
+    }
+    if (o.surface_points_.empty()) {
+      const std::string problem = "the plane of 'surface_points_plane' does not cut the object, or every point on "
+                                  "its outline is disabled by disabled_normal_directions";
+      if (g.where.IsKnown()) throw ConfigError(g.where, problem);
+      throw InputError(problem);
+    }
   } else {
     for (const ContactPoint& c : SampleSurfaceByArea(g, o.mesh_, spec.surface_points, rng)) {
       if (!IsDisabled(c.normal, spec.disabled_normal_directions)) o.surface_points_.push_back(c);

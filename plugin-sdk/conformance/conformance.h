@@ -1,7 +1,8 @@
 #pragma once
 /// @file
 /// The conformance tiers of dexplan-plugin-check. Each tier registers GoogleTest tests for one plugin of a loaded
-/// library: the load and lifecycle tiers for every plugin, and a contract tier per kind (so far: mechanics).
+/// library: the load and lifecycle tiers for every plugin, and a contract tier per kind (so far: mechanics and
+/// robot).
 
 #include <memory>
 #include <string>
@@ -23,5 +24,16 @@ void RegisterLifecycleTier(const std::shared_ptr<const PluginLibrary>& library, 
 /// balance at rest), the same results on repeat and from a second object, contract errors for bad inputs (a mode of
 /// the wrong size, a non-unit normal, a non-finite twist), and only dexplan errors on unusual but valid queries.
 void RegisterMechanicsTier(const std::shared_ptr<const PluginLibrary>& library, const PluginInfo& plugin);
+
+/// Robot plugins only (does nothing for other kinds), configured with their defaults and probed with a fixed cloud
+/// of candidate contacts (a few thousand points in cubes of half-size 0.05 to 50 around the origin with random unit
+/// normals, and each projected onto the planes x = 0, y = 0 and z = 0), at the identity object pose and at a turned
+/// and shifted one (the same world points in the object frame): some candidate is reachable; every finger's
+/// reachable candidates pass IsReachable and InverseKinematics, whose joints ForwardKinematics maps back onto the
+/// contact; the candidates it does not reach, and points 1e7 away, are rejected by both; the same inputs give the
+/// same results (also the contact sampler with generators of the same seed and the relocation planner, and after
+/// them); bad sizes, fingers and normals are contract errors; the joint export gives one finite row per step; point
+/// contacts are finite, unit and at least one per active finger.
+void RegisterRobotTier(const std::shared_ptr<const PluginLibrary>& library, const PluginInfo& plugin);
 
 }  // namespace dexplan::conformance

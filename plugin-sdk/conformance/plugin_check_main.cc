@@ -75,6 +75,7 @@ int main(int argc, char** argv) {
     dexplan::conformance::RegisterLoadTier(library, plugin);
     dexplan::conformance::RegisterLifecycleTier(library, plugin);
     dexplan::conformance::RegisterMechanicsTier(library, plugin);
+    dexplan::conformance::RegisterRobotTier(library, plugin);
   }
   if (selected == 0) {
     std::cerr << "dexplan-plugin-check: " << library_path << " has no " << kind << " plugins (its kind is "

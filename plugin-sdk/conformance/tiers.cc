@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "conformance.h"
+#include "tier_support.h"
 #include "dexplan/sdk/mechanics.h"
 #include "mechanics_cases.h"
 #include "dexplan/sdk/optimizer.h"
@@ -26,15 +27,17 @@ class FunctionTest : public testing::Test {
   std::function<void()> body_;
 };
 
-void Register(const std::string& suite, const std::string& name, std::function<void()> body) {
-  testing::RegisterTest(suite.c_str(), name.c_str(), nullptr, nullptr, __FILE__, __LINE__,
-                        [body]() -> testing::Test* { return new FunctionTest(body); });
-}
-
 std::string KindList(std::initializer_list<ErrorKind> kinds) {
   std::string s;
   for (ErrorKind k : kinds) s += (s.empty() ? "" : " or ") + std::string(ErrorKindName(k));
   return s;
+}
+
+}  // namespace
+
+void Register(const std::string& suite, const std::string& name, std::function<void()> body) {
+  testing::RegisterTest(suite.c_str(), name.c_str(), nullptr, nullptr, __FILE__, __LINE__,
+                        [body]() -> testing::Test* { return new FunctionTest(body); });
 }
 
 // f must throw a dexplan error of one of `kinds`; a foreign exception, another kind or no exception fails.
@@ -78,6 +81,8 @@ void ExpectNoError(const std::function<void()>& f, const std::string& what) {
     ADD_FAILURE() << what << ": a non-standard exception escaped";
   }
 }
+
+namespace {
 
 // A value of the wrong type for a parameter.
 Config WrongType(const Parameter& p) {

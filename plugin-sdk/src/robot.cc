@@ -189,7 +189,17 @@ std::optional<RobotContacts> Robot::SampleContacts(const Pose& object_pose,
 JointTrajectory Robot::ExportJointTrajectory(const std::vector<ExecutionStep>& steps) const {
   RequireConfigured("ExportJointTrajectory");
   if (!GetCapabilities().joint_export) ContractViolation("ExportJointTrajectory", "this robot has no joint export");
-  for (const auto& s : steps) CheckContacts("ExportJointTrajectory", s.contacts);
+  for (const auto& s : steps) {
+    CheckContacts("ExportJointTrajectory", s.contacts);
+    if (!s.free_fingertips.empty() && s.free_fingertips.size() != static_cast<std::size_t>(NumFingers())) {
+      ContractViolation("ExportJointTrajectory", "a step has " + std::to_string(s.free_fingertips.size()) +
+                                                     " free fingertips for " + std::to_string(NumFingers()) +
+                                                     " fingers; give none or one per finger");
+    }
+    for (const auto& tip : s.free_fingertips) {
+      if (tip && !tip->allFinite()) ContractViolation("ExportJointTrajectory", "a free fingertip is not finite");
+    }
+  }
   auto trajectory = Guarded("DoExportJointTrajectory", [&] { return DoExportJointTrajectory(steps); });
   if (trajectory.positions.size() != steps.size()) {
     ContractViolation("ExportJointTrajectory", "DoExportJointTrajectory returned " +

@@ -1,1 +1,3 @@
 add_subdirectory(free_spheres)
+add_subdirectory(ddhand)
+add_subdirectory(delta_array)

@@ -38,6 +38,15 @@ add_custom_target(dexplan_bad_plugins DEPENDS
 bad_plugin(unsound_mechanics unsound_mechanics mechanics unsound_mechanics unsound_mechanics.cc)
 add_dependencies(dexplan_bad_plugins bad_unsound_mechanics)
 
+# Planar arms for the conformance checker's robot tier: planar_arm is correct, arm_wrong_fk's forward kinematics do
+# not invert its inverse kinematics, arm_wrong_reach's ReachableSurfacePoints ignores the object pose,
+# arm_stateful_sampler's contact sampler gives other contacts for the same seed.
+dexplan_add_plugin(bad_inconsistent_robot KIND robot SOURCES inconsistent_robot.cc
+                   PLUGINS planar_arm arm_wrong_fk arm_wrong_reach arm_stateful_sampler
+                   OUTPUT_DIRECTORY ${root}/inconsistent_robot NO_INSTALL)
+dexplan_warnings(bad_inconsistent_robot)
+add_dependencies(dexplan_bad_plugins bad_inconsistent_robot)
+
 # Mechanics plugins that segfault or hang in their first check (for the process isolation of bench and batch).
 dexplan_add_plugin(bad_crashing_mechanics KIND mechanics SOURCES crashing_mechanics.cc
                    PLUGINS crashing_mechanics hanging_mechanics OUTPUT_DIRECTORY ${root}/crashing_mechanics NO_INSTALL)

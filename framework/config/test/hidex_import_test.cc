@@ -117,15 +117,46 @@ TEST_F(OriginalFolder, MapsOntoTheSameTaskAsATaskFile) {
   EXPECT_TRUE(unknown);
 }
 
-TEST_F(OriginalFolder, UnsupportedRobotsAreNamedWithTheirPosition) {
-  Write(Setup(Box(), "delta_array:\n  finger_radius: 0.5\n"));
+TEST_F(OriginalFolder, DeltaArrayKeysMapOntoThePlugin) {
+  Write(Setup(Box(), "delta_array:\n  finger_radius: 0.5\n  workspace_radius: 2.4\n  workspace_height: 6\n"
+                     "  patch_contact: false\n  locations:\n    robot_1: [1, 2, 0]\n    robot_2: [3, 4, 0]\n"
+                     "    robot_4: [9, 9, 0]\n"));
+  const auto imported = ImportOriginalTaskFolder(dir_.string());
+  const auto& robot = imported.task.robot;
+  EXPECT_EQ(robot.id, "delta_array");
+  ASSERT_EQ(robot.config.At("locations").AsList().size(), 2u);  // reading stops at the first gap, as the original
+  EXPECT_EQ(robot.config.At("locations").AsList()[1].AsVector(), Eigen::Vector3d(3, 4, 0));
+  EXPECT_DOUBLE_EQ(robot.config.At("finger_radius").AsDouble(), 0.5);
+  EXPECT_DOUBLE_EQ(robot.config.At("workspace_height").AsDouble(), 6.0);
+  EXPECT_EQ(robot.config.At("contact").AsString(), "point");
+  bool gap = false;
+  for (const auto& n : imported.notes) gap = gap || n.find("'delta_array.locations.robot_4' is not used") != std::string::npos;
+  EXPECT_TRUE(gap);
+}
+
+TEST_F(OriginalFolder, DdhandKeysMapOntoThePlugin) {
+  Write(Setup(Box(), "fixed_ddhand:\n  hand_pose: [0, 0, 8.3, 0, 0, 0, 1]\n  finger_type: \"vertical\"\n  scale: 100\n"
+                     "  relocation_distance_to_surface: 0.8\n  calibration_location: [-1.7, 0, 0.5]\n"));
+  const auto imported = ImportOriginalTaskFolder(dir_.string());
+  const auto& robot = imported.task.robot;
+  EXPECT_EQ(robot.id, "ddhand");
+  EXPECT_EQ(robot.config.At("finger_type").AsString(), "vertical");
+  EXPECT_DOUBLE_EQ(robot.config.At("scale").AsDouble(), 100.0);
+  EXPECT_DOUBLE_EQ(robot.config.At("relocation_distance").AsDouble(), 0.8);
+  EXPECT_DOUBLE_EQ(robot.config.At("hand_pose").AsVector()[2], 8.3);
+  bool calibration = false;
+  for (const auto& n : imported.notes) calibration = calibration || n.find("'fixed_ddhand.calibration_location' is not used") != std::string::npos;
+  EXPECT_TRUE(calibration);
+}
+
+TEST_F(OriginalFolder, AMissingRobotIsNamedWithTheKeysToUse) {
+  Write(Setup(Box(), ""));
   try {
     ImportOriginalTaskFolder(dir_.string());
     FAIL() << "no error";
   } catch (const ConfigError& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("setup.yaml:"), std::string::npos) << what;
-    EXPECT_NE(what.find("'delta_array' robot is not supported"), std::string::npos) << what;
+    EXPECT_NE(what.find("free_sphere_robot, fixed_ddhand or delta_array"), std::string::npos) << what;
   }
 }
 

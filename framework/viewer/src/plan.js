@@ -277,9 +277,20 @@ export function buildModel(view) {
       }
     }
 
+    // The fingertips' travel (world frame) from the robot's relocation planner, where it has one.
+    const relocationPaths = [];
+    const rp = s.relocation_path;
+    if (relocation && rp && rp.found === true && Array.isArray(rp.fingertips)) {
+      for (const w of rp.fingertips) {
+        const pts = (Array.isArray(w) ? w : []).map(vec3).filter(Boolean);
+        if (pts.length >= 2) relocationPaths.push(pts);
+      }
+    }
+
     steps.push({
       index: k,
       pose,
+      relocationPaths,
       timestep: Number.isInteger(s.timestep) ? s.timestep : null,
       relocation,
       mode: typeof s.environment_mode === 'string' ? s.environment_mode : '',

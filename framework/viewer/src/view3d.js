@@ -296,6 +296,17 @@ export function createView3D(container, model) {
   normalGeom.setDrawRange(0, 0);
   scene.add(normalLines);
 
+  // Relocation paths: the fingertips' travel between contacts at a relocation step (robots with a planner).
+  const maxTravel = model.steps.reduce((m, s) => Math.max(m, s.relocationPaths.reduce((n, w) => n + w.length - 1, 0)), 0);
+  const travelGeom = new BufferGeometry();
+  const travelPos = new Float32Array(Math.max(1, maxTravel) * 6);
+  travelGeom.setAttribute('position', new Float32BufferAttribute(travelPos, 3));
+  const travelLines = new LineSegments(travelGeom, new LineBasicMaterial({ color: COLORS.relocating, transparent: true }));
+  travelLines.renderOrder = OVERLAY;
+  travelLines.frustumCulled = false;
+  travelGeom.setDrawRange(0, 0);
+  scene.add(travelLines);
+
   // Force arrows: one factor for all, the largest force in the plan drawn 25% of the object's size.
   const baseForceScale = model.maxForce > 0 ? (0.25 * u) / model.maxForce : 0;
   let forceScale = baseForceScale;
@@ -368,6 +379,15 @@ export function createView3D(container, model) {
       }
       drawForce(step.pose, c.position, c.force, envForceMat);
     }
+    let segments = 0;
+    for (const w of step ? step.relocationPaths : []) {
+      for (let j = 0; j + 1 < w.length; j++, segments++) {
+        travelPos.set(w[j], 6 * segments);
+        travelPos.set(w[j + 1], 6 * segments + 3);
+      }
+    }
+    travelGeom.setDrawRange(0, 2 * segments);
+    travelGeom.attributes.position.needsUpdate = true;
     normalGeom.setDrawRange(0, 2 * env.length);
     normalGeom.attributes.position.needsUpdate = true;
     for (let i = na; i < arrows.length; i++) arrows[i].group.visible = false;

@@ -218,6 +218,31 @@ TEST(WorldObject, SampledSurfacePointsWithoutDisabledDirections) {
   EXPECT_THROW(ObjectModel::Build(spec, PhysicsSpec(), rng), InputError);
 }
 
+TEST(WorldObject, OutlinePointsLieOnThePlaneCutWithInwardNormals) {
+  // A 3.4 x 2 x 1 box cut by the xz plane: its outline is the 3.4 x 1 rectangle (perimeter 8.8).
+  ObjectSpec spec = ObjectOf(Box(Vector3(3.4, 2, 1)), 44);
+  spec.surface_points_plane = Vector3(0, 1, 0);
+  Rng rng(3);
+  const ObjectModel o = ObjectModel::Build(spec, PhysicsSpec(), rng);
+  ASSERT_EQ(o.surface_points().size(), 44u);
+  int on_long_sides = 0;
+  for (const auto& p : o.surface_points()) {
+    EXPECT_NEAR(p.position.y(), 0.0, 1e-12);
+    const bool x_face = std::abs(std::abs(p.position.x()) - 1.7) < 1e-9;
+    const bool z_face = std::abs(std::abs(p.position.z()) - 0.5) < 1e-9;
+    ASSERT_TRUE(x_face || z_face) << p.position.transpose();
+    // The inward normal of the face the point is on.
+    const Vector3 expected = x_face ? Vector3(-std::copysign(1.0, p.position.x()), 0, 0)
+                                    : Vector3(0, 0, -std::copysign(1.0, p.position.z()));
+    if (!(x_face && z_face)) {
+      EXPECT_TRUE(p.normal.isApprox(expected, 1e-12)) << p.normal.transpose();
+    }
+    on_long_sides += z_face && !x_face ? 1 : 0;
+  }
+  // Evenly spaced by length: the two long sides (6.8 of 8.8) hold about 34 of the 44 points.
+  EXPECT_NEAR(on_long_sides, 34, 2);
+}
+
 TEST(WorldObject, BoxContactSamplesIncludeCornersAndEdges) {
   for (const Vector3& size : {Vector3(1, 1, 1), Vector3(1, 4, 4), Vector3(0.1, 2, 0.3), Vector3(0.01, 0.01, 10),
                              Vector3(5, 5, 0.05), Vector3(100, 1, 1)}) {

@@ -161,6 +161,29 @@ void BuildStepGenerators(const MechanicsQuery& query, const ObjectProperties& ob
   for (const ContactPoint& contact : query.robot_contacts) generators.AddCone(contact, object.robot_friction, cones);
 }
 
+namespace {
+
+// A quick certificate of imbalance (Farkas): a direction y with target . y > 0 that no generator has a positive
+// component along. Then every non-negative combination W lambda has (W lambda) . y <= 0, so its distance to the
+// target is at least target . y / |y|, and no weights balance. Tried with y = the target, its force part and its
+// torque part: a grasp whose fingers all push the wrong way is rejected without solving the NNLS. Each direction
+// is used only where that bound (|target|, |force part|, |torque part|) exceeds the balance threshold.
+bool Separated(const Eigen::Block<const Eigen::MatrixXd, Eigen::Dynamic, Eigen::Dynamic, true>& W, const Wrench& target,
+               double threshold) {
+  const Vector3 force = target.head<3>(), torque = target.tail<3>();
+  bool by_all = target.norm() > threshold, by_force = force.norm() > threshold, by_torque = torque.norm() > threshold;
+  for (Eigen::Index i = 0; i < W.cols() && (by_all || by_force || by_torque); ++i) {
+    const auto w = W.col(i);
+    const double f = w.head<3>().dot(force), t = w.tail<3>().dot(torque);
+    by_all = by_all && f + t <= 0.0;
+    by_force = by_force && f <= 0.0;
+    by_torque = by_torque && t <= 0.0;
+  }
+  return by_all || by_force || by_torque;
+}
+
+}  // namespace
+
 bool SolveStaticBalance(const GeneratorSet& generators, const Wrench& external, double tolerance,
                         Eigen::VectorXd& lambda) {
   const double threshold = tolerance * external.norm();
@@ -169,6 +192,10 @@ bool SolveStaticBalance(const GeneratorSet& generators, const Wrench& external, 
     return external.norm() <= threshold;
   }
   const Wrench target = -external;
+  if (Separated(generators.matrix(), target, threshold)) {
+    lambda.setZero(generators.columns());
+    return false;
+  }
   const double r = SolveNnlsInto(generators.matrix(), target, lambda);
   // A negative value means the iteration cap was hit; the iterate is still non-negative, so its residual counts.
   const double residual = r >= 0.0 ? r : -(r + 1.0);
@@ -310,7 +337,7 @@ void QuasistaticCheck(const MechanicsQuery& query, const ObjectProperties& objec
   thread_local Eigen::VectorXd lambda;
   result.resulting_twist = query.object_twist;
   result.feasible = SolveStaticBalance(generators, external, parameters.tolerance, lambda);
-  if (!result.feasible) return;
+  if (!result.feasible || !query.need_forces) return;
   if (parameters.minimum_norm_forces) MinimumNormWeights(generators, external, parameters.tolerance, lambda);
   FillForces(query, generators, lambda, result);
 }

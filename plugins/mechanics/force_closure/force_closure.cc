@@ -51,6 +51,8 @@ class ForceClosure : public dexplan::Mechanics {
     const dexplan::Wrench external = dexplan::WorldWrenchInObjectFrame(object.external_wrench_world, query.object_pose);
     thread_local Eigen::VectorXd lambda;
     if (!dm::SolveStaticBalance(generators, external, parameters_.tolerance, lambda)) return result;
+    result.feasible = true;
+    if (!query.need_forces) return result;
     if (parameters_.minimum_norm_forces) dm::MinimumNormWeights(generators, external, parameters_.tolerance, lambda);
     result.feasible = true;
     dm::FillForces(query, generators, lambda, result);

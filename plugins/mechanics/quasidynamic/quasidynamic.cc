@@ -160,6 +160,7 @@ class Quasidynamic : public dexplan::Mechanics {
     }
     if (!accept) return;
     result.feasible = true;
+    if (!query.need_forces) return;
     const Eigen::VectorXd lambda = lsei.x.tail(k).cwiseMax(0.0);
     dm::FillForces(query, generators, lambda, result);
   }

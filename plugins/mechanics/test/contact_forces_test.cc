@@ -5,6 +5,7 @@
 
 #include <dexplan/sdk/contact.h>
 #include <dexplan/sdk/random.h>
+#include <dexplan/sdk/solvers.h>
 
 #include "contact_forces.h"
 #include "scenes.h"
@@ -95,6 +96,44 @@ TEST(MinimumNorm, TheDualNewtonSolverAgreesWithSolveLsei) {
   }
   EXPECT_GE(dual_converged, problems * 97 / 100) << dual_converged << " of " << problems;
   // Both used through MinimumNormWeights, which falls back to SolveLsei: always found.
+}
+
+TEST(StaticBalance, TheQuickImbalanceTestNeverChangesTheVerdict) {
+  // Random contacts, many all on one side of the object (where the quick test rejects), against random external
+  // wrenches: SolveStaticBalance must agree with the NNLS residual alone.
+  dexplan::Rng rng(11);
+  dm::ConeTable cones;
+  cones.Reset(4);
+  int feasible = 0, infeasible = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    dm::GeneratorSet set;
+    const int contacts = 1 + static_cast<int>(rng.UniformInt(5));
+    const bool one_side = rng.Bernoulli(0.5);
+    for (int k = 0; k < contacts; ++k) {
+      Vector3 p(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1));
+      Vector3 n = Vector3(rng.Normal(), rng.Normal(), rng.Normal()).normalized();
+      if (one_side) {
+        p.z() = -1.0;  // underneath, pushing up
+        n = Vector3(0.3 * rng.Normal(), 0.3 * rng.Normal(), 1.0).normalized();
+      }
+      set.AddCone(ContactPoint(p, n), rng.Uniform(0.0, 1.0), cones);
+    }
+    Wrench external;
+    external << rng.Normal(), rng.Normal(), rng.Normal(), 0.2 * rng.Normal(), 0.2 * rng.Normal(), 0.2 * rng.Normal();
+    if (rng.Bernoulli(0.3)) external.tail<3>().setZero();
+    if (rng.Bernoulli(0.3)) external.head<3>().setZero();
+    if (external.norm() == 0.0) continue;
+    for (const double tolerance : {1e-7, 0.05}) {
+      Eigen::VectorXd lambda, reference;
+      const bool verdict = dm::SolveStaticBalance(set, external, tolerance, lambda);
+      const double r = dexplan::SolveNnlsInto(set.matrix(), -external, reference);
+      const double residual = r >= 0.0 ? r : -(r + 1.0);
+      EXPECT_EQ(verdict, residual <= tolerance * external.norm()) << "trial " << trial << ", residual " << residual;
+      (verdict ? feasible : infeasible)++;
+    }
+  }
+  EXPECT_GT(feasible, 200);
+  EXPECT_GT(infeasible, 200);
 }
 
 }  // namespace

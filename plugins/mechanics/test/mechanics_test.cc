@@ -388,6 +388,15 @@ TEST(AllModels, ReportSoundForcesOnEveryFeasibleVerdict) {
         EXPECT_EQ(again.environment_forces, r.environment_forces);
         EXPECT_EQ(again.robot_forces, r.robot_forces);
         EXPECT_EQ(again.resulting_twist, r.resulting_twist);
+        // The verdict alone (the search's checks): the same verdict, and no forces computed.
+        MechanicsQuery verdict_only = s.query;
+        verdict_only.need_forces = false;
+        for (const MechanicsResult& v : {m->CheckStep(verdict_only, s.object), m->CheckRelocation(verdict_only, s.object)}) {
+          EXPECT_TRUE(v.environment_forces.empty() && v.robot_forces.empty());
+        }
+        EXPECT_EQ(m->CheckStep(verdict_only, s.object).feasible, r.feasible);
+        EXPECT_EQ(m->CheckRelocation(verdict_only, s.object).feasible, held.feasible);
+        EXPECT_EQ(m->CheckStep(verdict_only, s.object).resulting_twist, r.resulting_twist);
       }
     }
   }

@@ -22,6 +22,9 @@ struct DEXPLAN_SDK_API MechanicsQuery {
   /// One state per environment contact; sliding directions too, or CS-only (taken as sticking where contacting).
   ContactMode environment_mode;
   std::vector<ContactPoint> robot_contacts;
+  /// False when the caller needs the verdict only (the search's feasibility checks): a model may then leave the
+  /// force vectors of the result empty and skip computing them (the minimum-norm forces of equation 1).
+  bool need_forces = true;
 };
 
 /// The verdict on a step, with the contact forces that make it possible.
@@ -37,7 +40,7 @@ struct DEXPLAN_SDK_API MechanicsResult {
 class DEXPLAN_SDK_API Mechanics : public Plugin {
  public:
   static constexpr const char* kInterfaceName = "dexplan::Mechanics";
-  static constexpr std::uint32_t kInterfaceVersion = 1;
+  static constexpr std::uint32_t kInterfaceVersion = 2;  // 2: MechanicsQuery::need_forces
 
   /// What a mechanics model decides.
   struct Capabilities {

@@ -44,16 +44,20 @@ struct DEXPLAN_SDK_API RelocationPath {
   std::vector<VectorX> joint_waypoints;
 };
 
-/// One step of a plan, as the joint-trajectory export sees it.
+/// One step of a plan, as the joint-trajectory export sees it: the object's pose, the fingers in contact, and
+/// the fingers travelling between contacts (relocation waypoints), which touch nothing.
 struct DEXPLAN_SDK_API ExecutionStep {
   Pose object_pose;
   RobotContacts contacts;
+  /// Empty, or one entry per finger: the world position of a finger that is moving through free space at this
+  /// step (its contact, if any, is ignored). The export puts such a fingertip there, with no contact-force offset.
+  std::vector<std::optional<Vector3>> free_fingertips;
 };
 
 class DEXPLAN_SDK_API Robot : public Plugin {
  public:
   static constexpr const char* kInterfaceName = "dexplan::Robot";
-  static constexpr std::uint32_t kInterfaceVersion = 1;
+  static constexpr std::uint32_t kInterfaceVersion = 2;  // 2: ExecutionStep::free_fingertips
 
   /// Which optional parts a robot provides.
   struct Capabilities {

@@ -1,0 +1,844 @@
+// The robot tier of dexplan-plugin-check (conformance.h, docs/plugin-sdk.md): kinematics, reachability, point
+// contacts, determinism and contract errors of a robot plugin configured with its defaults, probed with a fixed
+// cloud of candidate contacts.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "conformance.h"
+#include "dexplan/sdk/random.h"
+#include "dexplan/sdk/robot.h"
+#include "dexplan/sdk/termination.h"
+#include "dexplan/sdk/world.h"
+#include "tier_support.h"
+
+namespace dexplan::conformance {
+
+namespace {
+
+// --- the candidate contacts ---------------------------------------------------------------------------------------
+
+constexpr std::uint64_t kCloudSeed = 0x5eed0b0d1e5ULL;
+constexpr double kScales[] = {0.05, 0.5, 5.0, 50.0};  // half-sizes of the cubes the points are drawn from
+constexpr int kPointsPerScale = 250;
+constexpr double kLargestScale = 50.0;
+constexpr double kFar = 1e7;                 // a point this far from the origin is out of every workspace
+constexpr double kRelativeTolerance = 1e-6;  // FK(IK(p)) = p within this times max(1, |p|)
+constexpr int kMaxReported = 5;              // failures reported one by one per check; the rest are counted
+constexpr double kPlannerSeconds = 10.0;     // the deadline of each PlanRelocation call
+
+// One object pose and the candidate contacts at it: the same world points and normals for every pose, expressed in
+// the object frame, so that a robot which ignores the object pose somewhere disagrees with itself.
+struct Pass {
+  std::string name;  // for messages: "at the identity object pose" or "at object pose [...]"
+  Pose pose;
+  std::vector<ContactPoint> points;  // object frame
+  std::vector<Vector3> world;        // the same points, world frame
+  std::vector<int> near_origin;      // the points within 0.05 of the origin on every axis
+};
+
+std::string Fmt(double v) {
+  std::ostringstream s;
+  s << std::setprecision(9) << v;
+  return s.str();
+}
+
+std::string Fmt(const Eigen::VectorXd& v) {
+  std::ostringstream s;
+  s << std::setprecision(17) << "[";
+  for (Eigen::Index i = 0; i < v.size(); ++i) s << (i ? ", " : "") << v[i];
+  return s.str() + "]";
+}
+
+std::string Fmt(const Vector3& v) {
+  std::ostringstream s;
+  s << std::setprecision(9) << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
+  return s.str();
+}
+
+Vector3 RandomUnit(Rng& rng) {
+  for (;;) {
+    const Vector3 v(rng.Normal(), rng.Normal(), rng.Normal());
+    if (v.norm() > 1e-3) return v.normalized();
+  }
+}
+
+// The world-frame cloud: uniform points in cubes of several half-sizes around the origin, each with a random unit
+// normal, then every one of them projected onto the planes x = 0, y = 0 and z = 0 (its normal projected onto the
+// plane too), for planar robots that move in a coordinate plane.
+std::vector<ContactPoint> WorldCloud() {
+  Rng rng(kCloudSeed);
+  std::vector<ContactPoint> base;
+  for (const double s : kScales) {
+    for (int k = 0; k < kPointsPerScale; ++k) {
+      const double x = rng.Uniform(-s, s), y = rng.Uniform(-s, s), z = rng.Uniform(-s, s);
+      base.emplace_back(Vector3(x, y, z), RandomUnit(rng));
+    }
+  }
+  std::vector<ContactPoint> cloud = base;
+  for (int axis = 0; axis < 3; ++axis) {
+    for (const ContactPoint& c : base) {
+      ContactPoint p = c;
+      p.position[axis] = 0.0;
+      p.normal[axis] = 0.0;
+      if (p.normal.norm() < 1e-3) p.normal = Vector3::Unit((axis + 1) % 3);
+      p.normal.normalize();
+      cloud.push_back(p);
+    }
+  }
+  return cloud;
+}
+
+std::string PoseText(const Pose& pose) {
+  const Vector7 v = pose.ToVector();
+  std::ostringstream s;
+  s << std::setprecision(9) << "[";
+  for (int i = 0; i < 7; ++i) s << (i ? ", " : "") << v[i];
+  return s.str() + "]";
+}
+
+Pass MakePass(const std::vector<ContactPoint>& world_cloud, const Pose& pose, std::string name) {
+  Pass pass;
+  pass.name = std::move(name);
+  pass.pose = pose;
+  const Pose inverse = pose.Inverse();
+  for (std::size_t i = 0; i < world_cloud.size(); ++i) {
+    const ContactPoint& w = world_cloud[i];
+    pass.world.push_back(w.position);
+    pass.points.emplace_back(inverse.TransformPoint(w.position), inverse.RotateVector(w.normal).normalized());
+    if (w.position.cwiseAbs().maxCoeff() <= kScales[0]) pass.near_origin.push_back(static_cast<int>(i));
+  }
+  return pass;
+}
+
+// The two poses of the tier: identity, and a turned and shifted object.
+std::vector<Pass> MakePasses() {
+  const std::vector<ContactPoint> cloud = WorldCloud();
+  const Pose turned(Vector3(0.3, -0.2, 0.1), Eigen::Quaterniond(Eigen::AngleAxisd(0.9, Vector3(1, 2, 3).normalized())));
+  return {MakePass(cloud, Pose(), "at the identity object pose"),
+          MakePass(cloud, turned, "at object pose " + PoseText(turned))};
+}
+
+// --- small helpers --------------------------------------------------------------------------------------------
+
+// An empty world around the candidate cloud: nothing collides, everything is far from the environment, the object's
+// surface is the candidates near the origin and its centre the world origin.
+class EmptyWorld final : public WorldView {
+ public:
+  explicit EmptyWorld(const Pass& pass) : center_(pass.pose.Inverse().TransformPoint(Vector3::Zero())) {
+    for (int i : pass.near_origin) surface_.push_back(pass.points[static_cast<std::size_t>(i)]);
+  }
+  bool ShapeCollidesWithEnvironment(const Shape&, const Pose&) const override { return false; }
+  bool ShapeCollidesWithObject(const Shape&, const Pose&, const Pose&) const override { return false; }
+  double DistanceToEnvironment(const Shape&, const Pose&) const override { return 1e6; }
+  std::vector<ContactPoint> EnvironmentContacts(const Pose&) const override { return {}; }
+  const std::vector<ContactPoint>& ObjectSurfacePoints() const override { return surface_; }
+  Vector3 ObjectCenter() const override { return center_; }
+
+ private:
+  std::vector<ContactPoint> surface_;
+  Vector3 center_;
+};
+
+// Reports the first few failures of one check one by one and counts the rest.
+class Failures {
+ public:
+  explicit Failures(std::string check) : check_(std::move(check)) {}
+  Failures(const Failures&) = delete;
+  Failures& operator=(const Failures&) = delete;
+  ~Failures() {
+    if (count_ > kMaxReported) {
+      ADD_FAILURE() << check_ << ": " << (count_ - kMaxReported) << " more failures like the above (" << count_
+                    << " in all)";
+    }
+  }
+  void Add(const std::string& message) {
+    if (++count_ <= kMaxReported) ADD_FAILURE() << check_ << ": " << message;
+  }
+  int count() const { return count_; }
+
+ private:
+  std::string check_;
+  int count_ = 0;
+};
+
+// Runs f; a thrown error is added to `failures` with `what` (and false returned).
+template <class F>
+bool Try(Failures& failures, const std::string& what, F&& f) {
+  try {
+    f();
+    return true;
+  } catch (const Error& e) {
+    failures.Add(what + " threw a " + std::string(ErrorKindName(e.kind())) + ": " + e.what());
+  } catch (const std::exception& e) {
+    failures.Add(what + ": a non-dexplan exception escaped: " + e.what());
+  } catch (...) {
+    failures.Add(what + ": a non-standard exception escaped");
+  }
+  return false;
+}
+
+// At most `cap` of `items`, evenly spread and in order.
+std::vector<int> Spread(const std::vector<int>& items, std::size_t cap) {
+  if (items.size() <= cap) return items;
+  std::vector<int> out;
+  for (std::size_t k = 0; k < cap; ++k) out.push_back(items[k * items.size() / cap]);
+  return out;
+}
+
+// How many candidates of each finger the per-point checks try: 200, fewer for hands of more than 8 fingers.
+std::size_t PerFingerCap(int fingers) {
+  return static_cast<std::size_t>(std::clamp(1600 / std::max(fingers, 1), 25, 200));
+}
+
+// At most `cap` fingers, evenly spread.
+std::vector<int> SomeFingers(int fingers, int cap) {
+  std::vector<int> all;
+  for (int f = 0; f < fingers; ++f) all.push_back(f);
+  return Spread(all, static_cast<std::size_t>(cap));
+}
+
+RobotContacts Single(int fingers, int finger, const ContactPoint& contact) {
+  RobotContacts c(static_cast<std::size_t>(fingers));
+  c.fingers[static_cast<std::size_t>(finger)] = contact;
+  return c;
+}
+
+std::string Candidate(const Pass& pass, int i) {
+  return "candidate " + std::to_string(i) + " (world " + Fmt(pass.world[static_cast<std::size_t>(i)]) + ")";
+}
+
+bool SameContacts(const RobotContacts& a, const RobotContacts& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const auto& x = a.fingers[i];
+    const auto& y = b.fingers[i];
+    if (x.has_value() != y.has_value()) return false;
+    if (x && (x->position != y->position || x->normal != y->normal || x->signed_distance != y->signed_distance)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool SameVectors(const std::optional<VectorX>& a, const std::optional<VectorX>& b) {
+  if (a.has_value() != b.has_value()) return false;
+  return !a || (a->size() == b->size() && *a == *b);
+}
+
+bool SamePaths(const RelocationPath& a, const RelocationPath& b) {
+  if (a.found != b.found || a.failure != b.failure || a.fingertip_waypoints != b.fingertip_waypoints) return false;
+  if (a.joint_waypoints.size() != b.joint_waypoints.size()) return false;
+  for (std::size_t i = 0; i < a.joint_waypoints.size(); ++i) {
+    if (a.joint_waypoints[i].size() != b.joint_waypoints[i].size() || a.joint_waypoints[i] != b.joint_waypoints[i]) {
+      return false;
+    }
+  }
+  return true;
+}
+
+std::string ContactsText(const RobotContacts& c) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    s += (i ? ", " : "");
+    s += c.fingers[i] ? Fmt(c.fingers[i]->position) + " n " + Fmt(c.fingers[i]->normal) : "-";
+  }
+  return s + "]";
+}
+
+// --- the robot and what it reaches ---------------------------------------------------------------------------------
+
+// The robot `id`, created and configured with every default; nullptr (after a reported failure) when that fails.
+PluginPtr<Robot> ConfiguredRobot(const std::shared_ptr<const PluginLibrary>& library, const std::string& id) {
+  PluginPtr<Robot> robot;
+  bool ok = false;
+  ExpectNoError(
+      [&] {
+        robot = library->CreateAs<Robot>(id);
+        robot->Configure(Config());
+        ok = true;
+      },
+      "creating '" + id + "' and configuring it with defaults");
+  if (!ok) robot.reset();
+  return robot;
+}
+
+// What a configured robot reaches: per pass, per finger, the candidates ReachableSurfacePoints lists.
+struct Reach {
+  int fingers = 0;
+  int joints = 0;
+  Robot::Capabilities capabilities;
+  std::vector<std::vector<std::vector<int>>> reachable;  // [pass][finger] -> candidate indices
+  std::vector<std::vector<std::vector<char>>> listed;    // [pass][finger][candidate] -> listed or not
+
+  bool Listed(std::size_t pass, int finger, int i) const {
+    return listed[pass][static_cast<std::size_t>(finger)][static_cast<std::size_t>(i)] != 0;
+  }
+  // The candidates `finger` does not reach.
+  std::vector<int> Unreached(std::size_t pass, int finger) const {
+    std::vector<int> out;
+    const auto& mask = listed[pass][static_cast<std::size_t>(finger)];
+    for (std::size_t i = 0; i < mask.size(); ++i) {
+      if (!mask[i]) out.push_back(static_cast<int>(i));
+    }
+    return out;
+  }
+  // At most `cap` of `indices` (candidates of `finger` at `pass`), evenly spread, but first those whose listing
+  // differs at another pass: the same world point, so where a robot's handling of the object pose shows.
+  std::vector<int> Pick(std::size_t pass, int finger, const std::vector<int>& indices, std::size_t cap) const {
+    std::vector<int> suspicious, others;
+    for (int i : indices) {
+      bool differs = false;
+      for (std::size_t q = 0; q < listed.size() && !differs; ++q) {
+        differs = Listed(q, finger, i) != Listed(pass, finger, i);
+      }
+      (differs ? suspicious : others).push_back(i);
+    }
+    std::vector<int> out = Spread(suspicious, cap);
+    for (int i : Spread(others, cap - out.size())) out.push_back(i);
+    return out;
+  }
+};
+
+// The tests' shared state: the passes (fixed) and the reach of a first configured robot, computed on first use so
+// that every test, run alone or with the others, sees the same.
+struct TierData {
+  std::vector<Pass> passes = MakePasses();
+  bool computed = false;
+  std::optional<Reach> reach;
+  std::string error;
+};
+
+const Reach* GetReach(TierData& data, const std::shared_ptr<const PluginLibrary>& library, const std::string& id) {
+  if (!data.computed) {
+    data.computed = true;
+    try {
+      auto robot = library->CreateAs<Robot>(id);
+      robot->Configure(Config());
+      Reach reach;
+      reach.fingers = robot->NumFingers();
+      reach.joints = robot->NumJoints();
+      reach.capabilities = robot->GetCapabilities();
+      for (const Pass& pass : data.passes) {
+        reach.reachable.emplace_back();
+        reach.listed.emplace_back();
+        for (int f = 0; f < reach.fingers; ++f) {
+          std::vector<int> indices;
+          try {
+            indices = robot->ReachableSurfacePoints(f, pass.pose, pass.points);
+          } catch (const Error& e) {
+            throw Error(e.kind(), "ReachableSurfacePoints(finger " + std::to_string(f) + ") of " +
+                                      std::to_string(pass.points.size()) + " candidates " + pass.name + ": " +
+                                      e.what());
+          }
+          std::vector<char> mask(pass.points.size(), 0);
+          for (int i : indices) mask[static_cast<std::size_t>(i)] = 1;
+          reach.reachable.back().push_back(std::move(indices));
+          reach.listed.back().push_back(std::move(mask));
+        }
+      }
+      data.reach = std::move(reach);
+    } catch (const Error& e) {
+      data.error = std::string(ErrorKindName(e.kind())) + ": " + e.what();
+    } catch (const std::exception& e) {
+      data.error = std::string("a non-dexplan exception escaped: ") + e.what();
+    } catch (...) {
+      data.error = "a non-standard exception escaped";
+    }
+  }
+  if (!data.reach) {
+    ADD_FAILURE() << "probing what '" << id << "' reaches (configured with defaults) failed: " << data.error;
+    return nullptr;
+  }
+  return &*data.reach;
+}
+
+// --- the tests ------------------------------------------------------------------------------------------------
+
+void ReachesSomeCandidates(const TierData& data, const Reach& reach) {
+  Failures duplicates("ReachableSurfacePoints lists each candidate once");
+  bool reached_first = false;
+  for (std::size_t p = 0; p < data.passes.size(); ++p) {
+    const Pass& pass = data.passes[p];
+    std::size_t total = 0;
+    std::string counts;
+    for (int f = 0; f < reach.fingers; ++f) {
+      const auto& indices = reach.reachable[p][static_cast<std::size_t>(f)];
+      std::size_t distinct = 0;
+      for (char m : reach.listed[p][static_cast<std::size_t>(f)]) distinct += m ? 1 : 0;
+      if (distinct != indices.size()) {
+        duplicates.Add("finger " + std::to_string(f) + " " + pass.name + ": " + std::to_string(indices.size()) +
+                       " indices for " + std::to_string(distinct) + " distinct candidates");
+      }
+      total += distinct;
+      if (f < 8) counts += (f ? ", " : "") + std::to_string(distinct);
+    }
+    if (reach.fingers > 8) counts += ", ...";
+    std::cout << "[ robot    ] " << pass.name << ": candidates reached per finger (of " << pass.points.size()
+              << "): " << counts << "\n";
+    if (total == 0) {
+      ADD_FAILURE() << "ReachableSurfacePoints: no reachable contact among " << pass.points.size()
+                    << " candidate points within " << kLargestScale << " units of the origin " << pass.name
+                    << "; the robot tier needs the default configuration to reach some"
+                    << (p > 0 && reached_first
+                            ? " (the same world points were reachable at the identity object pose: does "
+                              "ReachableSurfacePoints transform them by the object pose?)"
+                            : "");
+    }
+    if (p == 0) reached_first = total > 0;
+  }
+}
+
+void InverseMatchesForward(const TierData& data, const Reach& reach, const Robot& robot) {
+  Failures reachable("IsReachable accepts what ReachableSurfacePoints lists");
+  Failures inverse("InverseKinematics solves what ReachableSurfacePoints lists");
+  Failures forward("ForwardKinematics(InverseKinematics(contact)) puts the fingertip on the contact");
+  const std::size_t cap = PerFingerCap(reach.fingers);
+  for (std::size_t p = 0; p < data.passes.size(); ++p) {
+    const Pass& pass = data.passes[p];
+    for (int f = 0; f < reach.fingers; ++f) {
+      for (int i : reach.Pick(p, f, reach.reachable[p][static_cast<std::size_t>(f)], cap)) {
+        const RobotContacts contacts = Single(reach.fingers, f, pass.points[static_cast<std::size_t>(i)]);
+        const Vector3& target = pass.world[static_cast<std::size_t>(i)];
+        const std::string what = "finger " + std::to_string(f) + " on " + Candidate(pass, i) + " " + pass.name;
+        bool ok = false;
+        if (!Try(reachable, "IsReachable, " + what, [&] { ok = robot.IsReachable(contacts, pass.pose); })) continue;
+        if (!ok) reachable.Add(what + ": listed by ReachableSurfacePoints, but IsReachable is false");
+        std::optional<VectorX> q;
+        if (!Try(inverse, "InverseKinematics, " + what, [&] { q = robot.InverseKinematics(contacts, pass.pose); })) {
+          continue;
+        }
+        if (!q) {
+          inverse.Add(what + ": listed by ReachableSurfacePoints, but InverseKinematics found no joints");
+          continue;
+        }
+        if (q->size() != reach.joints || !q->allFinite()) {
+          inverse.Add(what + ": InverseKinematics returned " + Fmt(*q) + " for " + std::to_string(reach.joints) +
+                      " joints");
+          continue;
+        }
+        std::vector<Vector3> tips;
+        if (!Try(forward, "ForwardKinematics, " + what, [&] { tips = robot.ForwardKinematics(*q); })) continue;
+        if (tips.size() != static_cast<std::size_t>(reach.fingers)) {
+          forward.Add(what + ": ForwardKinematics returned " + std::to_string(tips.size()) + " fingertips for " +
+                      std::to_string(reach.fingers) + " fingers");
+          continue;
+        }
+        const Vector3& tip = tips[static_cast<std::size_t>(f)];
+        const double error = (tip - target).norm();
+        const double tolerance = kRelativeTolerance * std::max(1.0, target.norm());
+        if (!(error <= tolerance)) {
+          forward.Add(what + ": ForwardKinematics(" + Fmt(*q) + ")[" + std::to_string(f) + "] = " + Fmt(tip) +
+                      " is " + Fmt(error) + " from the contact's world position " + Fmt(target) + " (tolerance " +
+                      Fmt(tolerance) + ")");
+        }
+      }
+    }
+  }
+}
+
+void RejectsUnreachable(const TierData& data, const Reach& reach, const Robot& robot) {
+  Failures reachable("IsReachable rejects what ReachableSurfacePoints does not list");
+  Failures inverse("InverseKinematics rejects what ReachableSurfacePoints does not list");
+  Failures far("a contact " + Fmt(kFar) + " from the origin is unreachable");
+  const std::size_t cap = PerFingerCap(reach.fingers);
+  for (std::size_t p = 0; p < data.passes.size(); ++p) {
+    const Pass& pass = data.passes[p];
+    for (int f = 0; f < reach.fingers; ++f) {
+      const std::vector<int> unreached = reach.Unreached(p, f);
+      for (int i : reach.Pick(p, f, unreached, cap)) {
+        const RobotContacts contacts = Single(reach.fingers, f, pass.points[static_cast<std::size_t>(i)]);
+        const std::string what = "finger " + std::to_string(f) + " on " + Candidate(pass, i) + " " + pass.name;
+        bool ok = true;
+        if (Try(reachable, "IsReachable, " + what, [&] { ok = robot.IsReachable(contacts, pass.pose); }) && ok) {
+          reachable.Add(what + ": not listed by ReachableSurfacePoints, but IsReachable is true");
+        }
+        std::optional<VectorX> q;
+        if (Try(inverse, "InverseKinematics, " + what, [&] { q = robot.InverseKinematics(contacts, pass.pose); }) &&
+            q) {
+          inverse.Add(what + ": not listed by ReachableSurfacePoints, but InverseKinematics returned " + Fmt(*q));
+        }
+      }
+      // A robot that reaches every candidate has no workspace to leave (free-flying fingers).
+      if (unreached.empty()) continue;
+      const Pose inverse_pose = pass.pose.Inverse();
+      std::vector<ContactPoint> far_points;
+      for (const Vector3& w : {Vector3(kFar, 0, 0), Vector3(0, -kFar, 0), Vector3(0, 0, kFar)}) {
+        far_points.emplace_back(inverse_pose.TransformPoint(w), inverse_pose.RotateVector(-w.normalized()));
+      }
+      for (std::size_t k = 0; k < far_points.size(); ++k) {
+        const RobotContacts contacts = Single(reach.fingers, f, far_points[k]);
+        const std::string what = "finger " + std::to_string(f) + " on world " +
+                                 Fmt(pass.pose.TransformPoint(far_points[k].position)) + " " + pass.name +
+                                 " (it does not reach every candidate)";
+        bool ok = true;
+        if (Try(far, "IsReachable, " + what, [&] { ok = robot.IsReachable(contacts, pass.pose); }) && ok) {
+          far.Add(what + ": IsReachable is true");
+        }
+        std::optional<VectorX> q;
+        if (Try(far, "InverseKinematics, " + what, [&] { q = robot.InverseKinematics(contacts, pass.pose); }) && q) {
+          far.Add(what + ": InverseKinematics returned " + Fmt(*q));
+        }
+      }
+      std::vector<int> listed;
+      if (Try(far, "ReachableSurfacePoints(finger " + std::to_string(f) + ") of 3 far points " + pass.name,
+              [&] { listed = robot.ReachableSurfacePoints(f, pass.pose, far_points); }) &&
+          !listed.empty()) {
+        far.Add("ReachableSurfacePoints(finger " + std::to_string(f) + ") lists " + std::to_string(listed.size()) +
+                " of 3 points " + Fmt(kFar) + " from the origin " + pass.name);
+      }
+    }
+  }
+}
+
+// What the determinism check asks before and after the optional parts run: IsReachable, InverseKinematics and
+// ForwardKinematics of a few contacts per finger (reachable and not), and the rest posture.
+struct KinematicsRecord {
+  std::vector<std::string> what;
+  std::vector<bool> reachable;
+  std::vector<std::optional<VectorX>> joints;
+  std::vector<std::vector<Vector3>> tips;
+};
+
+std::vector<std::pair<std::size_t, RobotContacts>> DeterminismContacts(const TierData& data, const Reach& reach,
+                                                                      std::vector<std::string>& what) {
+  std::vector<std::pair<std::size_t, RobotContacts>> out;
+  for (std::size_t p = 0; p < data.passes.size(); ++p) {
+    const Pass& pass = data.passes[p];
+    out.emplace_back(p, RobotContacts(static_cast<std::size_t>(reach.fingers)));
+    what.push_back("no active finger " + pass.name);
+    for (int f : SomeFingers(reach.fingers, 8)) {
+      std::vector<int> picks = Spread(reach.reachable[p][static_cast<std::size_t>(f)], 5);
+      for (int i : Spread(reach.Unreached(p, f), 2)) picks.push_back(i);
+      for (int i : picks) {
+        out.emplace_back(p, Single(reach.fingers, f, pass.points[static_cast<std::size_t>(i)]));
+        what.push_back("finger " + std::to_string(f) + " on " + Candidate(pass, i) + " " + pass.name);
+      }
+    }
+  }
+  return out;
+}
+
+KinematicsRecord RecordKinematics(const TierData& data, const Robot& robot,
+                                  const std::vector<std::pair<std::size_t, RobotContacts>>& contacts,
+                                  const std::vector<std::string>& what, Failures& failures) {
+  KinematicsRecord record;
+  for (std::size_t k = 0; k < contacts.size(); ++k) {
+    const Pose& pose = data.passes[contacts[k].first].pose;
+    bool reachable = false;
+    std::optional<VectorX> q;
+    std::vector<Vector3> tips;
+    Try(failures, "IsReachable, " + what[k], [&] { reachable = robot.IsReachable(contacts[k].second, pose); });
+    Try(failures, "InverseKinematics, " + what[k], [&] { q = robot.InverseKinematics(contacts[k].second, pose); });
+    if (q) Try(failures, "ForwardKinematics, " + what[k], [&] { tips = robot.ForwardKinematics(*q); });
+    record.what.push_back(what[k]);
+    record.reachable.push_back(reachable);
+    record.joints.push_back(q);
+    record.tips.push_back(tips);
+  }
+  return record;
+}
+
+void CompareKinematics(const KinematicsRecord& a, const KinematicsRecord& b, const std::string& when,
+                       Failures& failures) {
+  for (std::size_t k = 0; k < a.what.size(); ++k) {
+    if (a.reachable[k] != b.reachable[k]) {
+      failures.Add(a.what[k] + ": IsReachable was " + (a.reachable[k] ? "true" : "false") + ", " + when + " " +
+                   (b.reachable[k] ? "true" : "false"));
+    }
+    if (!SameVectors(a.joints[k], b.joints[k])) {
+      failures.Add(a.what[k] + ": InverseKinematics returned " + (a.joints[k] ? Fmt(*a.joints[k]) : "nothing") + ", " +
+                   when + " " + (b.joints[k] ? Fmt(*b.joints[k]) : "nothing"));
+    } else if (a.tips[k] != b.tips[k]) {
+      failures.Add(a.what[k] + ": ForwardKinematics of the same joints gave other fingertips " + when);
+    }
+  }
+}
+
+// The candidates a contact sampler draws from: those some finger reaches (up to 400) and some it does not.
+std::vector<ContactPoint> SamplerSurface(const Pass& pass, const Reach& reach, std::size_t p) {
+  std::vector<int> reached, unreached;
+  for (std::size_t i = 0; i < pass.points.size(); ++i) {
+    bool any = false;
+    for (int f = 0; f < reach.fingers && !any; ++f) any = reach.Listed(p, f, static_cast<int>(i));
+    (any ? reached : unreached).push_back(static_cast<int>(i));
+  }
+  std::vector<ContactPoint> surface;
+  for (int i : Spread(reached, 400)) surface.push_back(pass.points[static_cast<std::size_t>(i)]);
+  for (int i : Spread(unreached, 100)) surface.push_back(pass.points[static_cast<std::size_t>(i)]);
+  return surface;
+}
+
+void SameInputsSameResults(const TierData& data, const Reach& reach, const Robot& robot) {
+  Failures repeat("the same call gives the same result");
+  std::vector<std::string> what;
+  const auto contacts = DeterminismContacts(data, reach, what);
+  const KinematicsRecord first = RecordKinematics(data, robot, contacts, what, repeat);
+  CompareKinematics(first, RecordKinematics(data, robot, contacts, what, repeat), "on repeat", repeat);
+
+  // A second object reaches what the first did.
+  for (int f : SomeFingers(reach.fingers, 4)) {
+    std::vector<int> again;
+    if (Try(repeat, "ReachableSurfacePoints(finger " + std::to_string(f) + ")",
+            [&] { again = robot.ReachableSurfacePoints(f, data.passes[0].pose, data.passes[0].points); }) &&
+        again != reach.reachable[0][static_cast<std::size_t>(f)]) {
+      repeat.Add("ReachableSurfacePoints(finger " + std::to_string(f) + ") " + data.passes[0].name + " listed " +
+                 std::to_string(reach.reachable[0][static_cast<std::size_t>(f)].size()) +
+                 " candidates from a first object and " + std::to_string(again.size()) +
+                 " (or others) from a second one");
+    }
+  }
+
+  if (reach.capabilities.contact_sampler) {
+    Failures sampler("SampleContacts with generators of the same seed gives the same contacts");
+    for (std::size_t p = 0; p < data.passes.size(); ++p) {
+      const Pass& pass = data.passes[p];
+      const std::vector<ContactPoint> surface = SamplerSurface(pass, reach, p);
+      std::vector<RobotContacts> currents(3, RobotContacts(static_cast<std::size_t>(reach.fingers)));
+      for (int f = 0; f < reach.fingers; ++f) {
+        const auto& r = reach.reachable[p][static_cast<std::size_t>(f)];
+        if (!r.empty()) {
+          currents.push_back(Single(reach.fingers, f, pass.points[static_cast<std::size_t>(r.front())]));
+          break;
+        }
+      }
+      const std::uint64_t seeds[] = {1, 7, 12345, 0xdecafULL};
+      for (std::size_t k = 0; k < currents.size(); ++k) {
+        const std::uint64_t seed = seeds[k];
+        const std::string call = "SampleContacts " + pass.name + " from " + std::to_string(surface.size()) +
+                                 " candidates, current " + ContactsText(currents[k]) + ", seed " +
+                                 std::to_string(seed);
+        Rng a(seed), b(seed);
+        std::optional<RobotContacts> sa, sb;
+        if (!Try(sampler, call, [&] { sa = robot.SampleContacts(pass.pose, surface, currents[k], a); })) continue;
+        if (!Try(sampler, call + " (again)", [&] { sb = robot.SampleContacts(pass.pose, surface, currents[k], b); })) {
+          continue;
+        }
+        if (sa.has_value() != sb.has_value() || (sa && !SameContacts(*sa, *sb))) {
+          sampler.Add(call + ": first " + (sa ? ContactsText(*sa) : "nothing") + ", then " +
+                      (sb ? ContactsText(*sb) : "nothing"));
+        } else if (a.NextU64() != b.NextU64()) {
+          sampler.Add(call + ": the same contacts, but the two generators were advanced differently");
+        }
+        bool ok = true;
+        if (sa &&
+            Try(sampler, "IsReachable of the sample of " + call, [&] { ok = robot.IsReachable(*sa, pass.pose); }) &&
+            !ok) {
+          sampler.Add(call + ": sampled " + ContactsText(*sa) + ", which IsReachable rejects");
+        }
+      }
+    }
+  }
+
+  if (reach.capabilities.relocation_planner) {
+    Failures planner("PlanRelocation gives the same path on repeat");
+    for (std::size_t p = 0; p < data.passes.size(); ++p) {
+      const Pass& pass = data.passes[p];
+      const EmptyWorld world(pass);
+      std::vector<int> movers;
+      for (int f = 0; f < reach.fingers; ++f) {
+        if (reach.reachable[p][static_cast<std::size_t>(f)].size() >= 2) movers.push_back(f);
+      }
+      for (int f : Spread(movers, 3)) {
+        const std::vector<int> ends = Spread(reach.reachable[p][static_cast<std::size_t>(f)], 2);
+        RelocationRequest request;
+        request.object_pose = pass.pose;
+        request.from = Single(reach.fingers, f, pass.points[static_cast<std::size_t>(ends[0])]);
+        request.to = Single(reach.fingers, f, pass.points[static_cast<std::size_t>(ends[1])]);
+        const std::string call = "PlanRelocation of finger " + std::to_string(f) + " from " + Candidate(pass, ends[0]) +
+                                 " to " + Candidate(pass, ends[1]) + " " + pass.name + " in an empty world";
+        RelocationPath paths[2];
+        bool finished = true;
+        for (RelocationPath& path : paths) {
+          const Deadline deadline = Deadline::After(kPlannerSeconds);
+          if (!Try(planner, call, [&] { path = robot.PlanRelocation(request, world, deadline); })) {
+            finished = false;
+            break;
+          }
+          if (deadline.Expired()) {
+            planner.Add(call + ": did not finish within " + Fmt(kPlannerSeconds) + " s");
+            finished = false;
+            break;
+          }
+        }
+        if (finished && !SamePaths(paths[0], paths[1])) {
+          planner.Add(call + ": asked twice, it gave two different paths (found " + (paths[0].found ? "yes" : "no") +
+                      " then " + (paths[1].found ? "yes" : "no") + ", " +
+                      std::to_string(paths[0].joint_waypoints.size()) + " then " +
+                      std::to_string(paths[1].joint_waypoints.size()) + " joint waypoints)");
+        }
+      }
+    }
+  }
+
+  // Nothing the robot was asked changed what it answers.
+  CompareKinematics(first, RecordKinematics(data, robot, contacts, what, repeat),
+                    "after the contact sampler and the relocation planner ran", repeat);
+}
+
+void RejectsBadInputs(const TierData& data, const Reach& reach, const Robot& robot) {
+  const int n = reach.fingers;
+  const Pass& pass = data.passes[0];
+  const Pose& pose = pass.pose;
+  const EmptyWorld world(pass);
+  ContactPoint contact = pass.points[0];
+  for (int f = 0; f < n; ++f) {
+    const auto& r = reach.reachable[0][static_cast<std::size_t>(f)];
+    if (!r.empty()) {
+      contact = pass.points[static_cast<std::size_t>(r.front())];
+      break;
+    }
+  }
+  auto every_method = [&](const RobotContacts& contacts, const std::string& what) {
+    ExpectError([&] { robot.PointContacts(contacts, pose); }, {ErrorKind::kContract}, "PointContacts with " + what);
+    ExpectError([&] { robot.InverseKinematics(contacts, pose); }, {ErrorKind::kContract},
+                "InverseKinematics with " + what);
+    ExpectError([&] { robot.IsReachable(contacts, pose); }, {ErrorKind::kContract}, "IsReachable with " + what);
+    ExpectError([&] { robot.InCollision(contacts, pose, world); }, {ErrorKind::kContract}, "InCollision with " + what);
+  };
+  // Finger 0 active on a reachable candidate, the rest inactive.
+  RobotContacts more;
+  more.fingers.push_back(contact);
+  more.fingers.resize(static_cast<std::size_t>(n + 1));
+  every_method(more, "contacts for " + std::to_string(n + 1) + " fingers (the robot has " + std::to_string(n) + ")");
+  every_method(RobotContacts(0), "contacts for 0 fingers (the robot has " + std::to_string(n) + ")");
+  RobotContacts non_unit;
+  non_unit.fingers.push_back(ContactPoint(contact.position, 2.0 * contact.normal));
+  non_unit.fingers.resize(static_cast<std::size_t>(n));
+  every_method(non_unit, "a contact whose normal has length 2");
+
+  ExpectError([&] { robot.ForwardKinematics(VectorX::Zero(reach.joints + 1)); }, {ErrorKind::kContract},
+              "ForwardKinematics with " + std::to_string(reach.joints + 1) + " joint values (the robot has " +
+                  std::to_string(reach.joints) + " joints)");
+  for (const int finger : {-1, n}) {
+    ExpectError([&] { robot.ReachableSurfacePoints(finger, pose, pass.points); }, {ErrorKind::kContract},
+                "ReachableSurfacePoints of finger " + std::to_string(finger) + " (the robot has " + std::to_string(n) +
+                    " fingers)");
+  }
+}
+
+void ExportsJointTrajectories(const TierData& data, const Reach& reach, const Robot& robot) {
+  std::vector<ExecutionStep> steps;
+  for (std::size_t p = 0; p < data.passes.size(); ++p) {
+    const Pass& pass = data.passes[p];
+    RobotContacts all(static_cast<std::size_t>(reach.fingers));
+    for (int f : SomeFingers(reach.fingers, 8)) {
+      for (int i : Spread(reach.reachable[p][static_cast<std::size_t>(f)], 3)) {
+        steps.push_back({pass.pose, Single(reach.fingers, f, pass.points[static_cast<std::size_t>(i)]), {}});
+        all.fingers[static_cast<std::size_t>(f)] = pass.points[static_cast<std::size_t>(i)];
+      }
+    }
+    bool together = false;
+    ExpectNoError([&] { together = all.NumActive() > 1 && robot.IsReachable(all, pass.pose); },
+                  "IsReachable of every finger on one of its reachable candidates " + pass.name);
+    if (together) steps.push_back({pass.pose, all, {}});
+  }
+  // A finger moving through free space between contacts, at a world point it reaches.
+  for (int f = 0; f < reach.fingers; ++f) {
+    const auto& r = reach.reachable[0][static_cast<std::size_t>(f)];
+    if (r.empty()) continue;
+    ExecutionStep free_step{data.passes[0].pose, RobotContacts(static_cast<std::size_t>(reach.fingers)), {}};
+    free_step.free_fingertips.resize(static_cast<std::size_t>(reach.fingers));
+    free_step.free_fingertips[static_cast<std::size_t>(f)] = data.passes[0].world[static_cast<std::size_t>(r.back())];
+    steps.push_back(free_step);
+    break;
+  }
+  if (steps.empty()) GTEST_SKIP() << "no reachable contact to export";
+  JointTrajectory trajectory;
+  bool ok = false;
+  ExpectNoError(
+      [&] {
+        trajectory = robot.ExportJointTrajectory(steps);
+        ok = true;
+      },
+      "ExportJointTrajectory of " + std::to_string(steps.size()) + " steps on reachable contacts");
+  if (!ok) return;
+  ASSERT_EQ(trajectory.positions.size(), steps.size()) << "ExportJointTrajectory: one row per step";
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    const VectorX& row = trajectory.positions[k];
+    EXPECT_TRUE(row.allFinite() && row.size() == static_cast<Eigen::Index>(trajectory.joint_names.size()))
+        << "ExportJointTrajectory: row " << k << " is " << Fmt(row) << " for " << trajectory.joint_names.size()
+        << " joint names";
+  }
+}
+
+void PointContactsAreSound(const TierData& data, const Reach& reach, const Robot& robot) {
+  Failures sound("PointContacts of reachable contacts are finite, unit and at least one per active finger");
+  const std::size_t cap = std::min<std::size_t>(PerFingerCap(reach.fingers), 50);
+  auto check = [&](const RobotContacts& contacts, const Pose& pose, const std::string& what) {
+    std::vector<ContactPoint> points;
+    if (!Try(sound, "PointContacts, " + what, [&] { points = robot.PointContacts(contacts, pose); })) return;
+    if (points.size() < contacts.NumActive()) {
+      sound.Add(what + ": " + std::to_string(points.size()) + " point contacts for " +
+                std::to_string(contacts.NumActive()) + " active fingers");
+    }
+    for (const ContactPoint& c : points) {
+      if (!c.position.allFinite() || !c.normal.allFinite() || std::abs(c.normal.norm() - 1.0) > 1e-6) {
+        sound.Add(what + ": point contact at " + Fmt(c.position) + " with normal " + Fmt(c.normal));
+      }
+    }
+  };
+  for (std::size_t p = 0; p < data.passes.size(); ++p) {
+    const Pass& pass = data.passes[p];
+    RobotContacts all(static_cast<std::size_t>(reach.fingers));
+    for (int f = 0; f < reach.fingers; ++f) {
+      const auto picks = Spread(reach.reachable[p][static_cast<std::size_t>(f)], cap);
+      for (int i : picks) {
+        check(Single(reach.fingers, f, pass.points[static_cast<std::size_t>(i)]), pass.pose,
+              "finger " + std::to_string(f) + " on " + Candidate(pass, i) + " " + pass.name);
+      }
+      if (!picks.empty()) all.fingers[static_cast<std::size_t>(f)] = pass.points[static_cast<std::size_t>(picks[0])];
+    }
+    bool together = false;
+    Try(sound, "IsReachable of every finger on its first reachable candidate " + pass.name,
+        [&] { together = all.NumActive() > 1 && robot.IsReachable(all, pass.pose); });
+    if (together) check(all, pass.pose, "every finger on its first reachable candidate " + pass.name);
+  }
+}
+
+}  // namespace
+
+void RegisterRobotTier(const std::shared_ptr<const PluginLibrary>& library, const PluginInfo& plugin) {
+  if (plugin.kind != "robot") return;
+  const std::string suite = "Robot/" + plugin.id;
+  const std::string id = plugin.id;
+  const auto data = std::make_shared<TierData>();
+
+  using Body = void (*)(const TierData&, const Reach&, const Robot&);
+  const std::pair<const char*, Body> tests[] = {
+      {"InverseKinematicsMatchesForwardKinematics", &InverseMatchesForward},
+      {"RejectsUnreachableContacts", &RejectsUnreachable},
+      {"SameInputsSameResults", &SameInputsSameResults},
+      {"RejectsBadInputs", &RejectsBadInputs},
+      {"ExportsJointTrajectories", &ExportsJointTrajectories},
+      {"PointContactsAreSound", &PointContactsAreSound},
+  };
+
+  Register(suite, "ReachesSomeCandidateContacts", [library, id, data] {
+    if (const Reach* reach = GetReach(*data, library, id)) ReachesSomeCandidates(*data, *reach);
+  });
+  for (const auto& [name, body] : tests) {
+    const std::string test = name;
+    Register(suite, test, [library, id, data, test, body = body] {
+      const Reach* reach = GetReach(*data, library, id);
+      if (!reach) return;
+      if (test == "ExportsJointTrajectories" && !reach->capabilities.joint_export) {
+        GTEST_SKIP() << "'" << id << "' has no joint export";
+      }
+      const auto robot = ConfiguredRobot(library, id);
+      if (!robot) return;
+      body(*data, *reach, *robot);
+    });
+  }
+}
+
+}  // namespace dexplan::conformance
