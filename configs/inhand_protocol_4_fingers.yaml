@@ -33,5 +33,6 @@ search:
     extend_translation: 0.2
     extend_rotation_deg: 20
     bounds: {lower: [-3, -1, 0], upper: [4, 1, 4]}
+    feasibility: chain_contacts     # the contacts along a path chain into a Level-2 plan (docs/task-files.md)
   mcts: {level1_first_iterations: 10, level1_iterations: 1, level2_first_iterations: 10, level2_iterations: 1,
          final_level2_first_iterations: 20, final_level2_iterations: 5}

@@ -103,7 +103,8 @@ if(DEXPLAN_BUILD_PLUGINS)
   target_link_libraries(dexplan_plan_verify_tests PRIVATE dexplan_framework nlohmann_json::nlohmann_json GTest::gtest
                         GTest::gtest_main)
   target_compile_definitions(dexplan_plan_verify_tests PRIVATE DEXPLAN_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")
-  add_dependencies(dexplan_plan_verify_tests robot_free_spheres mechanics_quasidynamic task_extrinsic_dexterity)
+  add_dependencies(dexplan_plan_verify_tests robot_free_spheres mechanics_quasidynamic mechanics_quasistatic task_extrinsic_dexterity
+                   task_inhand)
   dexplan_warnings(dexplan_plan_verify_tests)
   gtest_discover_tests(dexplan_plan_verify_tests DISCOVERY_TIMEOUT 60)
 

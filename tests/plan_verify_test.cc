@@ -14,6 +14,9 @@
 #include "plan/plan_io.h"
 #include "plan/session.h"
 #include "plugin_host/task_plugins.h"
+#include "search/level1.h"
+#include "search/planner.h"
+#include "search/rrt.h"
 
 namespace dexplan {
 namespace {
@@ -159,6 +162,67 @@ TEST_F(PlanAndVerify, FindsARecordedContactThatIsNotThere) {
   ASSERT_FALSE(bad.steps[i].environment_contacts.empty());
   bad.steps[i].environment_contacts.front().position.z() += 0.5;
   EXPECT_TRUE(Mentions(setup_->Verify(bad), "away from the environment")) << setup_->Verify(bad).Summary();
+}
+
+// rrt.feasibility chain_contacts: the RRT records the contacts each step of an edge was checked with, prefers
+// keeping them or a valid relocation from them, and the object trajectory handed to Level 2 gets a timestep
+// wherever they change, each step carrying its own contacts.
+bool SamePose(const Pose& a, const Pose& b) {
+  return a.position == b.position && a.orientation.coeffs() == b.orientation.coeffs();
+}
+
+TEST(ChainContacts, EdgesRecordTheirContactsAndTimestepsSplitWhereTheyChange) {
+  TaskSpec task = LoadTaskFile(std::string(DEXPLAN_CONFIGS_DIR) + "/inhand_protocol_4_fingers.yaml");
+  ASSERT_EQ(task.search.rrt.feasibility, RrtSpec::Feasibility::kChainContacts);
+  const TaskPlugins plugins = CreateTaskPlugins(task);
+  const PlanningSetup setup = PlanningSetup::Build(task, plugins);
+  const PlannerOptions options = PlannerOptionsFromTask(task);
+  ASSERT_TRUE(options.rrt.chain_contacts);
+  ContactRrt rrt(setup.checker(), task.start, task.goal, options.rrt);
+  Rng rng(3);
+  for (int round = 0; round < 6; ++round) rrt.Explore(0, 0, rng, Deadline::After(5));
+  ASSERT_GT(rrt.size(), 5);
+  int changes = 0, kept_or_relocated = 0;
+  for (int n = 1; n < rrt.size(); ++n) {
+    const RrtNode& node = rrt.node(n);
+    ASSERT_EQ(node.edge_placements.size() + 1, node.edge_path.size()) << "node " << n;
+    // A child starts with its parent's contacts where they hold.
+    const Placement& parent = rrt.node(node.parent).placement;
+    if (!setup.checker().IsEmpty(parent) && node.edge_placements.front() == parent) ++kept_or_relocated;
+    for (std::size_t j = 1; j < node.edge_placements.size(); ++j) {
+      if (node.edge_placements[j] == node.edge_placements[j - 1]) continue;
+      ++changes;
+      const bool relocation = setup.checker().RelocationFeasible(node.edge_path[j], node.edge_contacts[j],
+                                                                  node.edge_placements[j - 1], node.edge_placements[j]);
+      kept_or_relocated += relocation ? 1 : 0;
+    }
+    // The trajectory of this node's branch: every step carries the contacts its first pose was checked with, and
+    // a change of contacts inside an edge starts a new timestep.
+    std::vector<int> branch;
+    for (int k = n; k >= 0; k = rrt.node(k).parent) branch.insert(branch.begin(), k);
+    const auto trajectory = MakeTrajectory(rrt, branch, 0.0);
+    ASSERT_EQ(trajectory->step_placements.size(), trajectory->step_paths.size());
+    for (std::size_t t = 0; t < trajectory->step_paths.size(); ++t) {
+      const Pose& first = trajectory->step_paths[t].front();
+      const RrtNode& owner = rrt.node(branch[static_cast<std::size_t>(trajectory->level1_state[t] + 1)]);
+      bool found = false;
+      for (std::size_t j = 0; j + 1 < owner.edge_path.size() && !found; ++j) {
+        if (!SamePose(owner.edge_path[j], first)) continue;
+        EXPECT_EQ(trajectory->step_placements[t], owner.edge_placements[j]) << "node " << n << ", step " << t;
+        found = true;
+      }
+      EXPECT_TRUE(found) << "node " << n << ", step " << t;
+      for (std::size_t j = 0; j + 1 < trajectory->step_paths[t].size(); ++j) {
+        for (std::size_t k = 0; k + 1 < owner.edge_path.size(); ++k) {
+          if (SamePose(owner.edge_path[k], trajectory->step_paths[t][j])) {
+            EXPECT_EQ(owner.edge_placements[k], trajectory->step_placements[t]) << "a change inside step " << t;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(kept_or_relocated, 0);
+  EXPECT_GT(changes, 0) << "no edge changed its contacts: the splitting above went untested";
 }
 
 }  // namespace

@@ -53,17 +53,21 @@ ExecutionTrajectory ExportExecution(const Robot& robot, const Plan& plan) {
     const PlanStep& step = plan.steps[i];
     while (m < plan.relocation_motions.size() && plan.relocation_motions[m].step < static_cast<int>(i)) ++m;
     if (step.relocation && m < plan.relocation_motions.size() && plan.relocation_motions[m].step == static_cast<int>(i)) {
-      // The planner moves the fingers one after another in finger order: those before the moving one are on
+      // The planner moves the fingers one after another in RelocationOrder: those before the moving one are on
       // their new contacts, those after on their old ones.
       const RelocationPath& path = plan.relocation_motions[m].path;
       const RobotContacts before = ContactsBefore(plan, i);
-      for (std::size_t f = 0; path.found && f < path.fingertip_waypoints.size(); ++f) {
+      const std::vector<int> order = RelocationOrder({step.object_pose, before, step.robot_contacts});
+      std::vector<bool> moved(before.size(), false);
+      for (std::size_t k = 0; path.found && k < order.size(); ++k) {
+        const auto f = static_cast<std::size_t>(order[k]);
+        if (f >= path.fingertip_waypoints.size()) continue;
         for (const Vector3& tip : path.fingertip_waypoints[f]) {
           ExecutionStep row;
           row.object_pose = step.object_pose;
           row.contacts = RobotContacts(before.size());
           for (std::size_t g = 0; g < before.size(); ++g) {
-            row.contacts.fingers[g] = g < f ? step.robot_contacts.fingers[g] : before.fingers[g];
+            row.contacts.fingers[g] = moved[g] ? step.robot_contacts.fingers[g] : before.fingers[g];
           }
           row.free_fingertips.assign(before.size(), std::nullopt);
           row.free_fingertips[f] = tip;
@@ -71,6 +75,7 @@ ExecutionTrajectory ExportExecution(const Robot& robot, const Plan& plan) {
           out.steps.push_back(static_cast<int>(i));
           out.travelling.push_back(true);
         }
+        moved[f] = true;
       }
     }
     rows.push_back({step.object_pose, step.robot_contacts, {}});

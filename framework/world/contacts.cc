@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "world/shapes.h"
 
@@ -227,6 +228,38 @@ void ReducePatch(const ObjectModel& object, const Matrix3& object_rotation_t, co
   for (int j : s.best) emit(s.kept[static_cast<std::size_t>(j)]);
 }
 
+// Keeps a sample's contact with body `b` (its world position, gap and the body's outward normal there) to the
+// body's exposed surface. When the closest point (the sample moved back by the gap along the normal) is covered by
+// another body, the sample touches nothing of `b` there (false), except inside or on a box body, where it touches
+// the box's nearest uncovered face (gap and normal replaced; false when all six are covered). A sample just under
+// a block standing on the table is otherwise closest to the block's bottom face, which lies on the table: a contact
+// pushing the object down, into the table.
+bool OnExposedSurface(const Environment& environment, std::size_t b, const Vector3& point, double probe, double& gap,
+                      Vector3& normal) {
+  if (!environment.SurfaceCovered(b, point - gap * normal, normal, probe)) return true;
+  const EnvironmentBodySpec& body = environment.body(b);
+  if (body.geometry.kind != GeometrySpec::Kind::kBox || gap > 0.0) return false;
+  const Matrix3 rotation = body.pose.Rotation();
+  const Vector3 local = rotation.transpose() * (point - body.pose.position);
+  const Vector3 half = 0.5 * body.geometry.size;
+  double best = std::numeric_limits<double>::infinity();
+  for (int axis = 0; axis < 3; ++axis) {
+    for (const double side : {-1.0, 1.0}) {
+      const double depth = half[axis] - side * local[axis];
+      if (!(depth < best)) continue;
+      Vector3 on_face = local;
+      on_face[axis] = side * half[axis];
+      const Vector3 face_normal = rotation.col(axis) * side;
+      if (environment.SurfaceCovered(b, rotation * on_face + body.pose.position, face_normal, probe)) continue;
+      best = depth;
+      normal = face_normal;
+    }
+  }
+  if (!std::isfinite(best)) return false;
+  gap = -best;
+  return true;
+}
+
 // Edges of environment boxes touching the inside of a face of a box object (a wall's top edge under the face of a
 // block tipping over it). The object's own samples cannot see these: the touching point is on the environment's
 // edge, in the middle of the object's face. Each environment box edge is sampled where it passes near the object,
@@ -359,7 +392,15 @@ std::vector<ContactPoint> DetectEnvironmentContacts(const ObjectModel& object, c
     environment.SignedDistances(body, object_pose, samples, s.distances.data(), s.normals.data());
     s.candidates.clear();
     for (std::size_t i = 0; i < samples.size(); ++i) {
-      if (s.distances[i] < candidate_threshold) s.candidates.push_back({static_cast<int>(i), s.distances[i], s.normals[i]});
+      if (!(s.distances[i] < candidate_threshold)) continue;
+      double gap = s.distances[i];
+      Vector3 normal = s.normals[i];
+      if (environment.size() > 1 &&
+          !OnExposedSurface(environment, body, rotation * samples[i].position + origin, options.covered_probe, gap,
+                            normal)) {
+        continue;
+      }
+      s.candidates.push_back({static_cast<int>(i), gap, normal});
     }
     if (s.candidates.empty()) continue;
     // Patches: a candidate joins the first patch whose first normal is within the angle.
@@ -421,6 +462,10 @@ std::vector<ContactPoint> DetectEnvironmentContacts(const ObjectModel& object, c
         point = support;
         gap = d;
         normal = n;
+      }
+      if (environment.size() > 1 &&
+          !OnExposedSurface(environment, body, rotation * point + origin, options.covered_probe, gap, normal)) {
+        continue;
       }
       if (!(gap < options.threshold)) continue;
       bool duplicate = false;

@@ -162,6 +162,17 @@ void Environment::SignedDistances(std::size_t i, const Pose& frame, const std::v
   }
 }
 
+bool Environment::SurfaceCovered(std::size_t i, const Vector3& surface_point, const Vector3& outward_normal,
+                                 double probe) const {
+  impl_->At(i);
+  const Vector3 outside = surface_point + probe * outward_normal;
+  for (std::size_t j = 0; j < impl_->bodies.size(); ++j) {
+    if (j == i || DistanceBound(j, outside, 0.0) > 0.0) continue;
+    if (SignedDistance(j, outside, nullptr) < -0.5 * probe) return true;
+  }
+  return false;
+}
+
 double Environment::DistanceBound(std::size_t i, const Vector3& center, double radius) const {
   const Impl::Body& b = impl_->At(i);
   const Vector3 p = b.ToLocal(center);

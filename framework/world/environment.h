@@ -33,6 +33,12 @@ class Environment {
   void SignedDistances(std::size_t i, const Pose& frame, const std::vector<ContactPoint>& points, double* distances,
                        Vector3* outward_normals) const;
 
+  /// Whether the surface of body i at the world point `surface_point`, whose outward normal is `outward_normal`, is
+  /// covered by another body: the point `probe` out from it along the normal is more than probe / 2 inside another
+  /// body. A face lying on another body (a block standing on the table: its bottom face, its bottom edges), the
+  /// part of a body sunk into another, or the faces where two bodies are joined cannot be touched.
+  bool SurfaceCovered(std::size_t i, const Vector3& surface_point, const Vector3& outward_normal, double probe) const;
+
   /// A lower bound on the distance from body i to a sphere (for culling): 0 when they may touch.
   double DistanceBound(std::size_t i, const Vector3& center, double radius) const;
 

@@ -1,5 +1,6 @@
 #include "dexplan/sdk/robot.h"
 
+#include <algorithm>
 #include <cmath>
 
 DEXPLAN_SDK_NAMESPACE_BEGIN
@@ -158,6 +159,23 @@ std::vector<int> Robot::ReachableSurfacePoints(int finger, const Pose& object_po
     }
   }
   return indices;
+}
+
+std::vector<int> RelocationOrder(const RelocationRequest& request) {
+  std::vector<int> order;
+  const std::size_t n = std::max(request.from.size(), request.to.size());
+  auto placed = [&](std::size_t f) {
+    const bool had = f < request.from.size() && request.from.fingers[f].has_value();
+    const bool has = f < request.to.size() && request.to.fingers[f].has_value();
+    return !had && has;
+  };
+  for (std::size_t f = 0; f < n; ++f) {
+    if (placed(f)) order.push_back(static_cast<int>(f));
+  }
+  for (std::size_t f = 0; f < n; ++f) {
+    if (!placed(f)) order.push_back(static_cast<int>(f));
+  }
+  return order;
 }
 
 RelocationPath Robot::PlanRelocation(const RelocationRequest& request, const WorldView& world,

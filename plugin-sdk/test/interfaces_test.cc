@@ -105,6 +105,19 @@ TEST(RobotInterface, OptionalPartsMustBeDeclared) {
             std::string::npos);
 }
 
+TEST(RobotInterface, RelocationsPlaceNewFingersFirst) {
+  RelocationRequest r;
+  r.from = RobotContacts(4);
+  r.to = RobotContacts(4);
+  const ContactPoint c(Vector3(0, 0, 0), Vector3(0, 0, 1));
+  r.from.fingers[0] = c;  // moves
+  r.to.fingers[0] = ContactPoint(Vector3(1, 0, 0), Vector3(0, 0, 1));
+  r.to.fingers[2] = c;    // placed from rest
+  r.from.fingers[3] = c;  // released
+  r.to.fingers[1] = c;    // placed from rest
+  EXPECT_EQ(RelocationOrder(r), (std::vector<int>{1, 2, 0, 3}));
+}
+
 TEST(PluginBase, ConfigureOnceAndBeforeUse) {
   TestRobot robot;
   EXPECT_NE(ErrorMessage([&] { robot.NumFingers(); }).find("NumFingers: called before Configure"), std::string::npos);

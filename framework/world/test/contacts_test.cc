@@ -121,6 +121,43 @@ TEST(WorldContacts, ABoxInACornerTouchesTheFloorAndTheWall) {
   for (const auto& c : wall) EXPECT_LT((c.normal - Vector3::UnitX()).norm(), 1e-12);
 }
 
+// A box pressed into the corner between the table and a block standing on it (the occluded-grasp start: the
+// block's face at x = 0, the object touching or penetrating it and the table by 1e-4). The block's bottom face lies
+// on the table and cannot be touched: the object's bottom edge, just inside the table under the block, touches the
+// table only. (Its closest point on the block used to be that buried face, a contact pushing the object down that,
+// with the table pushing up at the same edge, pinned the edge: no extension could lift it.)
+TEST(WorldContacts, AFaceOfABodyLyingOnAnotherIsNotTouched) {
+  const ObjectModel box = MakeObject(Box(Vector3::Ones()));
+  const Environment env({Table(), Body(Box(Vector3(1.5, 10, 1.5)), Vector3(0.75, 0, 0.75))});
+  for (const Vector3& at : {Vector3(-0.4999, 0, 0.4999), Vector3(-0.5, 0, 0.4999), Vector3(-0.4999, 0, 0.5),
+                            Vector3(-0.5001, 0, 0.4999), Vector3(-0.5, 0, 0.5)}) {
+    SCOPED_TRACE(::testing::Message() << "object at " << at.transpose());
+    const auto contacts = DetectEnvironmentContacts(box, env, At(at));
+    int floor = 0, wall = 0;
+    for (const auto& c : contacts) {
+      if ((c.normal - Vector3::UnitZ()).norm() < 1e-9) {
+        ++floor;
+      } else if ((c.normal + Vector3::UnitX()).norm() < 1e-9) {
+        ++wall;
+        EXPECT_NEAR(c.position.x(), 0.5, 1e-9);
+      } else {
+        ADD_FAILURE() << "a contact at " << c.position.transpose() << " with normal " << c.normal.transpose();
+      }
+    }
+    EXPECT_EQ(floor, 4);
+    EXPECT_GE(wall, 4);
+  }
+  // Inside the block near its buried face, a sample takes the nearest exposed face: the wall's face, 0.04 deep
+  // (not the buried face 0.01 away).
+  const auto deep = DetectEnvironmentContacts(box, env, At(Vector3(-0.46, 0, 0.51)));
+  double deepest = 0.0;
+  for (const auto& c : deep) {
+    EXPECT_GT(c.normal.z(), -1e-9) << "a contact at " << c.position.transpose() << " pushes down";
+    if ((c.normal + Vector3::UnitX()).norm() < 1e-9) deepest = std::min(deepest, c.signed_distance);
+  }
+  EXPECT_NEAR(deepest, -0.04, 1e-9);
+}
+
 TEST(WorldContacts, ACylinderLyingOnItsSideTouchesAlongALine) {
   const ObjectModel cyl = MakeObject(Cylinder(0.5, 2));
   const Environment env({Table()});

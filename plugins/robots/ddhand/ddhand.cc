@@ -735,29 +735,81 @@ class DdHand : public dexplan::Robot {
     return SurfacePath(move, a.tip, a.xz, b.xz, {OffsetTip(a.xz, a.normal)}, {OffsetTip(b.xz, b.normal), b.tip});
   }
 
-  // Inactive to active: from rest to the surface point nearest to it, then along the surface onto the contact.
+  // The sites ordered by the distance of their offset points from a hand-plane point, nearest first (ties by
+  // index, so the order is deterministic).
+  std::vector<int> SitesByDistance(const Move& move, const Vector2& xz) const {
+    std::vector<std::pair<double, int>> order;
+    order.reserve(move.sites.size());
+    for (std::size_t i = 0; i < move.sites.size(); ++i) {
+      const Site& s = move.sites[i];
+      order.emplace_back((s.xz - relocation_distance_ * s.normal - xz).norm(), static_cast<int>(i));
+    }
+    std::sort(order.begin(), order.end());
+    std::vector<int> sites;
+    sites.reserve(order.size());
+    for (const auto& [distance, i] : order) sites.push_back(i);
+    return sites;
+  }
+
+  Tip RestTip(int finger) const {
+    Tip rest;
+    rest.world = rest_world_[static_cast<std::size_t>(finger)];
+    rest.clear = true;
+    return rest;
+  }
+
+  // Inactive to active: from rest onto the contact. As the original, the finger enters the surface walk at the
+  // surface point nearest to rest; when that way is blocked (rest can be beside an obstacle the nearest surface
+  // point is behind, such as the walls of a hole the object is in), it goes straight to the point off the
+  // contact, or enters the walk at the next nearest surface point it can reach straight from rest, and so on.
   FingerPath Place(const Move& move, const dexplan::ContactPoint& to) const {
     const ContactInPlane b = InPlane(move, to);
-    Tip rest;
-    rest.world = rest_world_[static_cast<std::size_t>(move.finger)];
-    rest.clear = true;
+    const Tip rest = RestTip(move.finger);
     const std::vector<Tip> suffix = {OffsetTip(b.xz, b.normal), b.tip};
-    const int entry = NearestSite(move, PlaneOf(HandOfWorld(rest.world)));
-    if (entry < 0 || (move.sites[static_cast<std::size_t>(entry)].xz - b.xz).norm() <= radius_) {
-      // The contact is the surface point nearest to rest (or there is no surface to follow): straight there.
-      FingerPath result;
+    const Vector2 rest_xz = PlaneOf(HandOfWorld(rest.world));
+    FingerPath result;
+    std::vector<std::string> reasons;
+    bool straight_tried = false;
+    auto straight = [&]() -> bool {
+      straight_tried = true;
       const auto [verdict, where] = CheckPath(move, rest, suffix);
       if (verdict == Verdict::kOk) {
         result.tips = suffix;
-      } else if (verdict == Verdict::kDeadline) {
-        result.deadline = true;
-      } else {
-        result.failure = "no way from rest to the contact: " + where;
+        return true;
       }
-      return result;
+      if (verdict == Verdict::kDeadline) {
+        result.deadline = true;
+        return true;
+      }
+      reasons.push_back("straight from rest, " + where);
+      return false;
+    };
+    const std::vector<int> entries = SitesByDistance(move, rest_xz);
+    for (std::size_t k = 0; k < entries.size(); ++k) {
+      if (k == 1 && straight()) return result;
+      const Site& s = move.sites[static_cast<std::size_t>(entries[k])];
+      // An entry at the contact itself is the straight way.
+      if ((s.xz - b.xz).norm() <= radius_) {
+        if (!straight_tried && straight()) return result;
+        continue;
+      }
+      const Tip entry = OffsetTip(s.xz, s.normal);
+      const auto [verdict, where] = CheckPath(move, rest, {entry});
+      if (verdict == Verdict::kDeadline) {
+        result.deadline = true;
+        return result;
+      }
+      if (verdict != Verdict::kOk) {
+        if (k == 0) reasons.push_back("to the surface point nearest to rest, " + where);
+        continue;
+      }
+      FingerPath path = SurfacePath(move, rest, s.xz, b.xz, {entry}, suffix);
+      if (path.deadline || path.failure.empty()) return path;
+      if (reasons.size() < 3) reasons.push_back("entering at surface point " + std::to_string(entries[k]) + ": " + path.failure);
     }
-    const Site& s = move.sites[static_cast<std::size_t>(entry)];
-    return SurfacePath(move, rest, s.xz, b.xz, {OffsetTip(s.xz, s.normal)}, suffix);
+    if (!straight_tried && straight()) return result;
+    result.failure = "no way from rest to the contact: " + JoinReasons(reasons);
+    return result;
   }
 
   // Active to inactive: back off along the normal (steps of a tenth of the relocation distance, while reachable,

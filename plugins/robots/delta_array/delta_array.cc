@@ -18,7 +18,9 @@
 // radius), L >= D + R and actuator_range covers [-t + sqrt(L^2 - (D + R)^2), H - t + sqrt(L^2 - max(0, D - R)^2)]:
 // [6.73, 15.66] for the defaults.
 //
-// The relocation planner moves the robots whose contacts change one at a time, in index order, with the object
+// The relocation planner moves the robots whose contacts change one at a time, in the SDK's RelocationOrder
+// (robots that gain a contact first, so that the object is never held by fewer contacts than the framework's
+// relocation check assumes; then the others; each group in index order), with the object
 // still. A fingertip leaves its contact along the outward normal by `relocation_distance` (less where the workspace
 // ends first), goes out to the workspace's edge, along the edge circle to the angle of the new contact's lifted
 // point and back in, and comes to the new contact along its normal; or, if shorter, up to the workspace top,
@@ -318,7 +320,7 @@ class DeltaArray : public dexplan::Robot {
     dexplan::RelocationPath path;
     path.fingertip_waypoints.assign(count, {});
     std::vector<int> moved;
-    for (int i = 0; i < n; ++i) {
+    for (const int i : dexplan::RelocationOrder(request)) {
       const auto f = static_cast<std::size_t>(i);
       if (!Changes(request.from.fingers[f], request.to.fingers[f])) {
         if (from[f] && !TipReachable(i, from[f]->position)) {

@@ -36,7 +36,9 @@ struct DEXPLAN_SDK_API RelocationRequest {
 };
 
 /// A relocation path: for each finger, its fingertip positions (world frame) from the old contact to the new one
-/// (empty for fingers that do not move), and the joint values along it where the robot has joints.
+/// (empty for fingers that do not move), and the joint values along it where the robot has joints. The fingers
+/// move one after another in RelocationOrder (joint_waypoints follow it): each finger's waypoints, with the fingers
+/// before it on their new contacts and those after it on their old ones.
 struct DEXPLAN_SDK_API RelocationPath {
   bool found = false;
   std::string failure;  ///< why no path was found
@@ -53,6 +55,12 @@ struct DEXPLAN_SDK_API ExecutionStep {
   /// step (its contact, if any, is ignored). The export puts such a fingertip there, with no contact-force offset.
   std::vector<std::optional<Vector3>> free_fingertips;
 };
+
+/// The order in which a relocation moves its fingers, every finger index once: first the fingers placed from rest
+/// (no old contact, a new one), so that nothing is lifted before they hold (the mechanics check a relocation with
+/// them present), then all the others; each group in finger order. Fingers that do not move are listed too; they
+/// have no waypoints.
+DEXPLAN_SDK_API std::vector<int> RelocationOrder(const RelocationRequest& request);
 
 class DEXPLAN_SDK_API Robot : public Plugin {
  public:
