@@ -1,9 +1,9 @@
 # Delta array: pass a block along the array (appendix II-D). Nine delta robots in two staggered rows stand under a
-# plate; a cube sits between the rows and is carried 12 cm along y, pinched between fingertips of the two rows,
+# plate; a block sits between the rows and is carried 12 cm along y, pinched between fingertips of the two rows,
 # which hand it on from robot to robot as it leaves each one's workspace (a cylinder of radius 2.4 and height 6).
 # Quasi-static; lengths in cm.
 object:
-  box: {size: [2.5, 2.5, 2.5]}
+  box: {size: [3, 4, 2.5]}
   surface_points: 80
   surface_points_plane: [0, 0, 1]
 environment:

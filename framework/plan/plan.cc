@@ -57,7 +57,8 @@ ExecutionTrajectory ExportExecution(const Robot& robot, const Plan& plan) {
       // their new contacts, those after on their old ones.
       const RelocationPath& path = plan.relocation_motions[m].path;
       const RobotContacts before = ContactsBefore(plan, i);
-      const std::vector<int> order = RelocationOrder({step.object_pose, before, step.robot_contacts});
+      const std::vector<int> order =
+          path.order.empty() ? RelocationOrder({step.object_pose, before, step.robot_contacts}) : path.order;
       std::vector<bool> moved(before.size(), false);
       for (std::size_t k = 0; path.found && k < order.size(); ++k) {
         const auto f = static_cast<std::size_t>(order[k]);

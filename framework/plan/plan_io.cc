@@ -140,6 +140,7 @@ json RelocationPathToJson(const RelocationPath& path) {
   json joints = json::array();
   for (const auto& q : path.joint_waypoints) joints.push_back(Vec(q));
   json j = {{"found", path.found}, {"fingertips", tips}, {"joints", joints}};
+  if (!path.order.empty()) j["order"] = path.order;
   if (!path.found) j["failure"] = path.failure;
   return j;
 }
@@ -161,6 +162,7 @@ RelocationPath RelocationPathFrom(const json& j, const std::string& what) {
     path.fingertip_waypoints.push_back(std::move(w));
   }
   for (const auto& q : Field(j, "joints", what)) path.joint_waypoints.push_back(DynamicVec(q, what + ".joints"));
+  path.order = j.value("order", std::vector<int>{});
   return path;
 }
 

@@ -125,6 +125,21 @@ VerifyReport VerifyPlan(const Plan& plan, const WorldView& world, const ObjectPr
         request.to = step.robot_contacts;
         const RelocationPath path = robot.PlanRelocation(request, world, Deadline::Never());
         if (!path.found) fail(si, "the robot finds no relocation path: " + path.failure);
+        if (path.found && !path.order.empty() && LiftsBeforePlacing(request, path.order)) {
+          // Fingers are lifted before the new ones are down: those that stay hold the object alone.
+          RobotContacts staying(step.robot_contacts.size());
+          for (std::size_t f = 0; f < staying.size(); ++f) {
+            const auto& b = before.fingers[f];
+            const auto& a = step.robot_contacts.fingers[f];
+            if (a && b && (a->position - b->position).norm() < 1e-9) staying.fingers[f] = a;
+          }
+          MechanicsQuery alone = query;
+          alone.robot_contacts.clear();
+          if (staying.NumActive() > 0) alone.robot_contacts = robot.PointContacts(staying, step.object_pose);
+          if (!mechanics.CheckRelocation(alone, object).feasible) {
+            fail(si, "the fingers that stay cannot hold the object while the others are lifted before the new ones are placed");
+          }
+        }
         const auto recorded = std::find_if(plan.relocation_motions.begin(), plan.relocation_motions.end(),
                                            [&](const RelocationMotion& m) { return m.step == si; });
         if (recorded == plan.relocation_motions.end() || !recorded->path.found) {

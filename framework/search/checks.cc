@@ -64,6 +64,18 @@ bool FeasibilityChecker::StepFeasible(const Pose& pose, const Twist& twist, cons
   return RobotHolds(pose, placement) && MechanicsAllow(pose, twist, environment, mode, placement);
 }
 
+bool FeasibilityChecker::HeldStill(const Pose& pose, const std::vector<ContactPoint>& environment,
+                                   const Placement& placement) const {
+  ++counters_.mechanics_calls;
+  MechanicsQuery query;
+  query.object_pose = pose;
+  query.environment_contacts = environment;
+  query.environment_mode = ContactMode::AllSticking(environment.size());
+  if (!IsEmpty(placement)) query.robot_contacts = robot_.PointContacts(ToRobotContacts(placement), pose);
+  query.need_forces = false;
+  return mechanics_.CheckRelocation(query, object_).feasible;
+}
+
 bool FeasibilityChecker::RelocationFeasible(const Pose& pose, const std::vector<ContactPoint>& environment,
                                             const Placement& before, const Placement& after) const {
   Placement present(static_cast<std::size_t>(num_fingers_), -1);
@@ -82,16 +94,7 @@ bool FeasibilityChecker::RelocationFeasible(const Pose& pose, const std::vector<
     }
   }
   if (!RobotHolds(pose, after)) return false;
-  if (relocates) {
-    ++counters_.mechanics_calls;
-    MechanicsQuery query;
-    query.object_pose = pose;
-    query.environment_contacts = environment;
-    query.environment_mode = ContactMode::AllSticking(environment.size());
-    if (!IsEmpty(present)) query.robot_contacts = robot_.PointContacts(ToRobotContacts(present), pose);
-    query.need_forces = false;
-    if (!mechanics_.CheckRelocation(query, object_).feasible) return false;
-  }
+  if (relocates && !HeldStill(pose, environment, present)) return false;
   // A robot with a relocation planner must also find the fingers' path, placing new fingers included.
   if (has_relocation_planner_ && changes) {
     Placement from(static_cast<std::size_t>(num_fingers_), -1);
@@ -100,7 +103,14 @@ bool FeasibilityChecker::RelocationFeasible(const Pose& pose, const std::vector<
     request.object_pose = pose;
     request.from = ToRobotContacts(from);
     request.to = ToRobotContacts(after);
-    if (!robot_.PlanRelocation(request, world_, Deadline::Never()).found) return false;
+    const RelocationPath path = robot_.PlanRelocation(request, world_, Deadline::Never());
+    if (!path.found) return false;
+    // Fingers lifted before new ones are placed: those that stay hold the object alone meanwhile.
+    if (relocates && !path.order.empty() && LiftsBeforePlacing(request, path.order)) {
+      Placement staying(static_cast<std::size_t>(num_fingers_), -1);
+      for (std::size_t f = 0; f < staying.size(); ++f) staying[f] = from[f] == after[f] ? from[f] : -1;
+      if (!HeldStill(pose, environment, staying)) return false;
+    }
   }
   return true;
 }

@@ -97,6 +97,8 @@ class FeasibilityChecker {
   const Counters& counters() const { return counters_; }
 
  private:
+  /// These contacts and the environment hold the object still at pose (a relocation's check).
+  bool HeldStill(const Pose& pose, const std::vector<ContactPoint>& environment, const Placement& placement) const;
 
   const WorldView& world_;
   ObjectProperties object_;

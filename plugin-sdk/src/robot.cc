@@ -161,7 +161,7 @@ std::vector<int> Robot::ReachableSurfacePoints(int finger, const Pose& object_po
   return indices;
 }
 
-std::vector<int> RelocationOrder(const RelocationRequest& request) {
+std::vector<int> RelocationOrder(const RelocationRequest& request, bool placed_first) {
   std::vector<int> order;
   const std::size_t n = std::max(request.from.size(), request.to.size());
   auto placed = [&](std::size_t f) {
@@ -169,13 +169,29 @@ std::vector<int> RelocationOrder(const RelocationRequest& request) {
     const bool has = f < request.to.size() && request.to.fingers[f].has_value();
     return !had && has;
   };
-  for (std::size_t f = 0; f < n; ++f) {
-    if (placed(f)) order.push_back(static_cast<int>(f));
-  }
-  for (std::size_t f = 0; f < n; ++f) {
-    if (!placed(f)) order.push_back(static_cast<int>(f));
+  for (const bool first_group : {true, false}) {
+    for (std::size_t f = 0; f < n; ++f) {
+      if (placed(f) == (first_group == placed_first)) order.push_back(static_cast<int>(f));
+    }
   }
   return order;
+}
+
+bool LiftsBeforePlacing(const RelocationRequest& request, const std::vector<int>& order) {
+  bool lifted = false;
+  for (const int i : order) {
+    const auto f = static_cast<std::size_t>(i);
+    const bool had = f < request.from.size() && request.from.fingers[f].has_value();
+    const bool has = f < request.to.size() && request.to.fingers[f].has_value();
+    bool changes = had != has;
+    if (had && has) {
+      changes = (request.from.fingers[f]->position - request.to.fingers[f]->position).norm() > 1e-9 ||
+                (request.from.fingers[f]->normal - request.to.fingers[f]->normal).norm() > 1e-9;
+    }
+    if (!had && has && lifted) return true;
+    if (had && changes) lifted = true;
+  }
+  return false;
 }
 
 RelocationPath Robot::PlanRelocation(const RelocationRequest& request, const WorldView& world,
@@ -187,6 +203,15 @@ RelocationPath Robot::PlanRelocation(const RelocationRequest& request, const Wor
   if (path.found && path.fingertip_waypoints.size() != static_cast<std::size_t>(NumFingers())) {
     ContractViolation("PlanRelocation", "DoPlanRelocation returned waypoints for " +
                                             std::to_string(path.fingertip_waypoints.size()) + " fingers");
+  }
+  if (path.found && !path.order.empty()) {
+    std::vector<int> sorted = path.order;
+    std::sort(sorted.begin(), sorted.end());
+    for (std::size_t k = 0; k < sorted.size(); ++k) {
+      if (sorted.size() != static_cast<std::size_t>(NumFingers()) || sorted[k] != static_cast<int>(k)) {
+        ContractViolation("PlanRelocation", "DoPlanRelocation's order does not list every finger once");
+      }
+    }
   }
   if (!path.found && path.failure.empty()) {
     ContractViolation("PlanRelocation", "DoPlanRelocation found no path but gave no reason");

@@ -116,6 +116,17 @@ TEST(RobotInterface, RelocationsPlaceNewFingersFirst) {
   r.from.fingers[3] = c;  // released
   r.to.fingers[1] = c;    // placed from rest
   EXPECT_EQ(RelocationOrder(r), (std::vector<int>{1, 2, 0, 3}));
+  EXPECT_FALSE(LiftsBeforePlacing(r, RelocationOrder(r)));
+  // Lifting first: the placed fingers last, and the search must then check the staying fingers alone.
+  EXPECT_EQ(RelocationOrder(r, false), (std::vector<int>{0, 3, 1, 2}));
+  EXPECT_TRUE(LiftsBeforePlacing(r, RelocationOrder(r, false)));
+  // A finger that keeps its contact lifts nothing.
+  RelocationRequest keep;
+  keep.from = RobotContacts(2);
+  keep.to = RobotContacts(2);
+  keep.from.fingers[0] = keep.to.fingers[0] = c;
+  keep.to.fingers[1] = c;
+  EXPECT_FALSE(LiftsBeforePlacing(keep, {0, 1}));
 }
 
 TEST(PluginBase, ConfigureOnceAndBeforeUse) {

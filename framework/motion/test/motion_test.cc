@@ -5,6 +5,7 @@
 #include "dexplan/sdk/errors.h"
 #include "dexplan/sdk/math.h"
 #include "modes/contact_modes.h"
+#include "world/world.h"
 
 namespace dexplan {
 namespace {
@@ -185,6 +186,53 @@ TEST(ExtendWithContactMode, ProjectsDriftingContactsBackOntoTheFloor) {
   const ExtendResult r = ExtendWithContactMode(world, start, contacts, At(0.3, 0, 0.51), Cs("0000"), AlwaysFeasible);
   ASSERT_GE(r.path.size(), 2u);
   EXPECT_NEAR(r.path[1].position.z(), 0.5, 1e-3);
+}
+
+// The occluded-grasp start (configs/ddhand_occluded_grasp.yaml) in the real world: a 3.4 x 3.4 x 1 block lying on
+// the table (top z = 0) with its end face against a 1.5 cube standing on the table (its face at x = 0), touching or
+// penetrating both by 1e-4. The block must be able to move towards standing on end against the cube: pivoting
+// about its top edge at the cube, the edge on the table lifting. (The block's edge on the table, just under the
+// cube, used to touch the cube's bottom face, which lies on the table: a contact pushing down where the table pushes
+// up pinned that edge, and no mode moved the block at all.)
+TEST(ExtendWithContactMode, ABlockPressedIntoTheCornerOfATableAndACubeCanPivotUp) {
+  ObjectSpec spec;
+  spec.geometry.kind = GeometrySpec::Kind::kBox;
+  spec.geometry.size = Vector3(3.4, 3.4, 1);
+  PhysicsSpec physics;
+  Rng rng(1);
+  auto body = [](const Vector3& size, const Vector3& at) {
+    EnvironmentBodySpec b;
+    b.geometry.kind = GeometrySpec::Kind::kBox;
+    b.geometry.size = size;
+    b.pose = Pose(at, Eigen::Quaterniond::Identity());
+    return b;
+  };
+  ContactDetectionOptions options;
+  options.threshold = physics.contact_threshold;
+  const World world(ObjectModel::Build(spec, physics, rng),
+                    Environment({body(Vector3(20, 20, 1), Vector3(0, 0, -0.5)),
+                                 body(Vector3(1.5, 1.5, 1.5), Vector3(0.75, 0, 0.75))}),
+                    options);
+  const Pose goal(Vector3(-0.5, 0, 1.7), Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Vector3::UnitY())));
+  for (const auto& [x, z] : std::vector<std::pair<double, double>>{
+           {-1.6999, 0.4999}, {-1.7, 0.4999}, {-1.6999, 0.5}, {-1.7, 0.5}, {-1.7001, 0.4999}}) {
+    SCOPED_TRACE(::testing::Message() << "start x " << x << ", z " << z);
+    const Pose start(Vector3(x, 0, z), Eigen::Quaterniond::Identity());
+    const auto contacts = world.EnvironmentContacts(start);
+    ASSERT_FALSE(contacts.empty());
+    for (const auto& c : contacts) EXPECT_GT(c.normal.z(), -1e-9) << "a contact pushes the block down into the table";
+    const Pose target = SteerTowards(start, goal, 0.5, 120 * M_PI / 180);
+    double furthest = 0.0;
+    double lift = 0.0;
+    for (const ContactMode& mode : EnumerateCsModes(contacts)) {
+      const ExtendResult r = ExtendWithContactMode(world, start, contacts, target, mode, AlwaysFeasible);
+      furthest = std::max(furthest, PoseDistance(start, r.path.back(), 1.0, 1.0));
+      // The far end of the block (x = -1.7 in its frame) rises.
+      lift = std::max(lift, r.path.back().TransformPoint(Vector3(-1.7, 0, -0.5)).z());
+    }
+    EXPECT_GT(furthest, 0.3);
+    EXPECT_GT(lift, 0.3);
+  }
 }
 
 TEST(TrackContacts, MatchesNearestFirstAndEachOnce) {

@@ -16,10 +16,14 @@
 // fingers in contact are tested against the environment.
 //
 // Relocation (the original's output-stage planner of algorithm.md 10.1, used here during planning): a finger that
-// changes contact follows the object's surface at `relocation_distance` outside it, stepping greedily from surface
-// point to surface point around the object's centre, once clockwise and once counter-clockwise, and keeps the
-// shorter walk whose waypoints and the segments between them are reachable and collision-free. A finger that
-// lets go backs off along the normal and goes to its rest posture; one that comes into contact starts from rest.
+// changes contact follows the object's surface at `relocation_distance` outside it (at half that where the full
+// distance is out of reach or blocked), stepping greedily from surface point to surface point around the object's
+// centre, once clockwise and once counter-clockwise, and keeps the shorter walk whose waypoints and the segments
+// between them are reachable and collision-free. A finger that
+// lets go backs off along the normal and goes to its rest posture; one that comes into contact starts from rest
+// (which must be clear of the scene): it enters the walk at the surface point nearest to rest as the original
+// did, or, when that way is blocked, goes straight to the contact or enters at the next nearest surface point it
+// can reach. The fingers move one after another in the SDK's RelocationOrder.
 //
 // The joint export puts each finger in contact force/stiffness (appendix equation 7) inside the object along the
 // contact normal, so that position control presses with about that force, and applies the motor calibration.
@@ -78,6 +82,7 @@ struct Move {
   std::optional<Vector3> other;  // the other finger's contact (hand frame); nothing when it rests
   const std::vector<Site>& sites;
   Vector2 centre;                // the object's centre in the hand plane
+  double offset;                 // how far outside the surface the finger travels
 };
 
 enum class Verdict { kOk, kUnreachable, kEnvironment, kObject, kDeadline };
@@ -169,8 +174,13 @@ class DdHand : public dexplan::Robot {
         .Unit("deg")
         .Size(2)
         .Range(-360.0, 360.0);
-    schema.AddVectorList("rest_positions", {Eigen::VectorXd(Vector2(-0.04, -0.05)), Eigen::VectorXd(Vector2(0.04, -0.05))},
-                         "finger command (x, z) of each finger when not in contact, finger 0 first")
+    // The original's inactive-finger command, (-+0.04, -0.05), only placed its output rows and was never checked;
+    // here fingers leave rest and return to it, so rest must be clear of the scene: 7.9 cm below the palm, that
+    // command put the tips 0.4 cm above the table under a hand 8.3 cm up (inside the obstacle and against the
+    // block of the occluded grasp). The default is retracted as far as the fingers reach at that x, 2 cm higher.
+    schema.AddVectorList("rest_positions", {Eigen::VectorXd(Vector2(-0.04, -0.03)), Eigen::VectorXd(Vector2(0.04, -0.03))},
+                         "finger command (x, z) of each finger when not in contact, finger 0 first; fingers placed "
+                         "from rest start there, released ones return there, so it must be clear of the scene")
         .Unit("m")
         .Size(2)
         .Range(-100.0, 100.0);
@@ -254,7 +264,7 @@ class DdHand : public dexplan::Robot {
         throw dexplan::ConfigError(config.At("rest_positions").AsList()[static_cast<std::size_t>(f)].location(),
                                    "the rest position of finger " + std::to_string(f) +
                                        " is out of reach or breaks a joint limit; choose a command the finger "
-                                       "reaches, e.g. the default (" + (f == 0 ? "-" : "") + "0.04, -0.05)");
+                                       "reaches, e.g. the default (" + (f == 0 ? "-" : "") + "0.04, -0.03)");
       }
       rest_angles_[static_cast<std::size_t>(f)] = *angles;
       rest_world_[static_cast<std::size_t>(f)] = WorldOfHand(kinematics_.HandPoint(f, kinematics_.Reach(f, *angles)));
@@ -362,41 +372,58 @@ class DdHand : public dexplan::Robot {
     std::vector<Site> sites;
     Vector2 centre = Vector2::Zero();
     bool sites_ready = false;
-    for (int f = 0; f < kFingers; ++f) {
+    // The fingers move in the SDK's RelocationOrder (fingers placed from rest first, so that nothing is lifted
+    // before they hold): those already moved are on their new contacts, the others on their old ones.
+    std::array<bool, kFingers> moved = {false, false};
+    for (const int f : dexplan::RelocationOrder(request)) {
+      if (f < 0 || f >= kFingers) continue;
       const auto fi = static_cast<std::size_t>(f);
       const auto& before = request.from.fingers[fi];
       const auto& after = request.to.fingers[fi];
       const bool moves = before.has_value() != after.has_value() ||
                          (before && after && (before->position - after->position).norm() > 1e-9 * scale_);
-      if (!moves) continue;
+      if (!moves) {
+        moved[fi] = true;
+        continue;
+      }
       if (!sites_ready) {
         sites = Sites(world, pose);
         centre = PlaneOf(HandOfWorld(pose.TransformPoint(world.ObjectCenter())));
         sites_ready = true;
       }
-      // Fingers move in order: the ones before this one are on their new contacts, the ones after on their old.
       const std::size_t other = 1 - fi;
-      const Move move{world, pose, deadline, f, other < fi ? to[other] : from[other], sites, centre};
+      // At relocation_distance outside the surface, as the original; where that is out of reach or blocked (a
+      // finger backing off from a contact near the edge of its workspace, a way between the object and a wall),
+      // at half that distance, while the rod still clears the surface by half its radius.
       FingerPath path;
-      if (before && after) {
-        path = Reposition(move, *before, *after);
-      } else if (before) {
-        path = Release(move, *before);
-      } else {
-        path = Place(move, *after);
+      for (const double offset : Offsets()) {
+        const Move move{world, pose, deadline, f, moved[other] ? to[other] : from[other], sites, centre, offset};
+        FingerPath attempt;
+        if (before && after) {
+          attempt = Reposition(move, *before, *after);
+        } else if (before) {
+          attempt = Release(move, *before);
+        } else {
+          attempt = Place(move, *after);
+        }
+        const bool first = path.tips.empty() && path.failure.empty() && !path.deadline;
+        if (first || attempt.deadline || attempt.failure.empty()) path = std::move(attempt);
+        if (path.deadline || path.failure.empty()) break;
       }
       if (path.deadline) {
         result.failure = "deadline";
         return result;
       }
       if (!path.failure.empty()) {
-        result.failure = "finger " + std::to_string(f) + ": " + path.failure;
+        result.failure = "finger " + std::to_string(f) + ": " + path.failure +
+                         (Offsets().size() > 1 ? " (and at half the relocation distance)" : "");
         return result;
       }
+      const std::optional<Vector3> other_contact = moved[other] ? to[other] : from[other];
       for (std::size_t k = 0; k < path.tips.size(); ++k) {
         HandPoints at;
         at[fi] = HandOfWorld(path.tips[k].world);
-        at[other] = move.other;
+        at[other] = other_contact;
         const auto angles = SolveHand(at);
         if (!angles) {
           result.failure = "finger " + std::to_string(f) + ": waypoint " + std::to_string(k + 1) + " is out of reach";
@@ -405,6 +432,7 @@ class DdHand : public dexplan::Robot {
         result.fingertip_waypoints[fi].push_back(path.tips[k].world);
         result.joint_waypoints.push_back(ToJoints(*angles));
       }
+      moved[fi] = true;
     }
     result.found = true;
     return result;
@@ -584,8 +612,16 @@ class DdHand : public dexplan::Robot {
     return sites;
   }
 
-  Tip OffsetTip(const Vector2& xz, const Vector2& normal) const {
-    const Vector2 out = xz - relocation_distance_ * normal;
+  // The distances outside the surface relocation paths are tried at, in order: relocation_distance, then half of
+  // it when the rod (radius r) still clears the surface by r / 2 there.
+  std::vector<double> Offsets() const {
+    std::vector<double> offsets = {relocation_distance_};
+    if (0.5 * relocation_distance_ >= 1.5 * radius_) offsets.push_back(0.5 * relocation_distance_);
+    return offsets;
+  }
+
+  Tip OffsetTip(const Move& move, const Vector2& xz, const Vector2& normal) const {
+    const Vector2 out = xz - move.offset * normal;
     Tip tip;
     tip.world = WorldOfHand(Vector3(out.x(), 0.0, out.y()));
     tip.normal = hand_.RotateVector(Vector3(normal.x(), 0.0, normal.y()));
@@ -618,7 +654,7 @@ class DdHand : public dexplan::Robot {
     double best_distance = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < move.sites.size(); ++i) {
       const Site& s = move.sites[i];
-      const double d = (s.xz - relocation_distance_ * s.normal - xz).norm();
+      const double d = (s.xz - move.offset * s.normal - xz).norm();
       if (d < best_distance) {
         best_distance = d;
         best = static_cast<int>(i);
@@ -697,7 +733,7 @@ class DdHand : public dexplan::Robot {
       std::vector<Tip> tips = prefix;
       for (int i : *walk) {
         const Site& s = move.sites[static_cast<std::size_t>(i)];
-        tips.push_back(OffsetTip(s.xz, s.normal));
+        tips.push_back(OffsetTip(move, s.xz, s.normal));
       }
       tips.insert(tips.end(), suffix.begin(), suffix.end());
       const bool duplicate = std::any_of(candidates.begin(), candidates.end(), [&](const Candidate& c) {
@@ -732,7 +768,8 @@ class DdHand : public dexplan::Robot {
   FingerPath Reposition(const Move& move, const dexplan::ContactPoint& from, const dexplan::ContactPoint& to) const {
     const ContactInPlane a = InPlane(move, from);
     const ContactInPlane b = InPlane(move, to);
-    return SurfacePath(move, a.tip, a.xz, b.xz, {OffsetTip(a.xz, a.normal)}, {OffsetTip(b.xz, b.normal), b.tip});
+    return SurfacePath(move, a.tip, a.xz, b.xz, {OffsetTip(move, a.xz, a.normal)},
+                       {OffsetTip(move, b.xz, b.normal), b.tip});
   }
 
   // The sites ordered by the distance of their offset points from a hand-plane point, nearest first (ties by
@@ -742,7 +779,7 @@ class DdHand : public dexplan::Robot {
     order.reserve(move.sites.size());
     for (std::size_t i = 0; i < move.sites.size(); ++i) {
       const Site& s = move.sites[i];
-      order.emplace_back((s.xz - relocation_distance_ * s.normal - xz).norm(), static_cast<int>(i));
+      order.emplace_back((s.xz - move.offset * s.normal - xz).norm(), static_cast<int>(i));
     }
     std::sort(order.begin(), order.end());
     std::vector<int> sites;
@@ -765,9 +802,18 @@ class DdHand : public dexplan::Robot {
   FingerPath Place(const Move& move, const dexplan::ContactPoint& to) const {
     const ContactInPlane b = InPlane(move, to);
     const Tip rest = RestTip(move.finger);
-    const std::vector<Tip> suffix = {OffsetTip(b.xz, b.normal), b.tip};
+    const std::vector<Tip> suffix = {OffsetTip(move, b.xz, b.normal), b.tip};
     const Vector2 rest_xz = PlaneOf(HandOfWorld(rest.world));
     FingerPath result;
+    const Verdict at_rest = CheckTip(move, rest);
+    if (at_rest == Verdict::kDeadline) {
+      result.deadline = true;
+      return result;
+    }
+    if (at_rest != Verdict::kOk) {
+      result.failure = std::string("its rest posture (rest_positions) ") + VerdictText(at_rest);
+      return result;
+    }
     std::vector<std::string> reasons;
     bool straight_tried = false;
     auto straight = [&]() -> bool {
@@ -793,7 +839,7 @@ class DdHand : public dexplan::Robot {
         if (!straight_tried && straight()) return result;
         continue;
       }
-      const Tip entry = OffsetTip(s.xz, s.normal);
+      const Tip entry = OffsetTip(move, s.xz, s.normal);
       const auto [verdict, where] = CheckPath(move, rest, {entry});
       if (verdict == Verdict::kDeadline) {
         result.deadline = true;
@@ -817,7 +863,7 @@ class DdHand : public dexplan::Robot {
   FingerPath Release(const Move& move, const dexplan::ContactPoint& from) const {
     const ContactInPlane a = InPlane(move, from);
     FingerPath result;
-    const double step = 0.1 * relocation_distance_;
+    const double step = 0.1 * move.offset;
     const double far_step = std::max(step, radius_);
     constexpr int kSteps = 10;
     constexpr int kExtraSteps = 20;  // beyond the relocation distance, while still touching the object
@@ -870,7 +916,7 @@ class DdHand : public dexplan::Robot {
     const int exit_site = NearestSite(move, PlaneOf(HandOfWorld(rest.world)));
     if (exit_site >= 0) {
       const Site& s = move.sites[static_cast<std::size_t>(exit_site)];
-      FingerPath around = SurfacePath(move, out, a.xz, s.xz, {}, {OffsetTip(s.xz, s.normal), rest});
+      FingerPath around = SurfacePath(move, out, a.xz, s.xz, {}, {OffsetTip(move, s.xz, s.normal), rest});
       if (around.deadline) return around;
       if (around.failure.empty()) {
         result.tips.insert(result.tips.end(), around.tips.begin(), around.tips.end());

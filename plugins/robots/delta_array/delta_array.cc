@@ -306,6 +306,20 @@ class DeltaArray : public dexplan::Robot {
 
   dexplan::RelocationPath DoPlanRelocation(const dexplan::RelocationRequest& request, const dexplan::WorldView& world,
                                            const dexplan::Deadline& deadline) const override {
+    // Robots gaining a contact first; where that has no path (one coming in too close to one still holding),
+    // those leaving first.
+    dexplan::RelocationPath path = PlanInOrder(request, world, deadline, dexplan::RelocationOrder(request, true));
+    if (path.found || path.failure == "deadline") return path;
+    const std::vector<int> lift_first = dexplan::RelocationOrder(request, false);
+    if (!dexplan::LiftsBeforePlacing(request, lift_first)) return path;
+    dexplan::RelocationPath other = PlanInOrder(request, world, deadline, lift_first);
+    if (other.found || other.failure == "deadline") return other;
+    path.failure += "; leaving first: " + other.failure;
+    return path;
+  }
+
+  dexplan::RelocationPath PlanInOrder(const dexplan::RelocationRequest& request, const dexplan::WorldView& world,
+                                      const dexplan::Deadline& deadline, const std::vector<int>& order) const {
     const int n = NumRobots();
     const auto count = static_cast<std::size_t>(n);
     const Frame frame(request.object_pose);
@@ -319,8 +333,9 @@ class DeltaArray : public dexplan::Robot {
 
     dexplan::RelocationPath path;
     path.fingertip_waypoints.assign(count, {});
+    path.order = order;
     std::vector<int> moved;
-    for (const int i : dexplan::RelocationOrder(request)) {
+    for (const int i : order) {
       const auto f = static_cast<std::size_t>(i);
       if (!Changes(request.from.fingers[f], request.to.fingers[f])) {
         if (from[f] && !TipReachable(i, from[f]->position)) {

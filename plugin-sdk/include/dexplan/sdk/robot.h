@@ -37,13 +37,17 @@ struct DEXPLAN_SDK_API RelocationRequest {
 
 /// A relocation path: for each finger, its fingertip positions (world frame) from the old contact to the new one
 /// (empty for fingers that do not move), and the joint values along it where the robot has joints. The fingers
-/// move one after another in RelocationOrder (joint_waypoints follow it): each finger's waypoints, with the fingers
-/// before it on their new contacts and those after it on their old ones.
+/// move one after another in `order` (joint_waypoints follow it): each finger's waypoints, with the fingers before
+/// it on their new contacts and those after it on their old ones.
 struct DEXPLAN_SDK_API RelocationPath {
   bool found = false;
   std::string failure;  ///< why no path was found
   std::vector<std::vector<Vector3>> fingertip_waypoints;
   std::vector<VectorX> joint_waypoints;
+  /// The order the fingers move in, every finger index once; empty for RelocationOrder(request). A planner may
+  /// lift fingers before placing new ones (RelocationOrder(request, false)) where placing first has no path; the
+  /// search then checks that the fingers that stay hold the object alone.
+  std::vector<int> order;
 };
 
 /// One step of a plan, as the joint-trajectory export sees it: the object's pose, the fingers in contact, and
@@ -58,9 +62,13 @@ struct DEXPLAN_SDK_API ExecutionStep {
 
 /// The order in which a relocation moves its fingers, every finger index once: first the fingers placed from rest
 /// (no old contact, a new one), so that nothing is lifted before they hold (the mechanics check a relocation with
-/// them present), then all the others; each group in finger order. Fingers that do not move are listed too; they
-/// have no waypoints.
-DEXPLAN_SDK_API std::vector<int> RelocationOrder(const RelocationRequest& request);
+/// them present), then all the others; each group in finger order. With `placed_first` false, the placed fingers
+/// come last instead. Fingers that do not move are listed too; they have no waypoints.
+DEXPLAN_SDK_API std::vector<int> RelocationOrder(const RelocationRequest& request, bool placed_first = true);
+
+/// True when `order` lifts or moves a finger that had a contact before placing one that had none: the fingers
+/// that stay must then hold the object without the placed ones.
+DEXPLAN_SDK_API bool LiftsBeforePlacing(const RelocationRequest& request, const std::vector<int>& order);
 
 class DEXPLAN_SDK_API Robot : public Plugin {
  public:

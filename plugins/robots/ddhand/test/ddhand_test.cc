@@ -24,18 +24,29 @@ double HalfHeight(const Shape& shape, const Pose& pose) {
   return shape.size.x() * std::sqrt(std::max(0.0, 1.0 - az * az)) + 0.5 * shape.size.z() * az;
 }
 
-// The environment is a floor (z < floor) and optionally a ceiling (z > ceiling). The object, when there is one,
-// is a box infinite along y with the xz rectangle [-hx, hx] x [-hz, hz] in its frame; a shape touches it when its
-// centre is closer to the rectangle than its radius (exact for spheres and for cylinders along y).
+// The environment is a floor (z < floor), optionally a ceiling (z > ceiling) and blocks infinite along y (world
+// xz rectangles; a shape touches one when its centre is closer to it than its radius, exact for spheres and for
+// cylinders along y). The object, when there is one, is a box infinite along y with the xz rectangle
+// [-hx, hx] x [-hz, hz] in its frame; a shape touches it in the same way.
 class BoxWorld : public WorldView {
  public:
+  struct Block {
+    double x_min, x_max, z_min, z_max;
+  };
   double floor = 0.0;
   double ceiling = std::numeric_limits<double>::infinity();
+  std::vector<Block> blocks;
   double hx = 1.7, hz = 0.5;
 
   bool ShapeCollidesWithEnvironment(const Shape& shape, const Pose& pose) const override {
     const double h = HalfHeight(shape, pose);
-    return pose.position.z() - h < floor || pose.position.z() + h > ceiling;
+    if (pose.position.z() - h < floor || pose.position.z() + h > ceiling) return true;
+    for (const Block& b : blocks) {
+      const double dx = std::max({b.x_min - pose.position.x(), pose.position.x() - b.x_max, 0.0});
+      const double dz = std::max({b.z_min - pose.position.z(), pose.position.z() - b.z_max, 0.0});
+      if (std::hypot(dx, dz) < shape.size.x()) return true;
+    }
+    return false;
   }
   bool ShapeCollidesWithObject(const Shape& shape, const Pose& pose, const Pose& object_pose) const override {
     return DistanceToBox(object_pose.Inverse().TransformPoint(pose.position)) < shape.size.x();
@@ -369,6 +380,27 @@ TEST_F(BoxRelocation, FailsWithAReasonWhenTheWayIsBlocked) {
   EXPECT_NE(path.failure.find("finger 0"), std::string::npos) << path.failure;
   EXPECT_NE(path.failure.find("counter-clockwise"), std::string::npos) << path.failure;
   EXPECT_NE(path.failure.find("environment"), std::string::npos) << path.failure;
+  EXPECT_NE(path.failure.find("and at half the relocation distance"), std::string::npos) << path.failure;
+}
+
+// Where the way at relocation_distance is blocked, the finger follows the surface at half that distance (a
+// ceiling 0.75 above the box: the rod, of radius 0.2, fits 0.4 above the top face, not 0.8 above it).
+TEST_F(BoxRelocation, ANarrowWayIsFollowedAtHalfTheDistance) {
+  world_.ceiling = 1.75;
+  const auto from = Contacts(Left(0.05), Right(0.05));
+  const auto to = Contacts(Top(-0.51), Right(0.05));
+  const auto path = Plan(from, to);
+  ASSERT_TRUE(path.found) << path.failure;
+  const auto& tips = path.fingertip_waypoints[0];
+  ASSERT_GE(tips.size(), 3u);
+  EXPECT_LT((tips.front() - Vector3(-2.1, 0, 0.55)).norm(), 1e-9);
+  EXPECT_LT((tips[tips.size() - 2] - Vector3(-0.51, 0, 1.4)).norm(), 1e-9);
+  EXPECT_LT((tips.back() - kBoxPose.TransformPoint(to.fingers[0]->position)).norm(), 1e-12);
+  for (std::size_t k = 0; k + 1 < tips.size(); ++k) {
+    EXPECT_GE(SurfaceDistance(tips[k]), 0.4 * 0.99) << "waypoint " << k;
+    EXPECT_LE(tips[k].z() + 100 * kRadius, world_.ceiling) << "waypoint " << k;
+  }
+  ExpectSound(path, 0, to.fingers[1]);
 }
 
 TEST_F(BoxRelocation, FingerOneMovesWithFingerZeroOnItsNewContact) {
@@ -406,7 +438,9 @@ TEST_F(BoxRelocation, ReleasingBacksOffAlongTheNormalThenRests) {
   EXPECT_LT((tips.back() - RestOf(0)).norm(), 1e-9);
   ExpectSound(path, 0, from.fingers[1]);
 
-  // From the top, the straight way to rest cuts the box's corner: the finger goes around it.
+  // From the top, the straight way to a rest low beside the box (the original's inactive command) cuts the box's
+  // corner: the finger goes around it.
+  robot_ = Make(FlipPinch({{"rest_positions", Config::List({Vec({-0.04, -0.05}), Vec({0.04, -0.05})})}}));
   const auto top = Plan(Contacts(Top(-0.51), Right(0.05)), Contacts({}, Right(0.05)));
   ASSERT_TRUE(top.found) << top.failure;
   const auto& around = top.fingertip_waypoints[0];
@@ -427,8 +461,14 @@ TEST_F(BoxRelocation, PlacingStartsFromRest) {
   ASSERT_TRUE(path.found) << path.failure;
   const auto& tips = path.fingertip_waypoints[0];
   ASSERT_GE(tips.size(), 3u);
-  // The first waypoint is above the surface point nearest to rest (the left face), the last is the contact.
-  EXPECT_LT((tips.front() - RestOf(0)).norm(), 1.0);
+  // The first waypoint is off the surface point nearest to rest (0.8 out along its normal), the last is the
+  // contact.
+  Vector3 nearest = Vector3::Constant(std::numeric_limits<double>::infinity());
+  for (const auto& p : world_.points) {
+    const Vector3 off = kBoxPose.TransformPoint(p.position) - 0.8 * kBoxPose.RotateVector(p.normal);
+    if ((off - RestOf(0)).norm() < (nearest - RestOf(0)).norm()) nearest = off;
+  }
+  EXPECT_LT((tips.front() - nearest).norm(), 1e-9);
   EXPECT_LT((tips.back() - Vector3(-0.85, 0, 1.0)).norm(), 1e-12);
   for (std::size_t k = 0; k + 1 < tips.size(); ++k) EXPECT_GE(SurfaceDistance(tips[k]), 0.8 * 0.99) << k;
   ExpectSound(path, 0, Right(0.05));
@@ -438,6 +478,77 @@ TEST_F(BoxRelocation, PlacingStartsFromRest) {
   ASSERT_TRUE(both.found) << both.failure;
   EXPECT_FALSE(both.fingertip_waypoints[0].empty());
   EXPECT_FALSE(both.fingertip_waypoints[1].empty());
+}
+
+// The peg-in-hole case: the surface point nearest to rest is behind an obstacle (there, the part of the peg in the
+// hole, behind the hole's wall), so the original's entry is blocked. The finger goes straight to the contact, or
+// enters the surface walk elsewhere. (Every placement from rest used to fail there, which blocked Level 2.)
+TEST_F(BoxRelocation, PlacingFindsAnotherWayWhenTheNearestEntryIsBlocked) {
+  // A ledge over the box's top-left corner: the point off the top face's left end, the nearest to rest, is in it.
+  world_.blocks.push_back({-1.8, -1.3, 1.5, 1.9});
+  const auto to = Contacts(Top(0.51), Right(0.05));
+  ASSERT_TRUE(robot_->IsReachable(to, kBoxPose));
+  ASSERT_FALSE(robot_->InCollision(to, kBoxPose, world_));
+  const auto path = Plan(Contacts({}, Right(0.05)), to);
+  ASSERT_TRUE(path.found) << path.failure;
+  const auto& tips = path.fingertip_waypoints[0];
+  ASSERT_GE(tips.size(), 2u);
+  EXPECT_LT((tips.back() - Vector3(0.51, 0, 1.0)).norm(), 1e-12);
+  ExpectSound(path, 0, Right(0.05));
+  // The way from rest to the first waypoint is clear of the ledge and the box.
+  for (int i = 0; i <= 100; ++i) {
+    const Vector3 p = RestOf(0) + (i / 100.0) * (tips.front() - RestOf(0));
+    EXPECT_FALSE(world_.ShapeCollidesWithEnvironment(Rod(), RodAt(p))) << i;
+    EXPECT_GE(SurfaceDistance(p), 100 * kRadius) << i;
+  }
+}
+
+TEST_F(BoxRelocation, ARestInsideTheEnvironmentIsReported) {
+  world_.blocks.push_back({RestOf(0).x() - 0.1, RestOf(0).x() + 0.1, RestOf(0).z() - 0.1, RestOf(0).z() + 0.1});
+  const auto path = Plan(Contacts({}, Right(0.05)), Contacts(Top(-0.85), Right(0.05)));
+  EXPECT_FALSE(path.found);
+  EXPECT_NE(path.failure.find("finger 0: its rest posture (rest_positions) collides with the environment"),
+            std::string::npos)
+      << path.failure;
+}
+
+// The default rest is retracted, clear of a scene below the hand: under a hand 8.3 above a table, 2.4 above it
+// (the original's inactive command put the tips 0.44 above it, inside the occluded grasp's obstacle).
+TEST_F(BoxRelocation, TheDefaultRestIsRetracted) {
+  for (int f = 0; f < 2; ++f) {
+    EXPECT_NEAR(RestOf(f).z(), 8.3 + 100 * (-0.03 - kDz), 1e-9) << f;
+    EXPECT_NEAR(RestOf(f).x(), 100 * (f == 0 ? -0.04 + kDx : 0.04 - kDx), 1e-9) << f;
+  }
+}
+
+// A finger placed from rest moves first (the SDK's RelocationOrder), so that the other lifts only once it holds:
+// its waypoints come first, with the other finger still on its old contact; then the other moves, with it on its
+// new one.
+TEST_F(BoxRelocation, FingersPlacedFromRestMoveFirst) {
+  const auto from = Contacts(Left(0.05), {});
+  const auto to = Contacts(Top(-0.51), Right(0.05));
+  RelocationRequest request;
+  request.object_pose = kBoxPose;
+  request.from = from;
+  request.to = to;
+  ASSERT_EQ(RelocationOrder(request), (std::vector<int>{1, 0}));
+  const auto path = Plan(from, to);
+  ASSERT_TRUE(path.found) << path.failure;
+  const auto& f0 = path.fingertip_waypoints[0];
+  const auto& f1 = path.fingertip_waypoints[1];
+  ASSERT_FALSE(f0.empty());
+  ASSERT_FALSE(f1.empty());
+  ASSERT_EQ(path.joint_waypoints.size(), f0.size() + f1.size());
+  for (std::size_t k = 0; k < f1.size(); ++k) {
+    const auto fk = robot_->ForwardKinematics(path.joint_waypoints[k]);
+    EXPECT_LT((fk[1] - f1[k]).norm(), 1e-7) << k;
+    EXPECT_LT((fk[0] - kBoxPose.TransformPoint(from.fingers[0]->position)).norm(), 1e-7) << "finger 0 still on its old contact";
+  }
+  for (std::size_t k = 0; k < f0.size(); ++k) {
+    const auto fk = robot_->ForwardKinematics(path.joint_waypoints[f1.size() + k]);
+    EXPECT_LT((fk[0] - f0[k]).norm(), 1e-7) << k;
+    EXPECT_LT((fk[1] - kBoxPose.TransformPoint(to.fingers[1]->position)).norm(), 1e-7) << "finger 1 on its new contact";
+  }
 }
 
 TEST_F(BoxRelocation, IsDeterministicAndStopsAtTheDeadline) {
