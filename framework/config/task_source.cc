@@ -43,7 +43,8 @@ TaskSpec LoadTaskSource(const std::string& path, const Config& set, std::vector<
   const bool is_setup_yaml = fs::path(path).filename() == "setup.yaml" && fs::is_regular_file(path, ec);
   if (IsOriginalTaskFolder(path) || is_setup_yaml) {
     if (!set.IsNull()) {
-      throw InputError(set.location().ToString() + (set.location().IsKnown() ? ": " : "") +
+      const std::string where = set.location().ToString();
+      throw InputError(where + (where.empty() ? "" : ": ") +
                        "settings ('set') can only be merged into dexplan task files, not into the original planner's "
                        "task folder " + path + "; use the overrides seed, time_budget_s, start, goal and "
                        "goal_threshold, or write a task file");
