@@ -631,7 +631,7 @@ class DeltaArray : public dexplan::Robot {
         if (static_cast<int>(j) == robot || !fingertips[j]) continue;
         if (!Spaced(s.point, *fingertips[j])) {
           return "comes closer than min_spacing " + Text(min_spacing_) + " to robot " + std::to_string(j) +
-                 "'s fingertip at " + Text(s.point);
+                 "'s fingertip at " + Text(*fingertips[j]) + " (at " + Text(s.point) + ")";
         }
       }
     }
