@@ -27,7 +27,8 @@
 // across, and down. A fingertip that loses its contact goes from the lifted point to the rest point; one that gains
 // a contact comes from the rest point to the lifted point (straight, or across the top). Every point of the path,
 // sampled at half the finger radius, must be inside the workspace with inverse kinematics, clear of the
-// environment, clear of the object except on the segments leaving and arriving at a contact, and min_spacing away
+// environment, clear of the object (the fingertip ball; within two finger radii of a contact, where the ball still
+// overlaps the object as it peels off or settles, the fingertip's point only), and min_spacing away
 // from the other robots' fingertips (at their old contacts until they have moved, then at their new ones).
 //
 // The joint-trajectory export puts each fingertip at its free-space position when it has one, else at its contact
@@ -636,6 +637,13 @@ class DeltaArray : public dexplan::Robot {
       }
     }
     const dexplan::Shape ball = dexplan::Shape::Sphere(finger_radius_);
+    const dexplan::Shape point = dexplan::Shape::Sphere(1e-6);
+    // Near a contact the fingertip ball (centred at its contact point) still overlaps the object while it peels
+    // off or settles: within two radii of a contact the route's point itself must stay out of the object, so that
+    // a contact close to the workspace's edge, where the way out along the normal is short, can still be left.
+    const bool starts_on = !route.touches_object.empty() && route.touches_object.front();
+    const bool ends_on = !route.touches_object.empty() && route.touches_object.back();
+    const double near = 2.0 * finger_radius_;
     for (const PathSample& s : samples) {
       if (deadline.Expired()) {
         expired = true;
@@ -644,10 +652,12 @@ class DeltaArray : public dexplan::Robot {
       if (world.SphereCollidesWithEnvironment(s.point, finger_radius_)) {
         return "collides with the environment at " + Text(s.point);
       }
-      if (s.check_object && world.ShapeCollidesWithObject(ball, Pose(s.point, Eigen::Quaterniond::Identity()),
-                                                          object_pose)) {
-        return "runs into the object at " + Text(s.point);
-      }
+      const bool peeling = (starts_on && (s.point - route.waypoints.front()).norm() < near) ||
+                           (ends_on && (s.point - route.waypoints.back()).norm() < near);
+      if (!s.check_object) continue;  // the segments leaving and arriving at a contact, along its normal
+      const bool hits = world.ShapeCollidesWithObject(peeling ? point : ball,
+                                                      Pose(s.point, Eigen::Quaterniond::Identity()), object_pose);
+      if (hits) return "runs into the object at " + Text(s.point);
     }
     return "";
   }

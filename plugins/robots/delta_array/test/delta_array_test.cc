@@ -545,6 +545,39 @@ TEST(DeltaArray, RelocationPlacesAndReleasesFingers) {
   EXPECT_TRUE(still.joint_waypoints.empty());
 }
 
+TEST(DeltaArray, AContactNearTheWorkspaceEdgeCanBeLeft) {
+  // One robot at the origin; a 2.9 x 2 x 2 box over it whose +x face (x = 1.9) is 0.5 from the workspace's edge
+  // (radius 2.4), less than the fingertip radius: the way out along the normal is short, and the fingertip ball
+  // (centred at its contact point) still overlaps the box there. It must peel off and go up over the box to rest.
+  auto robot = Make(With({{"locations", Locations({Vector3::Zero()})},
+                          {"finger_radius", Config::Double(kFingerRadius)},
+                          {"workspace_radius", Config::Double(kWorkspaceRadius)},
+                          {"workspace_height", Config::Double(kWorkspaceHeight)}}));
+  const BoxWorld world(Vector3(2.9, 2, 2), 0.0);
+  const Pose box(Vector3(0.45, 0, 1), Eigen::Quaterniond::Identity());
+  RelocationRequest release{box, RobotContacts(1), RobotContacts(1)};
+  release.from.fingers[0] = ContactAt(box, Vector3(1.9, 0, 1.5), -Vector3::UnitX());
+  ASSERT_TRUE(robot->IsReachable(release.from, box));
+  ASSERT_FALSE(robot->InCollision(release.from, box, world));
+  const RelocationPath path = robot->PlanRelocation(release, world, Deadline::Never());
+  ASSERT_TRUE(path.found) << path.failure;
+  const auto& up = path.fingertip_waypoints[0];
+  ASSERT_GE(up.size(), 3u);
+  const Vector3 contact = box.TransformPoint(release.from.fingers[0]->position);
+  for (std::size_t k = 0; k + 1 < up.size(); ++k) {
+    for (int j = 1; j <= 40; ++j) {
+      const Vector3 p = up[k] + (j / 40.0) * (up[k + 1] - up[k]);
+      EXPECT_TRUE(InCylinder(Vector3::Zero(), p, 1e-6)) << p.transpose();
+      // The point never enters the box; away from the contact, the whole fingertip ball is clear of it.
+      EXPECT_GT(world.SphereObjectDistance(p, box), 0.0) << p.transpose();
+      if ((p - contact).norm() >= 2 * kFingerRadius) {
+        EXPECT_GE(world.SphereObjectDistance(p, box), kFingerRadius - 1e-6) << p.transpose();
+      }
+    }
+  }
+  EXPECT_LE((up.back() - Vector3(0, 0, kWorkspaceHeight)).norm(), 1e-9);
+}
+
 TEST(DeltaArray, RelocationIsDeterministic) {
   auto a = Make(PlanarConfig());
   auto b = Make(PlanarConfig());
