@@ -105,13 +105,15 @@ VerifyReport VerifyPlan(const Plan& plan, const WorldView& world, const ObjectPr
       if (i + 1 < n && PoseDistance(step.object_pose, plan.steps[i + 1].object_pose, 1, 1) > 1e-9) {
         fail(si, "the object moves during a relocation");
       }
-      const RobotContacts& before = i > 0 ? plan.steps[i - 1].robot_contacts : RobotContacts(step.robot_contacts.size());
+      const RobotContacts before = ContactsBefore(plan, i);
       RobotContacts present(step.robot_contacts.size());
+      RobotContacts staying(step.robot_contacts.size());  // present, less the newly placed
       for (std::size_t f = 0; f < present.size(); ++f) {
         const auto& b = before.fingers[f];
         const auto& a = step.robot_contacts.fingers[f];
         const bool stays = (!a && !b) || (a && b && (a->position - b->position).norm() < 1e-9);
         if (stays || !b) present.fingers[f] = a;
+        if (stays) staying.fingers[f] = a;
       }
       if (present.NumActive() > 0) query.robot_contacts = robot.PointContacts(present, step.object_pose);
       query.environment_mode = ContactMode::AllSticking(environment.size());
@@ -127,12 +129,6 @@ VerifyReport VerifyPlan(const Plan& plan, const WorldView& world, const ObjectPr
         if (!path.found) fail(si, "the robot finds no relocation path: " + path.failure);
         if (path.found && !path.order.empty() && LiftsBeforePlacing(request, path.order)) {
           // Fingers are lifted before the new ones are down: those that stay hold the object alone.
-          RobotContacts staying(step.robot_contacts.size());
-          for (std::size_t f = 0; f < staying.size(); ++f) {
-            const auto& b = before.fingers[f];
-            const auto& a = step.robot_contacts.fingers[f];
-            if (a && b && (a->position - b->position).norm() < 1e-9) staying.fingers[f] = a;
-          }
           MechanicsQuery alone = query;
           alone.robot_contacts.clear();
           if (staying.NumActive() > 0) alone.robot_contacts = robot.PointContacts(staying, step.object_pose);

@@ -79,6 +79,7 @@ bool FeasibilityChecker::HeldStill(const Pose& pose, const std::vector<ContactPo
 bool FeasibilityChecker::RelocationFeasible(const Pose& pose, const std::vector<ContactPoint>& environment,
                                             const Placement& before, const Placement& after) const {
   Placement present(static_cast<std::size_t>(num_fingers_), -1);
+  Placement staying(static_cast<std::size_t>(num_fingers_), -1);  // present, less the newly placed
   bool relocates = false;
   bool changes = false;
   for (std::size_t f = 0; f < present.size(); ++f) {
@@ -86,7 +87,7 @@ bool FeasibilityChecker::RelocationFeasible(const Pose& pose, const std::vector<
     const int a = f < after.size() ? after[f] : -1;
     changes = changes || a != b;
     if (a == b) {
-      present[f] = a;  // stays (or stays free)
+      present[f] = staying[f] = a;  // stays (or stays free)
     } else if (b < 0) {
       present[f] = a;  // newly placed: put down before anything is lifted
     } else {
@@ -97,19 +98,16 @@ bool FeasibilityChecker::RelocationFeasible(const Pose& pose, const std::vector<
   if (relocates && !HeldStill(pose, environment, present)) return false;
   // A robot with a relocation planner must also find the fingers' path, placing new fingers included.
   if (has_relocation_planner_ && changes) {
-    Placement from(static_cast<std::size_t>(num_fingers_), -1);
-    for (std::size_t f = 0; f < from.size() && f < before.size(); ++f) from[f] = before[f];
     RelocationRequest request;
     request.object_pose = pose;
-    request.from = ToRobotContacts(from);
+    request.from = ToRobotContacts(before);
     request.to = ToRobotContacts(after);
     const RelocationPath path = robot_.PlanRelocation(request, world_, Deadline::Never());
     if (!path.found) return false;
     // Fingers lifted before new ones are placed: those that stay hold the object alone meanwhile.
-    if (relocates && !path.order.empty() && LiftsBeforePlacing(request, path.order)) {
-      Placement staying(static_cast<std::size_t>(num_fingers_), -1);
-      for (std::size_t f = 0; f < staying.size(); ++f) staying[f] = from[f] == after[f] ? from[f] : -1;
-      if (!HeldStill(pose, environment, staying)) return false;
+    if (relocates && !path.order.empty() && LiftsBeforePlacing(request, path.order) &&
+        !HeldStill(pose, environment, staying)) {
+      return false;
     }
   }
   return true;

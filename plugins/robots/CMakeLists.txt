@@ -1,3 +1,27 @@
+# dexplan_robot_plugin_tests(<plugin target> <test source> [TEST_PREFIX <prefix>]): the conformance check of a robot
+# plugin's library and its own GoogleTest executable, which loads the library (DEXPLAN_ROBOT_LIBRARY) through the
+# real loader with the helpers of test_support/robot_test_support.h.
+function(dexplan_robot_plugin_tests target source)
+  cmake_parse_arguments(ARG "" "TEST_PREFIX" "" ${ARGN})
+  if(NOT DEXPLAN_BUILD_TESTS)
+    return()
+  endif()
+  add_test(NAME conformance.${target} COMMAND dexplan_plugin_check $<TARGET_FILE:${target}> --kind robot)
+  string(REPLACE "robot_" "dexplan_" tests ${target})
+  set(tests ${tests}_tests)
+  add_executable(${tests} ${source})
+  target_link_libraries(${tests} PRIVATE dexplan::sdk GTest::gtest GTest::gtest_main)
+  target_include_directories(${tests} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/test_support)
+  target_compile_definitions(${tests} PRIVATE DEXPLAN_ROBOT_LIBRARY="$<TARGET_FILE:${target}>")
+  add_dependencies(${tests} ${target})
+  dexplan_warnings(${tests})
+  if(ARG_TEST_PREFIX)
+    gtest_discover_tests(${tests} TEST_PREFIX "${ARG_TEST_PREFIX}" DISCOVERY_TIMEOUT 60)
+  else()
+    gtest_discover_tests(${tests} DISCOVERY_TIMEOUT 60)
+  endif()
+endfunction()
+
 add_subdirectory(free_spheres)
 add_subdirectory(ddhand)
 add_subdirectory(delta_array)

@@ -9,6 +9,8 @@
 #include <dexplan/sdk/plugin_library.h>
 #include <dexplan/sdk/robot.h>
 
+#include "robot_test_support.h"
+
 namespace dexplan {
 namespace {
 
@@ -80,11 +82,7 @@ class BoxWorld : public WorldView {
   std::vector<ContactPoint> points;
 };
 
-Config With(std::initializer_list<std::pair<std::string, Config>> entries) {
-  Config c = Config::Map();
-  for (const auto& [k, v] : entries) c.Set(k, v);
-  return c;
-}
+using robot_test::With;
 
 Config Vec(std::initializer_list<double> values) {
   Eigen::VectorXd v(static_cast<Eigen::Index>(values.size()));
@@ -95,11 +93,7 @@ Config Vec(std::initializer_list<double> values) {
 
 Config PoseConfig(const Pose& pose) { return Config::Vector(pose.ToVector()); }
 
-PluginPtr<Robot> Make(const Config& config) {
-  auto robot = PluginLibrary::Load(DDHAND_LIBRARY)->CreateAs<Robot>("ddhand");
-  robot->Configure(config);
-  return robot;
-}
+PluginPtr<Robot> Make(const Config& config) { return robot_test::Make("ddhand", config); }
 
 // The flip-pinch setting (../shared/hidex-tasks/ddhand_tasks/ddhand_flip_pinch): a 3.4 x 1 box on a table, the
 // hand 8.3 above it, in centimetres.
@@ -209,7 +203,7 @@ TEST(DdHand, JointLimitsAndReachRejectContacts) {
   far.fingers[0] = At(Pose(), HandPointOfCommand(0, Eigen::Vector2d(-kL0 / 2, -(kL1 + kL2) * 1.01), 1.0));
   EXPECT_FALSE(robot->IsReachable(far, Pose()));
   // A rest position the finger cannot take is a config error.
-  auto bad = PluginLibrary::Load(DDHAND_LIBRARY)->CreateAs<Robot>("ddhand");
+  auto bad = PluginLibrary::Load(DEXPLAN_ROBOT_LIBRARY)->CreateAs<Robot>("ddhand");
   Config rest = Config::List({Vec({-0.04, -0.2}), Vec({0.04, -0.05})});
   EXPECT_THROW(bad->Configure(With({{"rest_positions", rest}})), ConfigError);
 }

@@ -10,6 +10,8 @@
 #include <dexplan/sdk/random.h>
 #include <dexplan/sdk/robot.h>
 
+#include "robot_test_support.h"
+
 namespace dexplan {
 namespace {
 
@@ -72,35 +74,10 @@ class BoxWorld : public WorldView {
   std::vector<ContactPoint> points_;
 };
 
-// A world with a floor occupying z < 0 and nothing else.
-class FloorWorld : public WorldView {
- public:
-  bool ShapeCollidesWithEnvironment(const Shape& shape, const Pose& pose) const override {
-    return pose.position.z() - shape.size.x() < 0.0;
-  }
-  bool ShapeCollidesWithObject(const Shape&, const Pose&, const Pose&) const override { return false; }
-  double DistanceToEnvironment(const Shape& shape, const Pose& pose) const override {
-    return pose.position.z() - shape.size.x();
-  }
-  std::vector<ContactPoint> EnvironmentContacts(const Pose&) const override { return {}; }
-  const std::vector<ContactPoint>& ObjectSurfacePoints() const override { return points_; }
-  Vector3 ObjectCenter() const override { return Vector3::Zero(); }
+using robot_test::FloorWorld;
+using robot_test::With;
 
- private:
-  std::vector<ContactPoint> points_;
-};
-
-PluginPtr<Robot> Make(const Config& config) {
-  auto robot = PluginLibrary::Load(DELTA_ARRAY_LIBRARY)->CreateAs<Robot>("delta_array");
-  robot->Configure(config);
-  return robot;
-}
-
-Config With(std::initializer_list<std::pair<std::string, Config>> entries) {
-  Config c = Config::Map();
-  for (const auto& [k, v] : entries) c.Set(k, v);
-  return c;
-}
+PluginPtr<Robot> Make(const Config& config) { return robot_test::Make("delta_array", config); }
 
 Config Locations(const std::vector<Vector3>& bases) {
   std::vector<Eigen::VectorXd> list;
@@ -650,7 +627,7 @@ TEST(DeltaArray, BadSizesAreContractErrors) {
 
 TEST(DeltaArray, RejectsInconsistentConfigs) {
   auto configure = [](const Config& config) {
-    auto robot = PluginLibrary::Load(DELTA_ARRAY_LIBRARY)->CreateAs<Robot>("delta_array");
+    auto robot = PluginLibrary::Load(DEXPLAN_ROBOT_LIBRARY)->CreateAs<Robot>("delta_array");
     robot->Configure(config);
   };
   EXPECT_THROW(configure(With({{"locations", Config::List()}})), ConfigError);

@@ -4,38 +4,15 @@
 #include <dexplan/sdk/plugin_library.h>
 #include <dexplan/sdk/robot.h>
 
+#include "robot_test_support.h"
+
 namespace dexplan {
 namespace {
 
-// A world with a floor occupying z < 0.
-class FloorWorld : public WorldView {
- public:
-  bool ShapeCollidesWithEnvironment(const Shape& shape, const Pose& pose) const override {
-    return pose.position.z() - shape.size.x() < 0.0;
-  }
-  bool ShapeCollidesWithObject(const Shape&, const Pose&, const Pose&) const override { return false; }
-  double DistanceToEnvironment(const Shape& shape, const Pose& pose) const override {
-    return pose.position.z() - shape.size.x();
-  }
-  std::vector<ContactPoint> EnvironmentContacts(const Pose&) const override { return {}; }
-  const std::vector<ContactPoint>& ObjectSurfacePoints() const override { return points_; }
-  Vector3 ObjectCenter() const override { return Vector3::Zero(); }
+using robot_test::FloorWorld;
+using robot_test::With;
 
- private:
-  std::vector<ContactPoint> points_;
-};
-
-PluginPtr<Robot> Make(const Config& config) {
-  auto robot = PluginLibrary::Load(FREE_SPHERES_LIBRARY)->CreateAs<Robot>("free_spheres");
-  robot->Configure(config);
-  return robot;
-}
-
-Config With(std::initializer_list<std::pair<std::string, Config>> entries) {
-  Config c = Config::Map();
-  for (const auto& [k, v] : entries) c.Set(k, v);
-  return c;
-}
+PluginPtr<Robot> Make(const Config& config) { return robot_test::Make("free_spheres", config); }
 
 TEST(FreeSpheres, PatchAndPointForceModels) {
   auto patch = Make(With({{"fingers", Config::Int(2)}, {"radius", Config::Double(0.15)}}));
@@ -91,7 +68,7 @@ TEST(FreeSpheres, BallsCollideWithTheEnvironment) {
 
 TEST(FreeSpheres, RejectsAWorkspaceCountThatDoesNotMatch) {
   Config boxes = Config::List({Config::Vector((Eigen::VectorXd(6) << -1, 0, -1, 1, -1, 1).finished())});
-  auto robot = PluginLibrary::Load(FREE_SPHERES_LIBRARY)->CreateAs<Robot>("free_spheres");
+  auto robot = PluginLibrary::Load(DEXPLAN_ROBOT_LIBRARY)->CreateAs<Robot>("free_spheres");
   EXPECT_THROW(robot->Configure(With({{"fingers", Config::Int(2)}, {"workspaces", boxes}})), ConfigError);
 }
 
