@@ -3,6 +3,7 @@ project(dexplan VERSION 0.1.0 DESCRIPTION "Dexterous manipulation planning by hi
 
 option(DEXPLAN_BUILD_TESTS "Build the unit, cross-module and conformance tests" ON)
 option(DEXPLAN_BUILD_PLUGINS "Build the plugins shipped with dexplan" ON)
+option(DEXPLAN_BUILD_VIEWER "Build the HTML plan viewer (plan.html; needs Node.js and the viewer's npm packages)" ON)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -26,10 +27,9 @@ dexplan_require(Boost 1.74 DEBIAN "libboost1.74-dev libboost-filesystem1.74-dev 
 dexplan_require(Ceres DEBIAN libceres-dev)
 dexplan_require(yaml-cpp DEBIAN libyaml-cpp-dev)
 dexplan_require(CLI11 DEBIAN libcli11-dev)
-dexplan_require(spdlog DEBIAN "libspdlog-dev libfmt-dev")
 dexplan_require(nlohmann_json 3 DEBIAN nlohmann-json3-dev)
 # GoogleTest is needed for the plugin conformance checker, which every build ships, not only for the tests.
-dexplan_require(GTest DEBIAN "libgtest-dev libgmock-dev")
+dexplan_require(GTest DEBIAN libgtest-dev)
 
 # The build tree mirrors the install tree, so the host finds plugins the same way in both.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -13,9 +13,8 @@ packages=(
   libboost1.74-dev libboost-filesystem1.74-dev libboost-system1.74-dev   # Boost.DLL plugin loading
   libceres-dev                            # Level-3 optimiser
   libyaml-cpp-dev                         # task files
-  libgtest-dev libgmock-dev               # tests and the plugin conformance checker
+  libgtest-dev                            # tests and the plugin conformance checker
   libcli11-dev                            # command line
-  libspdlog-dev libfmt-dev                # logging
   nlohmann-json3-dev                      # plan.json, manifests
   libglpk-dev                             # LP reference in the solver property tests
   parallel                                # GNU parallel: the batch test spreads a manifest over it

@@ -1,6 +1,5 @@
 # Examples built with dexplan (so that a change that breaks them fails the build) and run by the tests.
-add_executable(plan_a_task cpp_api/plan_a_task.cc)
-target_link_libraries(plan_a_task PRIVATE dexplan_framework)
+add_subdirectory(cpp_api)
 dexplan_warnings(plan_a_task)
 if(DEXPLAN_BUILD_TESTS AND DEXPLAN_BUILD_PLUGINS)
   add_test(NAME examples.plan_a_task COMMAND plan_a_task ${PROJECT_SOURCE_DIR}/configs/pushing.yaml)

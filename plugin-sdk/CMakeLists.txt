@@ -64,3 +64,17 @@ install(FILES
   cmake/dexplan_add_plugin.cmake
   cmake/DexplanRequire.cmake
   DESTINATION ${DEXPLAN_SDK_INSTALL_CMAKEDIR})
+
+# --- the build tree as an SDK: the same package files in <build>/lib/cmake/dexplan_sdk (the build tree mirrors the
+# install: bin/, lib/, lib/dexplan/plugins, share/dexplan/templates), so that -DCMAKE_PREFIX_PATH=<build> finds the
+# SDK as it finds an install, and plugins build against a build tree without `cmake --install`.
+set(DEXPLAN_SDK_BUILD_CMAKEDIR ${PROJECT_BINARY_DIR}/${DEXPLAN_SDK_INSTALL_CMAKEDIR})
+export(EXPORT dexplan_sdkTargets NAMESPACE dexplan:: FILE ${DEXPLAN_SDK_BUILD_CMAKEDIR}/dexplan_sdkTargets.cmake)
+configure_package_config_file(cmake/dexplan_sdkConfig.cmake.in
+  ${DEXPLAN_SDK_BUILD_CMAKEDIR}/dexplan_sdkConfig.cmake
+  INSTALL_DESTINATION ${DEXPLAN_SDK_INSTALL_CMAKEDIR} INSTALL_PREFIX ${PROJECT_BINARY_DIR}
+  PATH_VARS CMAKE_INSTALL_LIBDIR CMAKE_INSTALL_BINDIR CMAKE_INSTALL_DATADIR)
+configure_file(${CMAKE_CURRENT_BINARY_DIR}/dexplan_sdkConfigVersion.cmake
+               ${DEXPLAN_SDK_BUILD_CMAKEDIR}/dexplan_sdkConfigVersion.cmake COPYONLY)
+configure_file(cmake/dexplan_add_plugin.cmake ${DEXPLAN_SDK_BUILD_CMAKEDIR}/dexplan_add_plugin.cmake COPYONLY)
+configure_file(cmake/DexplanRequire.cmake ${DEXPLAN_SDK_BUILD_CMAKEDIR}/DexplanRequire.cmake COPYONLY)

@@ -3,8 +3,9 @@
 #   cmake -DKIND=robot -DNAME=my_hand [-DDEST=<folder>] -P new_plugin.cmake
 #
 # KIND is robot, mechanics, task or optimizer; NAME is the plugin id ([a-z][a-z0-9_]*), also the folder, target
-# and source file name. The new folder <DEST>/<NAME> builds as it is against an installed dexplan SDK and passes
-# the conformance checker; fill in its Do... methods.
+# and source file name. The new folder <DEST>/<NAME> builds as it is against the dexplan SDK these templates belong
+# to (installed, or a build tree) and passes the conformance checker; fill in its Do... methods. The message at the
+# end gives the exact commands.
 cmake_minimum_required(VERSION 3.25)
 
 set(kinds robot mechanics task optimizer)
@@ -51,9 +52,21 @@ endforeach()
 # One build file serves every kind.
 configure_file("${CMAKE_CURRENT_LIST_DIR}/CMakeLists.txt.in" "${out}/CMakeLists.txt" @ONLY)
 
+# The dexplan these templates belong to: <prefix>/share/dexplan/templates, installed or in a build tree (which
+# mirrors the install); its SDK package is what the new plugin builds against.
+get_filename_component(prefix "${CMAKE_CURRENT_LIST_DIR}/../../.." ABSOLUTE)
+file(GLOB sdk_config "${prefix}/lib/cmake/dexplan_sdk/dexplan_sdkConfig.cmake"
+                     "${prefix}/lib/*/cmake/dexplan_sdk/dexplan_sdkConfig.cmake")
+if(sdk_config)
+  set(prefix_arg " -DCMAKE_PREFIX_PATH=${prefix}")
+  set(prefix_note "")
+else()
+  set(prefix_arg "")
+  set(prefix_note "\n  (add -DCMAKE_PREFIX_PATH=<dexplan prefix> when dexplan's SDK is not installed where CMake looks)")
+endif()
 message(STATUS "Created the ${KIND} plugin '${NAME}' (class ${CLASS}) in ${out}
   Build and check it:
-    cmake -S ${out} -B ${out}/build && cmake --build ${out}/build && ctest --test-dir ${out}/build
+    cmake -S ${out} -B ${out}/build${prefix_arg} && cmake --build ${out}/build && ctest --test-dir ${out}/build${prefix_note}
   Use it from a task file:
     plugin_paths: [${out}/build/lib/dexplan/plugins]
     ${KIND}: {plugin: ${NAME}}")

@@ -134,9 +134,11 @@ if(DEXPLAN_BUILD_PLUGINS)
 
   # The plan viewer in Debian's chromium, headless (skipped, saying why, without chromium). Its screenshot of the
   # last step is the one in the README (docs/images/viewer.png).
+  if(DEXPLAN_BUILD_VIEWER)
   add_test(NAME viewer.browser
            COMMAND ${DEXPLAN_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/browser_test.mjs $<TARGET_FILE:dexplan>
                    ${PROJECT_SOURCE_DIR}/configs/pick_card.yaml ${CMAKE_CURRENT_BINARY_DIR}/viewer-test
                    ${CMAKE_CURRENT_BINARY_DIR}/viewer-test.png)
   set_tests_properties(viewer.browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS end_to_end)
+  endif()
 endif()

@@ -10,13 +10,13 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "config/task_file.h"
-#include "plan/plan_io.h"
-#include "plan/session.h"
-#include "plugin_host/task_plugins.h"
-#include "search/level1.h"
-#include "search/planner.h"
-#include "search/rrt.h"
+#include "dexplan/config/task_file.h"
+#include "dexplan/plan/plan_io.h"
+#include "dexplan/session/session.h"
+#include "dexplan/session/task_plugins.h"
+#include "dexplan/search/level1.h"
+#include "dexplan/search/planner.h"
+#include "dexplan/search/rrt.h"
 
 namespace dexplan {
 namespace {
@@ -173,12 +173,10 @@ bool SamePose(const Pose& a, const Pose& b) {
 
 TEST(ChainContacts, EdgesRecordTheirContactsAndTimestepsSplitWhereTheyChange) {
   TaskSpec task = LoadTaskFile(std::string(DEXPLAN_CONFIGS_DIR) + "/inhand_protocol_4_fingers.yaml");
-  ASSERT_EQ(task.search.rrt.feasibility, RrtSpec::Feasibility::kChainContacts);
+  ASSERT_EQ(task.search.rrt.feasibility, ContactFeasibility::kChainContacts);
   const TaskPlugins plugins = CreateTaskPlugins(task);
   const PlanningSetup setup = PlanningSetup::Build(task, plugins);
-  const PlannerOptions options = PlannerOptionsFromTask(task);
-  ASSERT_TRUE(options.rrt.chain_contacts);
-  ContactRrt rrt(setup.checker(), task.start, task.goal, options.rrt);
+  ContactRrt rrt(setup.checker(), task.start, task.goal, task.search.rrt);
   Rng rng(3);
   for (int round = 0; round < 6; ++round) rrt.Explore(0, 0, rng, Deadline::After(5));
   ASSERT_GT(rrt.size(), 5);

@@ -5,12 +5,12 @@
 
 #include <gtest/gtest.h>
 
-#include "config/yaml_config.h"
+#include "dexplan/config/yaml_config.h"
 #include "dexplan/sdk/mechanics.h"
 #include "dexplan/sdk/optimizer.h"
 #include "dexplan/sdk/robot.h"
 #include "dexplan/sdk/task.h"
-#include "plugin_host/plugin_host.h"
+#include "dexplan/plugin_host/plugin_host.h"
 
 namespace dexplan {
 namespace {

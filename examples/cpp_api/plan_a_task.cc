@@ -1,14 +1,14 @@
-// Planning from C++ with libdexplan_framework: load a task file, create its plugins, plan, check the plan and
+// Planning from C++ with dexplan::framework: load a task file, create its plugins, plan, check the plan and
 // write it. The same steps `dexplan plan` takes, for programs that generate tasks or post-process plans.
 //   plan_a_task TASK.yaml [OUTPUT_FOLDER]
 #include <iostream>
 #include <string>
 
-#include "config/task_file.h"
+#include "dexplan/config/task_file.h"
 #include "dexplan/sdk/errors.h"
-#include "plan/plan_io.h"
-#include "plan/session.h"
-#include "plugin_host/task_plugins.h"
+#include "dexplan/plan/plan_io.h"
+#include "dexplan/session/session.h"
+#include "dexplan/session/task_plugins.h"
 
 int main(int argc, char** argv) {
   if (argc < 2) {

@@ -1,4 +1,4 @@
-#include "bench/report.h"
+#include "dexplan/bench/report.h"
 
 #include <algorithm>
 #include <charconv>
@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "dexplan/sdk/errors.h"
-#include "plan/plan_io.h"
+#include "dexplan/plan/plan_io.h"
 
 namespace dexplan::bench {
 
@@ -568,6 +568,8 @@ std::string RunLinks(const std::vector<RunRecord>& records, const std::string& f
         fs::path link = page.lexically_normal().lexically_relative(base);
         if (link.empty()) link = page;
         text += " [" + seed + "](" + link.generic_string() + ")";
+      } else if (r.status == RunStatus::kFound) {
+        text += " " + seed + " (found; no plan.html)";
       } else {
         text += " " + seed + " (" + RunStatusName(r.status) + ")";
       }

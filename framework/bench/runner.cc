@@ -1,4 +1,4 @@
-#include "bench/runner.h"
+#include "dexplan/bench/runner.h"
 
 #include <signal.h>
 #include <spawn.h>
@@ -16,9 +16,12 @@
 
 #include "dexplan/sdk/errors.h"
 #include "dexplan/sdk/version.h"
-#include "plan/plan_io.h"
-#include "plan/session.h"
-#include "plugin_host/task_plugins.h"
+#include "dexplan/plan/plan_io.h"
+#include "dexplan/session/session.h"
+#include "dexplan/session/task_plugins.h"
+#if DEXPLAN_HAVE_VIEWER
+#include "dexplan/viewer/view.h"
+#endif
 
 extern char** environ;
 
@@ -89,6 +92,9 @@ RunRecord RunProblemInProcess(const Problem& problem) {
       r.exit_code = 3;
       r.message = "the plan found fails verification (" + written.report.Summary(3) + "); kept as rejected-plan.json";
     } else {
+#if DEXPLAN_HAVE_VIEWER
+      WritePlanHtml(plan, setup.world(), (std::filesystem::path(problem.out) / "plan.html").string());
+#endif
       r.status = RunStatus::kFound;
       r.exit_code = 0;
       r.time_to_first_plan_s = plan.stats.time_to_first_plan_s;

@@ -1,4 +1,4 @@
-#include "bench/suite.h"
+#include "dexplan/bench/suite.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,12 +10,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "config/config_reader.h"
-#include "config/task_source.h"
-#include "config/yaml_config.h"
+#include "dexplan/config/config_reader.h"
+#include "dexplan/config/task_source.h"
+#include "dexplan/config/yaml_config.h"
 #include "dexplan/sdk/errors.h"
 #include "dexplan/sdk/random.h"
-#include "plan/plan_io.h"
+#include "dexplan/plan/plan_io.h"
 
 namespace dexplan::bench {
 
@@ -251,7 +251,7 @@ std::vector<Problem> ExpandSuite(const std::string& suite_file, const std::strin
       if (options.time_budget_s) p.time_budget_s = options.time_budget_s;
       if (options.timeout_s) p.timeout_s = *options.timeout_s;
       if (e.goal_threshold_deg) {
-        p.goal_threshold = task->search.rrt.rotation_weight * *e.goal_threshold_deg * M_PI / 180.0;
+        p.goal_threshold = task->search.rrt.motion.rotation_weight * *e.goal_threshold_deg * M_PI / 180.0;
       }
       if (e.random_orientations) {
         // Drawn from the run's seed on a stream of their own, and written into the manifest, so that the

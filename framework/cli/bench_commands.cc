@@ -8,13 +8,13 @@
 #include <sstream>
 #include <thread>
 
-#include "bench/report.h"
-#include "bench/results.h"
-#include "bench/runner.h"
-#include "bench/suite.h"
-#include "cli/commands.h"
+#include "dexplan/bench/report.h"
+#include "dexplan/bench/results.h"
+#include "dexplan/bench/runner.h"
+#include "dexplan/bench/suite.h"
+#include "commands.h"
 #include "dexplan/sdk/errors.h"
-#include "plan/plan_io.h"
+#include "dexplan/plan/plan_io.h"
 
 namespace dexplan::cli {
 

@@ -1,26 +1,29 @@
-#include "cli/commands.h"
+#include "commands.h"
 
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <map>
 #include <sstream>
 
-#include "config/hidex_import.h"
-#include "config/task_file.h"
-#include "config/task_source.h"
-#include "plan/plan_io.h"
-#include "plan/session.h"
+#include "dexplan/config/hidex_import.h"
+#include "dexplan/config/task_file.h"
+#include "dexplan/config/task_source.h"
+#include "dexplan/plan/plan_io.h"
+#include "dexplan/session/session.h"
 #include "dexplan/sdk/errors.h"
-#include "plugin_host/plugin_host.h"
-#include "plugin_host/task_plugins.h"
-#include "viewer/view.h"
-#include "world/world.h"
+#include "dexplan/plugin_host/plugin_host.h"
+#include "dexplan/session/task_plugins.h"
+#include "dexplan/world/world.h"
+#if DEXPLAN_HAVE_VIEWER
+#include "dexplan/viewer/view.h"
+#endif
 
 extern char** environ;
 
@@ -32,12 +35,6 @@ namespace {
 
 std::string Pad(const std::string& s, std::size_t width) {
   return s.size() >= width ? s + " " : s + std::string(width - s.size(), ' ');
-}
-
-std::string Num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
 }
 
 std::string PoseText(const Pose& p) {
@@ -166,38 +163,44 @@ std::string DefaultOutputFolder(const std::string& path) {
 
 void PrintTask(const TaskSpec& task, const TaskPlugins& plugins) {
   std::cout << "task         " << task.file << "\n";
-  std::cout << "object       " << DescribeGeometry(task.object.geometry) << ", mass " << Num(task.object.mass) << ", "
-            << (task.object.surface_points_file.empty()
-                    ? Num(task.object.surface_points) + " surface points sampled on the shape"
-                    : "surface points from " + task.object.surface_points_file + " (at most " +
-                          Num(task.object.surface_points) + ")")
+  const ObjectDescription& object = task.world.object;
+  std::cout << "object       " << DescribeGeometry(object.geometry) << ", mass " << NumberText(object.mass) << ", "
+            << (object.surface_points_file.empty()
+                    ? NumberText(object.surface_points) + " surface points sampled on the shape"
+                    : "surface points from " + object.surface_points_file + " (at most " +
+                          NumberText(object.surface_points) + ")")
             << "\n";
-  std::cout << "environment  " << task.environment.size() << " bod" << (task.environment.size() == 1 ? "y" : "ies");
-  for (const auto& b : task.environment) {
-    std::cout << "\n               " << DescribeGeometry(b.geometry) << " at (" << Num(b.pose.position.x()) << ", "
-              << Num(b.pose.position.y()) << ", " << Num(b.pose.position.z()) << ")";
+  const auto& environment = task.world.environment;
+  std::cout << "environment  " << environment.size() << " bod" << (environment.size() == 1 ? "y" : "ies");
+  for (const auto& b : environment) {
+    std::cout << "\n               " << DescribeGeometry(b.geometry) << " at (" << NumberText(b.pose.position.x()) << ", "
+              << NumberText(b.pose.position.y()) << ", " << NumberText(b.pose.position.z()) << ")";
   }
   std::cout << "\n";
-  std::cout << "physics      friction robot " << Num(task.physics.robot_friction) << ", environment "
-            << Num(task.physics.environment_friction) << "; weight [" << task.physics.weight.transpose() << "]\n";
+  const PhysicsDescription& physics = task.world.physics;
+  std::cout << "physics      friction robot " << NumberText(physics.robot_friction) << ", environment "
+            << NumberText(physics.environment_friction) << "; weight [" << physics.weight.transpose()
+            << "]; contact threshold " << NumberText(physics.contact_threshold) << "\n";
   std::cout << "robot        " << Describe(*plugins.robot, *plugins.host) << "\n";
   std::cout << "mechanics    " << Describe(*plugins.mechanics, *plugins.host) << "\n";
   std::cout << "task         " << Describe(*plugins.task, *plugins.host) << "\n";
   std::cout << "optimizer    " << (plugins.optimizer ? Describe(*plugins.optimizer, *plugins.host) : "none") << "\n";
   std::cout << "start        " << PoseText(task.start) << "\n";
   std::cout << "goal         " << PoseText(task.goal) << "\n";
-  const auto& rrt = task.search.rrt;
-  const auto& mcts = task.search.mcts;
-  std::cout << "search       seed " << task.search.seed << ", time budget " << Num(task.search.time_budget_s) << " s\n"
-            << "  rrt        " << rrt.max_samples << " samples, goal bias " << Num(rrt.goal_bias) << ", goal threshold "
-            << Num(rrt.goal_threshold) << ", extend " << Num(rrt.extend_translation) << " / "
-            << Num(rrt.extend_rotation_deg) << " deg, rotation "
-            << (rrt.rotation_axis ? "about an axis" : "on SO(3)") << ", "
-            << (rrt.feasibility == RrtSpec::Feasibility::kKeepContacts ? "keep contacts" : "any contacts") << "\n"
-            << "  mcts       eta1 " << Num(mcts.eta1) << ", eta2 " << Num(mcts.eta2) << ", level 1 "
-            << mcts.level1_first_iterations << "/" << mcts.level1_iterations << ", level 2 "
-            << mcts.level2_first_iterations << "/" << mcts.level2_iterations << ", final level 2 "
-            << mcts.final_level2_first_iterations << "/" << mcts.final_level2_iterations << " iterations\n";
+  // Every search option with its value, as the option table declares them.
+  const Config search = SearchOptionsToConfig(task.search);
+  auto line = [](const Config& map, bool skip_sections) {
+    std::string text;
+    for (const auto& [key, value] : map.Entries()) {
+      if (skip_sections && value.IsMap()) continue;
+      text += (text.empty() ? "" : ", ") + key + " " + (value.IsString() ? value.AsString() : value.ToString());
+    }
+    return text;
+  };
+  std::cout << "search       " << line(search, true) << "\n";
+  for (const auto& [key, value] : search.Entries()) {
+    if (value.IsMap()) std::cout << "  " << Pad(key, 11) << line(value, false) << "\n";
+  }
 }
 
 std::string Fixed(double v, int digits) {
@@ -214,7 +217,7 @@ int RunPlan(const PlanOptions& options) {
   if (options.seed) task.search.seed = *options.seed;
   if (options.time_budget_s) {
     if (!(*options.time_budget_s >= 0.001 && *options.time_budget_s <= 1e6)) {
-      throw InputError("--time-budget " + Num(*options.time_budget_s) + " is out of range; give seconds in [0.001, 1e6]");
+      throw InputError("--time-budget " + NumberText(*options.time_budget_s) + " is out of range; give seconds in [0.001, 1e6]");
     }
     task.search.time_budget_s = *options.time_budget_s;
   }
@@ -231,11 +234,11 @@ int RunPlan(const PlanOptions& options) {
   const PlanningSetup setup = PlanningSetup::Build(task, plugins);
   const std::string out = options.out.empty() ? DefaultOutputFolder(options.task) : options.out;
   std::cout << "dexplan " << DEXPLAN_VERSION << ": planning " << task.file << "\n"
-            << "  object " << DescribeGeometry(task.object.geometry) << " with " << setup.world().ObjectSurfacePoints().size()
+            << "  object " << DescribeGeometry(task.world.object.geometry) << " with " << setup.world().ObjectSurfacePoints().size()
             << " surface points; robot " << plugins.robot->plugin_id() << " (" << plugins.robot->NumFingers()
             << " finger" << (plugins.robot->NumFingers() == 1 ? "" : "s") << "), mechanics "
             << plugins.mechanics->plugin_id() << ", task " << plugins.task->plugin_id() << "\n"
-            << "  seed " << task.search.seed << ", time budget " << Num(task.search.time_budget_s) << " s\n"
+            << "  seed " << task.search.seed << ", time budget " << NumberText(task.search.time_budget_s) << " s\n"
             << std::flush;
 
   // Progress on one line, rewritten, only on a terminal (never in files or pipes).
@@ -257,7 +260,7 @@ int RunPlan(const PlanOptions& options) {
             << " level-2 searches, " << setup.checker().counters().mechanics_calls << " mechanics checks"
             << (st.stopped_by_budget ? " (stopped by the time budget)" : "") << "\n";
   if (!plan.found) {
-    std::cout << "result       no plan found within " << Num(task.search.time_budget_s)
+    std::cout << "result       no plan found within " << NumberText(task.search.time_budget_s)
               << " s; try a larger --time-budget, another --seed, or check that the goal is reachable\n";
     return 1;
   }
@@ -277,8 +280,18 @@ int RunPlan(const PlanOptions& options) {
             << "\n"
             << "verified     " << report.Summary() << "\n";
   if (!plan.optimizer_message.empty()) std::cout << "optimizer    " << plan.optimizer_message << "\n";
-  std::cout << "written      " << (fs::path(out) / "plan.json").string() << ", "
-            << (fs::path(out) / "output.csv").string() << ", " << (fs::path(out) / "plan.html").string() << "\n";
+  std::vector<std::string> files = {"plan.json", "output.csv"};
+  if (!plan.execution.empty()) files.push_back("execution.csv");
+#if DEXPLAN_HAVE_VIEWER
+  WritePlanHtml(plan, setup.world(), (fs::path(out) / "plan.html").string());
+  files.push_back("plan.html");
+#endif
+  std::cout << "written      ";
+  for (std::size_t i = 0; i < files.size(); ++i) std::cout << (i > 0 ? ", " : "") << (fs::path(out) / files[i]).string();
+  std::cout << "\n";
+#if !DEXPLAN_HAVE_VIEWER
+  std::cout << "viewer       no plan.html: this dexplan was built without the viewer (DEXPLAN_BUILD_VIEWER=OFF)\n";
+#endif
   return 0;
 }
 
@@ -311,16 +324,15 @@ int RunVerify(const VerifyOptions& options) {
 
 namespace {
 std::string TemplatesDir() {
-  // Installed: <prefix>/bin/dexplan and <prefix>/share/dexplan/templates; from the build tree: the source tree.
+  // <prefix>/bin/dexplan and <prefix>/share/dexplan/templates, installed or in the build tree (which mirrors it).
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const fs::path installed = exe.parent_path().parent_path() / DEXPLAN_INSTALL_TEMPLATES_SUBDIR;
-    if (fs::exists(installed / "new_plugin.cmake", ec)) return installed.string();
+  const fs::path templates = exe.parent_path().parent_path() / DEXPLAN_INSTALL_TEMPLATES_SUBDIR;
+  if (ec || !fs::exists(templates / "new_plugin.cmake", ec)) {
+    throw InputError("cannot find dexplan's plugin templates in " + templates.string() +
+                     " (beside this dexplan, in <prefix>/" DEXPLAN_INSTALL_TEMPLATES_SUBDIR "); reinstall dexplan");
   }
-  if (fs::exists(fs::path(DEXPLAN_SOURCE_TEMPLATES_DIR) / "new_plugin.cmake", ec)) return DEXPLAN_SOURCE_TEMPLATES_DIR;
-  throw InputError("cannot find dexplan's plugin templates (looked in <prefix>/" DEXPLAN_INSTALL_TEMPLATES_SUBDIR
-                   " and " DEXPLAN_SOURCE_TEMPLATES_DIR ")");
+  return templates.string();
 }
 }  // namespace
 
@@ -341,29 +353,71 @@ int RunNewPlugin(const NewPluginOptions& options) {
   return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? 0 : 2;
 }
 
+int RunSearchOptions(bool markdown) {
+  if (markdown) {
+    std::cout << SearchOptionsMarkdown();
+    return 0;
+  }
+  std::size_t width = 0;
+  for (const SearchOption& o : SearchOptionTable()) width = std::max(width, o.Key().size());
+  std::cout << "The keys of a task file's search: map (rrt.x is search: {rrt: {x: ...}}):\n\n";
+  for (const SearchOption& o : SearchOptionTable()) {
+    std::cout << "  " << Pad(o.Key(), width + 2) << o.Describe() << "\n  " << std::string(width + 2, ' ')
+              << o.parameter.doc << "\n";
+  }
+  return 0;
+}
+
 int RunView(const ViewOptions& options) {
+#if !DEXPLAN_HAVE_VIEWER
+  (void)options;
+  throw InputError("dexplan view: this dexplan was built without the viewer (DEXPLAN_BUILD_VIEWER=OFF); configure "
+                   "with -DDEXPLAN_BUILD_VIEWER=ON (it needs Node.js and the viewer's npm packages: ./setup.sh)");
+#else
   const Plan plan = ReadPlanFile(options.plan);
   const std::string task_path = options.task.empty() ? plan.task_file : options.task;
   if (task_path.empty()) throw InputError(options.plan + " names no task file; give it with --task");
   TaskSpec task = LoadTaskSource(task_path);
   task.search.seed = plan.seed;  // the world of the run (surface points are drawn from its seed)
   Rng rng = WorldRng(task.search.seed);
-  const std::unique_ptr<World> world = World::Build(task, rng);
+  const std::unique_ptr<World> world = World::Build(task.world, rng);
   const std::string out =
       options.out.empty() ? (fs::path(options.plan).parent_path() / "plan.html").string() : options.out;
   WritePlanHtml(plan, *world, out);
   std::cout << "written      " << out << "\n";
   if (!options.open) return 0;
-  // The desktop's browser, detached: dexplan does not wait for it.
+  const std::string url = "file://" + fs::absolute(out).string();
+  const char* display = std::getenv("DISPLAY");
+  const char* wayland = std::getenv("WAYLAND_DISPLAY");
+  if ((display == nullptr || *display == '\0') && (wayland == nullptr || *wayland == '\0')) {
+    std::cout << "not opened   there is no display (DISPLAY and WAYLAND_DISPLAY are unset); open " << url
+              << " in a browser\n";
+    return 0;
+  }
+  // The desktop's browser, detached: dexplan does not wait for it, only for a quick failure of xdg-open.
   std::vector<std::string> args = {"xdg-open", out};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   pid_t pid = 0;
   if (posix_spawnp(&pid, "xdg-open", nullptr, nullptr, argv.data(), environ) != 0) {
-    std::cout << "open it in a browser: file://" << fs::absolute(out).string() << " (xdg-open is not available)\n";
+    std::cout << "not opened   xdg-open is not available; open " << url << " in a browser\n";
+    return 0;
   }
+  for (int i = 0; i < 20; ++i) {
+    int status = 0;
+    if (waitpid(pid, &status, WNOHANG) == pid) {
+      if (WIFEXITED(status) && WEXITSTATUS(status) == 0) break;
+      std::cout << "not opened   xdg-open failed"
+                << (WIFEXITED(status) ? " (exit status " + std::to_string(WEXITSTATUS(status)) + ")" : std::string())
+                << "; open " << url << " in a browser\n";
+      return 0;
+    }
+    usleep(50000);
+  }
+  std::cout << "opened       " << url << " with xdg-open\n";
   return 0;
+#endif
 }
 
 }  // namespace dexplan::cli

@@ -70,4 +70,8 @@ struct BatchOptions {
 };
 int RunBatch(const BatchOptions& options);
 
+/// Every search option (section, key, type, default, doc), from the search's option table; `markdown`: as the
+/// table of docs/task-files.md.
+int RunSearchOptions(bool markdown);
+
 }  // namespace dexplan::cli

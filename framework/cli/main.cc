@@ -3,7 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "cli/commands.h"
+#include "commands.h"
 #include "dexplan/sdk/errors.h"
 #include "dexplan/sdk/version.h"
 
@@ -71,6 +71,11 @@ int main(int argc, char** argv) {
   new_cmd->add_option("name", new_plugin.name, "The plugin id, [a-z][a-z0-9_]*")->required();
   new_cmd->add_option("--dest", new_plugin.destination, "Where to create the folder <name> (default: .)");
 
+  bool markdown = false;
+  auto* options_cmd = app.add_subcommand("search-options", "List every key of a task file's search: map, with its "
+                                                            "type, default and meaning");
+  options_cmd->add_flag("--markdown", markdown, "As the Markdown table of docs/task-files.md");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -86,6 +91,7 @@ int main(int argc, char** argv) {
     if (*view_cmd) return dexplan::cli::RunView(view);
     if (*bench_cmd) return dexplan::cli::RunBench(bench);
     if (*batch_cmd) return dexplan::cli::RunBatch(batch);
+    if (*options_cmd) return dexplan::cli::RunSearchOptions(markdown);
   } catch (const dexplan::Error& e) {
     std::cerr << "dexplan: " << dexplan::ErrorKindName(e.kind()) << ": " << e.what() << "\n";
     return e.exit_code();

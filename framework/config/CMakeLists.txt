@@ -1,5 +1,9 @@
-target_sources(dexplan_framework PRIVATE config_reader.cc hidex_import.cc task_file.cc task_source.cc yaml_config.cc)
-target_link_libraries(dexplan_framework PRIVATE yaml-cpp)
+# framework/config: YAML to Config with positions, strict map reading, task files (translated into the world's
+# description and the search's options) and the original planner's task folders.
+dexplan_module(config SOURCES yaml_config.cc config_reader.cc task_file.cc task_source.cc hidex_import.cc
+  DEPENDS dexplan_world dexplan_search
+  PRIVATE_DEPENDS yaml-cpp)
 if(DEXPLAN_BUILD_TESTS)
-  add_subdirectory(test)
+  dexplan_module_tests(config dexplan_config_tests
+    SOURCES test/yaml_config_test.cc test/task_file_test.cc test/hidex_import_test.cc)
 endif()

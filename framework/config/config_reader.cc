@@ -1,4 +1,4 @@
-#include "config/config_reader.h"
+#include "dexplan/config/config_reader.h"
 
 #include <algorithm>
 

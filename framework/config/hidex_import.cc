@@ -1,10 +1,10 @@
-#include "config/hidex_import.h"
+#include "dexplan/config/hidex_import.h"
 
 #include <cmath>
 #include <filesystem>
 #include <set>
 
-#include "config/yaml_config.h"
+#include "dexplan/config/yaml_config.h"
 #include "dexplan/sdk/errors.h"
 
 namespace dexplan {
@@ -80,7 +80,7 @@ class Reader {
 
 Vector3 V3(const Eigen::VectorXd& v) { return Vector3(v[0], v[1], v[2]); }
 
-PluginSpec Plugin(const std::string& id, Config config, const SourceLocation& where) {
+PluginSpec PluginChoice(const std::string& id, Config config, const SourceLocation& where) {
   PluginSpec p;
   p.id = id;
   p.config = std::move(config);
@@ -130,47 +130,47 @@ ImportedTask ImportOriginalTaskFolder(const std::string& folder) {
   }
   if (object_key.empty()) throw ConfigError(root_config.location(), "setup.yaml has no object (box_object, ellipsoid_object, cylinder_object or mesh_object)");
   Reader obj = root.Child(object_key);
-  GeometrySpec& g = t.object.geometry;
+  Geometry& g = t.world.object.geometry;
   g.where = obj.node().location();
   if (object_key == "box_object") {
-    g.kind = GeometrySpec::Kind::kBox;
+    g.kind = Geometry::Kind::kBox;
     g.size = V3(obj.Vector("shape", 3));
   } else if (object_key == "ellipsoid_object") {
-    g.kind = GeometrySpec::Kind::kEllipsoid;
+    g.kind = Geometry::Kind::kEllipsoid;
     g.size = V3(obj.Vector("semi_axis", 3));
   } else if (object_key == "cylinder_object") {
-    g.kind = GeometrySpec::Kind::kCylinder;
+    g.kind = Geometry::Kind::kCylinder;
     const double r = obj.Number("radius");
     g.size = Vector3(r, r, obj.Number("height"));
   } else {
-    g.kind = GeometrySpec::Kind::kMesh;
+    g.kind = Geometry::Kind::kMesh;
     g.mesh_file = file_in_folder(obj, "mesh_file");
     g.size = Vector3::Constant(obj.Number("scale"));
   }
   const std::string contact_file = obj.String("contact_file");
   if (contact_file != "none") {
-    t.object.surface_points_file = file_in_folder(obj, "contact_file");
+    t.world.object.surface_points_file = file_in_folder(obj, "contact_file");
   } else {
     note(obj.Get("contact_file"), "'contact_file: none': surface points are sampled by area on the mesh, not taken "
                                   "from its vertices");
   }
-  t.object.negate_normals = obj.Bool("negate_contact_normal", false);
+  t.world.object.negate_normals = obj.Bool("negate_contact_normal", false);
   if (obj.Has("disabled_normal_directions")) {
     for (const auto& d : obj.Get("disabled_normal_directions").AsVectorList()) {
       if (d.size() != 3) throw ConfigError(obj.Get("disabled_normal_directions").location(), "each disabled direction has 3 numbers");
-      t.object.disabled_normal_directions.push_back(V3(d));
+      t.world.object.disabled_normal_directions.push_back(V3(d));
     }
   }
   for (const auto& k : obj.Unread()) note(obj.node().At(k), "'" + obj.Path(k) + "' is not used");
-  t.object.surface_points = static_cast<int>(root.Number("maximum_surface_contact_points"));
+  t.world.object.surface_points = static_cast<int>(root.Number("maximum_surface_contact_points"));
   if (root.Has("object_inertia")) {
     const Eigen::VectorXd m = root.Vector("object_inertia", 36);
     Matrix6 inertia;
     for (int c = 0; c < 6; ++c) {
       for (int r = 0; r < 6; ++r) inertia(r, c) = m[6 * c + r];  // column-major
     }
-    t.object.inertia = inertia;
-    t.object.mass = inertia(0, 0);
+    t.world.object.inertia = inertia;
+    t.world.object.mass = inertia(0, 0);
   }
 
   // --- the environment ---
@@ -181,21 +181,21 @@ ImportedTask ImportOriginalTaskFolder(const std::string& folder) {
         const std::string key = std::string(kind) + "_" + std::to_string(i);
         if (!env.Has(key)) continue;
         Reader b = env.Child(key);
-        EnvironmentBodySpec body;
+        EnvironmentBody body;
         body.geometry.where = b.node().location();
         body.pose.position = V3(b.Vector("location", 3));
         if (std::string(kind) == "block") {
-          body.geometry.kind = GeometrySpec::Kind::kBox;
+          body.geometry.kind = Geometry::Kind::kBox;
           body.geometry.size = V3(b.Vector("dimension", 3));
         } else if (std::string(kind) == "ellipsoid") {
-          body.geometry.kind = GeometrySpec::Kind::kEllipsoid;
+          body.geometry.kind = Geometry::Kind::kEllipsoid;
           body.geometry.size = V3(b.Vector("dimension", 3));
         } else {
-          body.geometry.kind = GeometrySpec::Kind::kCylinder;
+          body.geometry.kind = Geometry::Kind::kCylinder;
           const double r = b.Number("radius");
           body.geometry.size = Vector3(r, r, b.Number("height"));
         }
-        t.environment.push_back(body);
+        t.world.environment.push_back(body);
       }
     }
     for (const auto& k : env.Unread()) note(env.node().At(k), "'environment." + k + "' is not a block_i, ellipsoid_i or cylinder_i (i = 1..20) and is not used");
@@ -203,15 +203,15 @@ ImportedTask ImportOriginalTaskFolder(const std::string& folder) {
 
   // --- physics ---
   const double characteristic_length = root.Number("characteristic_length", 1.0);
-  t.physics.robot_friction = root.Number("robot_object_friction_coefficient");
-  t.physics.environment_friction = root.Number("environment_object_friction_coefficient");
-  t.physics.weight = root.Vector("object_weight", 6);
+  t.world.physics.robot_friction = root.Number("robot_object_friction_coefficient");
+  t.world.physics.environment_friction = root.Number("environment_object_friction_coefficient");
+  t.world.physics.weight = root.Vector("object_weight", 6);
   const std::string dynamics = root.String("task_dynamics");
   if (dynamics != "quasistatic" && dynamics != "quasidynamic" && dynamics != "force_closure" && dynamics != "none") {
     throw ConfigError(root.Get("task_dynamics").location(),
                       "'task_dynamics' is '" + dynamics + "'; dexplan knows quasistatic, quasidynamic, force_closure and none");
   }
-  t.mechanics = Plugin(dynamics, Config::Map(), root.Get("task_dynamics").location());
+  t.mechanics = PluginChoice(dynamics, Config::Map(), root.Get("task_dynamics").location());
 
   // --- the robot ---
   if (root.Has("free_sphere_robot")) {
@@ -238,7 +238,7 @@ ImportedTask ImportOriginalTaskFolder(const std::string& folder) {
            "ignored them too, algorithm.md 9.4)");
     }
     for (const auto& k : r.Unread()) note(r.node().At(k), "'free_sphere_robot." + k + "' is not used");
-    t.robot = Plugin("free_spheres", config, r.node().location());
+    t.robot = PluginChoice("free_spheres", config, r.node().location());
   } else if (root.Has("fixed_ddhand")) {
     // The two-finger direct-drive hand (algorithm.md 8.3).
     Reader r = root.Child("fixed_ddhand");
@@ -262,7 +262,7 @@ ImportedTask ImportOriginalTaskFolder(const std::string& folder) {
            "ignored them too, algorithm.md 9.4)");
     }
     for (const auto& k : r.Unread()) note(r.node().At(k), "'fixed_ddhand." + k + "' is not used");
-    t.robot = Plugin("ddhand", config, r.node().location());
+    t.robot = PluginChoice("ddhand", config, r.node().location());
   } else if (root.Has("delta_array")) {
     // An array of delta robots (algorithm.md 8.2): one finger per robot.
     Reader r = root.Child("delta_array");
@@ -292,7 +292,7 @@ ImportedTask ImportOriginalTaskFolder(const std::string& folder) {
            "ignored them too, algorithm.md 9.4)");
     }
     for (const auto& k : r.Unread()) note(r.node().At(k), "'delta_array." + k + "' is not used");
-    t.robot = Plugin("delta_array", config, r.node().location());
+    t.robot = PluginChoice("delta_array", config, r.node().location());
   } else {
     throw ConfigError(root_config.location(), "setup.yaml has no robot (free_sphere_robot, fixed_ddhand or delta_array)");
   }
@@ -302,7 +302,7 @@ ImportedTask ImportOriginalTaskFolder(const std::string& folder) {
   Config task_config = Config::Map();
   const double grasp = root.Number("grasp_measure_charac_length", -1.0);
   if (grasp > 0) task_config.Set("grasp_characteristic_length", Config::Double(grasp));
-  t.task = Plugin(l1 == "InhandLevel1Reward" ? "inhand" : "extrinsic_dexterity", task_config,
+  t.task = PluginChoice(l1 == "InhandLevel1Reward" ? "inhand" : "extrinsic_dexterity", task_config,
                   root.Has("level_1_reward") ? root.Get("level_1_reward").location() : root_config.location());
   if (root.Has("level_2_reward")) {
     note(root.Get("level_2_reward"), "'level_2_reward' follows 'level_1_reward': dexplan's task plugin has its own "
@@ -326,16 +326,16 @@ ImportedTask ImportOriginalTaskFolder(const std::string& folder) {
   if (seed < 0) note(root.Get("random_seed"), "'random_seed: -1' (time-seeded in the original): dexplan uses seed 0; pass --seed to vary it");
 
   Reader rrt = root.Child("rrt_options");
-  RrtSpec& rs = t.search.rrt;
+  RrtOptions& rs = t.search.rrt;
   rs.max_samples = static_cast<int>(rrt.Number("max_samples"));
   rs.goal_bias = rrt.Number("goal_biased_prob");
   rs.goal_threshold = rrt.Number("goal_thr");
   Reader ext = rrt.Child("extend_epsilon");
   rs.extend_translation = ext.Number("translation");
-  rs.extend_rotation_deg = ext.Number("rotation_degree");
+  rs.extend_rotation = ext.Number("rotation_degree") * M_PI / 180.0;
   Reader weight = rrt.Child("weight");
-  rs.rotation_weight = weight.Number("rotation");
-  rs.translation_weight = weight.Number("translation") * characteristic_length;
+  rs.motion.rotation_weight = weight.Number("rotation");
+  rs.motion.translation_weight = weight.Number("translation") * characteristic_length;
   Reader sample = rrt.Child("sample");
   rs.bounds_upper = V3(sample.Vector("position_upper_bound", 3));
   rs.bounds_lower = V3(sample.Vector("position_lower_bound", 3));
@@ -350,25 +350,25 @@ ImportedTask ImportOriginalTaskFolder(const std::string& folder) {
   } else if (rotation.Has("axis")) {
     (void)rotation.Get("axis");
   }
-  rs.feasibility = rrt.Bool("search_with_manipulator_config", false) ? RrtSpec::Feasibility::kKeepContacts
-                                                                     : RrtSpec::Feasibility::kAnyContacts;
+  rs.feasibility = rrt.Bool("search_with_manipulator_config", false) ? ContactFeasibility::kKeepContacts
+                                                                     : ContactFeasibility::kAnyContacts;
   if (root.Has("refine_object_trajectory")) {
     Reader refine = root.Child("refine_object_trajectory");
-    rs.refine_distance = refine.Bool("enabled", false) ? refine.Number("distance", 0.0) : 0.0;
+    t.search.level1.refine_distance = refine.Bool("enabled", false) ? refine.Number("distance", 0.0) : 0.0;
   }
   if (root.Has("transition_pruning") && root.Bool("transition_pruning", false)) {
     note(root.Get("transition_pruning"), "'transition_pruning: true' is not used: dexplan checks every relocation in Level 2");
   }
   Reader mcts = root.Child("mcts_options");
-  MctsSpec& m = t.search.mcts;
+  Level1Options& m = t.search.level1;
   const double max_time = mcts.Number("max_time", 5.0);
   t.search.time_budget_s = max_time > 0 ? max_time : 5.0;
   auto iterations = [&](const char* key, int fallback) {
     const double v = mcts.Number(key, fallback);
     return v > 0 ? static_cast<int>(v) : fallback;
   };
-  m.level1_first_iterations = iterations("l1_1st_max_iterations", m.level1_first_iterations);
-  m.level1_iterations = iterations("l1_max_iterations", m.level1_iterations);
+  m.first_iterations = iterations("l1_1st_max_iterations", m.first_iterations);
+  m.iterations = iterations("l1_max_iterations", m.iterations);
   m.level2_first_iterations = iterations("l2_1st_max_iterations", m.level2_first_iterations);
   m.level2_iterations = iterations("l2_max_iterations", m.level2_iterations);
   m.final_level2_first_iterations = iterations("final_l2_1st_max_iterations", m.final_level2_first_iterations);

@@ -1,11 +1,11 @@
-#include "config/task_file.h"
+#include "dexplan/config/task_file.h"
 
 #include <cmath>
 #include <filesystem>
 #include <sstream>
 
-#include "config/config_reader.h"
-#include "config/yaml_config.h"
+#include "dexplan/config/config_reader.h"
+#include "dexplan/config/yaml_config.h"
 #include "dexplan/sdk/errors.h"
 #include "dexplan/sdk/plugin.h"
 
@@ -18,12 +18,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr double kInf = MapReader::kInf;
-
-std::string Num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 // A path written in the task file, resolved against the folder of the file it was written in (the task file, or
 // for an override, the suite or manifest); it must exist.
@@ -52,16 +46,16 @@ Pose ReadPose(const MapReader& r, const std::string& key) {
   const double norm = v.tail<4>().norm();
   if (std::abs(norm - 1.0) > 1e-3) {
     throw ConfigError(r.Required(key).location(),
-                      "'" + key + "' is [x, y, z, qx, qy, qz, qw]; its quaternion has norm " + Num(norm) +
+                      "'" + key + "' is [x, y, z, qx, qy, qz, qw]; its quaternion has norm " + NumberText(norm) +
                           ", it must be a unit quaternion (within 1e-3)");
   }
   return Pose::FromVector(v);
 }
 
 // The shape keys an object or environment entry can have, with their parameters.
-GeometrySpec ReadGeometry(const MapReader& outer, const std::string& kind, const std::string& task_file,
+Geometry ReadGeometry(const MapReader& outer, const std::string& kind, const std::string& task_file,
                           bool allow_sphere, Pose* pose) {
-  GeometrySpec g;
+  Geometry g;
   const Config& node = outer.Required(kind);
   g.where = outer.Required(kind).location();
   const std::string ctx = outer.context() + "." + kind;
@@ -78,20 +72,20 @@ GeometrySpec ReadGeometry(const MapReader& outer, const std::string& kind, const
   MapReader r(node, ctx, keys);
   const double tiny = 1e-9;
   if (kind == "box") {
-    g.kind = GeometrySpec::Kind::kBox;
+    g.kind = Geometry::Kind::kBox;
     g.size = Vec3(r.RequiredVector("size", 3, tiny, kInf));
   } else if (kind == "cylinder") {
-    g.kind = GeometrySpec::Kind::kCylinder;
+    g.kind = Geometry::Kind::kCylinder;
     const double radius = r.RequiredNumber("radius", tiny, kInf);
     g.size = Vector3(radius, radius, r.RequiredNumber("height", tiny, kInf));
   } else if (kind == "sphere" && allow_sphere) {
-    g.kind = GeometrySpec::Kind::kSphere;
+    g.kind = Geometry::Kind::kSphere;
     g.size = Vector3::Constant(r.RequiredNumber("radius", tiny, kInf));
   } else if (kind == "ellipsoid") {
-    g.kind = GeometrySpec::Kind::kEllipsoid;
+    g.kind = Geometry::Kind::kEllipsoid;
     g.size = Vec3(r.RequiredVector("semi_axes", 3, tiny, kInf));
   } else if (kind == "mesh") {
-    g.kind = GeometrySpec::Kind::kMesh;
+    g.kind = Geometry::Kind::kMesh;
     g.mesh_file = ResolveFile(r, "file", task_file, false);
     g.size = Vector3::Constant(r.Number("scale", 1.0, tiny, kInf));
   }
@@ -101,7 +95,7 @@ GeometrySpec ReadGeometry(const MapReader& outer, const std::string& kind, const
       const Eigen::VectorXd q = r.RequiredVector("orientation", 4);
       if (std::abs(q.norm() - 1.0) > 1e-3) {
         throw ConfigError(r.Required("orientation").location(),
-                          "'orientation' is a unit quaternion [qx, qy, qz, qw]; this one has norm " + Num(q.norm()));
+                          "'orientation' is a unit quaternion [qx, qy, qz, qw]; this one has norm " + NumberText(q.norm()));
       }
       pose->orientation = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized();
     }
@@ -109,11 +103,11 @@ GeometrySpec ReadGeometry(const MapReader& outer, const std::string& kind, const
   return g;
 }
 
-ObjectSpec ReadObject(const Config& node, const std::string& file) {
+ObjectDescription ReadObject(const Config& node, const std::string& file) {
   MapReader r(node, "object",
               {"box", "cylinder", "ellipsoid", "mesh", "surface_points", "surface_points_file", "negate_normals",
                "disabled_normal_directions", "surface_points_plane", "mass", "inertia"});
-  ObjectSpec o;
+  ObjectDescription o;
   const std::string kind = r.OneOf({"box", "cylinder", "ellipsoid", "mesh"});
   o.geometry = ReadGeometry(r, kind, file, false, nullptr);
   o.surface_points = static_cast<int>(r.Integer("surface_points", 100, 1, 100000));
@@ -158,8 +152,8 @@ ObjectSpec ReadObject(const Config& node, const std::string& file) {
   return o;
 }
 
-std::vector<EnvironmentBodySpec> ReadEnvironment(const Config& node, const std::string& file) {
-  std::vector<EnvironmentBodySpec> bodies;
+std::vector<EnvironmentBody> ReadEnvironment(const Config& node, const std::string& file) {
+  std::vector<EnvironmentBody> bodies;
   if (node.IsNull()) return bodies;
   if (!node.IsList()) {
     throw ConfigError(node.location(), "'environment' must be a list of bodies, e.g. "
@@ -168,7 +162,7 @@ std::vector<EnvironmentBodySpec> ReadEnvironment(const Config& node, const std::
   for (std::size_t i = 0; i < node.AsList().size(); ++i) {
     const std::string ctx = "environment[" + std::to_string(i) + "]";
     MapReader r(node.AsList()[i], ctx, {"box", "cylinder", "sphere", "ellipsoid", "mesh"});
-    EnvironmentBodySpec b;
+    EnvironmentBody b;
     const std::string kind = r.OneOf({"box", "cylinder", "sphere", "ellipsoid", "mesh"});
     b.geometry = ReadGeometry(r, kind, file, true, &b.pose);
     bodies.push_back(std::move(b));
@@ -176,9 +170,9 @@ std::vector<EnvironmentBodySpec> ReadEnvironment(const Config& node, const std::
   return bodies;
 }
 
-PhysicsSpec ReadPhysics(const Config& node) {
+PhysicsDescription ReadPhysics(const Config& node) {
   MapReader r(node, "physics", {"friction", "weight", "contact_threshold"});
-  PhysicsSpec p;
+  PhysicsDescription p;
   if (r.Has("friction")) {
     MapReader f(r.Required("friction"), "physics.friction", {"robot", "environment"});
     p.robot_friction = f.Number("robot", p.robot_friction, 0.0, kInf);
@@ -206,106 +200,43 @@ PluginSpec ReadPlugin(const Config& node, const std::string& slot) {
   return spec;
 }
 
-RrtSpec ReadRrt(const Config& node, const Pose& start, const Pose& goal) {
-  MapReader r(node, "search.rrt",
-              {"max_samples", "goal_bias", "goal_threshold", "extend_translation", "extend_rotation_deg",
-               "translation_weight", "rotation_weight", "bounds", "rotation_axis", "feasibility", "refine_distance"});
-  RrtSpec s;
-  s.max_samples = static_cast<int>(r.Integer("max_samples", s.max_samples, 1, 1e7));
-  s.goal_bias = r.Number("goal_bias", s.goal_bias, 0.0, 1.0);
-  s.goal_threshold = r.Number("goal_threshold", s.goal_threshold, 0.0, kInf);
-  s.extend_translation = r.Number("extend_translation", s.extend_translation, 1e-9, kInf);
-  s.extend_rotation_deg = r.Number("extend_rotation_deg", s.extend_rotation_deg, 1e-9, 360.0);
-  s.translation_weight = r.Number("translation_weight", s.translation_weight, 0.0, kInf);
-  s.rotation_weight = r.Number("rotation_weight", s.rotation_weight, 0.0, kInf);
-  if (s.translation_weight + s.rotation_weight <= 0.0) {
-    throw ConfigError(r.location(), "search.rrt: translation_weight and rotation_weight cannot both be 0");
+// One map of search: (the root, rrt: or mcts:), read through the search's option table: every key is checked
+// against its parameter and then set; keys not given keep their defaults.
+void ReadSearchSection(const Config& node, const std::string& section, SearchOptions& options) {
+  const std::string context = section.empty() ? "search" : "search." + section;
+  std::vector<const SearchOption*> entries;
+  std::vector<std::string> keys;
+  for (const SearchOption& o : SearchOptionTable()) {
+    if (o.section != section) continue;
+    entries.push_back(&o);
+    keys.push_back(o.parameter.name);
   }
-  if (!r.Has("bounds")) {
-    // Without explicit bounds, sample in the box spanned by start and goal, grown by a margin.
-    const Vector3 lo = start.position.cwiseMin(goal.position);
-    const Vector3 hi = start.position.cwiseMax(goal.position);
-    const double margin = std::max(1.0, 0.5 * (hi - lo).norm());
-    s.bounds_lower = lo - Vector3::Constant(margin);
-    s.bounds_upper = hi + Vector3::Constant(margin);
-  } else {
-    MapReader b(r.Required("bounds"), "search.rrt.bounds", {"lower", "upper"});
-    s.bounds_lower = Vec3(b.RequiredVector("lower", 3));
-    s.bounds_upper = Vec3(b.RequiredVector("upper", 3));
-    for (int i = 0; i < 3; ++i) {
-      if (s.bounds_lower[i] > s.bounds_upper[i]) {
-        throw ConfigError(b.Required("lower").location(),
-                          "search.rrt.bounds: lower[" + std::to_string(i) + "] = " + Num(s.bounds_lower[i]) +
-                              " is above upper[" + std::to_string(i) + "] = " + Num(s.bounds_upper[i]));
-      }
+  if (section.empty()) keys.insert(keys.end(), {"rrt", "mcts"});
+  MapReader r(node, context, keys);
+  for (const SearchOption* o : entries) {
+    const Config* value = r.Optional(o->parameter.name);
+    if (value == nullptr) continue;
+    o->set(o->fields.empty() ? o->parameter.Check(*value, context) : o->fields.Apply(*value, context + "." + o->parameter.name),
+           options);
+  }
+}
+
+SearchOptions ReadSearch(const Config& node, const Pose& start, const Pose& goal) {
+  SearchOptions s;
+  SetDefaultBounds(s.rrt, start, goal);
+  ReadSearchSection(node, "", s);
+  const MapReader r(node, "search", {"seed", "time_budget_s", "rrt", "mcts"});
+  if (const Config* rrt = r.Optional("rrt")) {
+    ReadSearchSection(*rrt, "rrt", s);
+    if (s.rrt.motion.translation_weight + s.rrt.motion.rotation_weight <= 0.0) {
+      throw ConfigError(rrt->location(), "search.rrt: translation_weight and rotation_weight cannot both be 0");
     }
   }
-  if (r.Has("rotation_axis")) {
-    const Vector3 axis = Vec3(r.RequiredVector("rotation_axis", 3));
-    if (axis.norm() < 1e-9) throw ConfigError(r.Required("rotation_axis").location(), "'rotation_axis' must not be zero");
-    s.rotation_axis = axis.normalized();
-  }
-  const std::string feasibility =
-      r.String("feasibility", "any_contacts", {"any_contacts", "keep_contacts", "chain_contacts"});
-  s.feasibility = feasibility == "keep_contacts"    ? RrtSpec::Feasibility::kKeepContacts
-                  : feasibility == "chain_contacts" ? RrtSpec::Feasibility::kChainContacts
-                                                    : RrtSpec::Feasibility::kAnyContacts;
-  s.refine_distance = r.Number("refine_distance", s.refine_distance, 0.0, kInf);
-  return s;
-}
-
-MctsSpec ReadMcts(const Config& node) {
-  MapReader r(node, "search.mcts",
-              {"eta1", "eta2", "level1_first_iterations", "level1_iterations", "level2_first_iterations",
-               "level2_iterations", "final_level2_first_iterations", "final_level2_iterations"});
-  MctsSpec s;
-  s.eta1 = r.Number("eta1", s.eta1, 0.0, kInf);
-  s.eta2 = r.Number("eta2", s.eta2, 0.0, kInf);
-  auto iterations = [&](const char* key, int def) { return static_cast<int>(r.Integer(key, def, 1, 1e9)); };
-  s.level1_first_iterations = iterations("level1_first_iterations", s.level1_first_iterations);
-  s.level1_iterations = iterations("level1_iterations", s.level1_iterations);
-  s.level2_first_iterations = iterations("level2_first_iterations", s.level2_first_iterations);
-  s.level2_iterations = iterations("level2_iterations", s.level2_iterations);
-  s.final_level2_first_iterations = iterations("final_level2_first_iterations", s.final_level2_first_iterations);
-  s.final_level2_iterations = iterations("final_level2_iterations", s.final_level2_iterations);
-  return s;
-}
-
-SearchSpec ReadSearch(const Config& node, const Pose& start, const Pose& goal) {
-  MapReader r(node, "search", {"seed", "time_budget_s", "rrt", "mcts"});
-  SearchSpec s;
-  s.seed = static_cast<std::uint64_t>(r.Integer("seed", 0, 0, 9.2e18));
-  s.time_budget_s = r.Number("time_budget_s", s.time_budget_s, 1e-3, 1e6);
-  s.rrt = ReadRrt(r.Optional("rrt") ? r.Required("rrt") : Config(), start, goal);
-  s.mcts = ReadMcts(r.Optional("mcts") ? r.Required("mcts") : Config());
+  if (const Config* mcts = r.Optional("mcts")) ReadSearchSection(*mcts, "mcts", s);
   return s;
 }
 
 }  // namespace
-
-const char* GeometryKindName(GeometrySpec::Kind kind) {
-  switch (kind) {
-    case GeometrySpec::Kind::kBox: return "box";
-    case GeometrySpec::Kind::kCylinder: return "cylinder";
-    case GeometrySpec::Kind::kSphere: return "sphere";
-    case GeometrySpec::Kind::kEllipsoid: return "ellipsoid";
-    case GeometrySpec::Kind::kMesh: return "mesh";
-  }
-  return "?";
-}
-
-std::string DescribeGeometry(const GeometrySpec& g) {
-  switch (g.kind) {
-    case GeometrySpec::Kind::kBox: return "box " + Num(g.size.x()) + " x " + Num(g.size.y()) + " x " + Num(g.size.z());
-    case GeometrySpec::Kind::kCylinder: return "cylinder radius " + Num(g.size.x()) + " height " + Num(g.size.z());
-    case GeometrySpec::Kind::kSphere: return "sphere radius " + Num(g.size.x());
-    case GeometrySpec::Kind::kEllipsoid:
-      return "ellipsoid semi-axes " + Num(g.size.x()) + ", " + Num(g.size.y()) + ", " + Num(g.size.z());
-    case GeometrySpec::Kind::kMesh:
-      return "mesh " + fs::path(g.mesh_file).filename().string() + " (scale " + Num(g.size.x()) + ")";
-  }
-  return "?";
-}
 
 TaskSpec ReadTaskSpec(const Config& root, const std::string& file) {
   if (root.IsNull()) throw ConfigError(root.location(), "the task file is empty");
@@ -328,9 +259,9 @@ TaskSpec ReadTaskSpec(const Config& root, const std::string& file) {
       t.plugin_paths.push_back(fs::weakly_canonical(path, ec).string());
     }
   }
-  t.object = ReadObject(r.Required("object"), file);
-  t.environment = ReadEnvironment(r.Optional("environment") ? r.Required("environment") : Config(), file);
-  t.physics = ReadPhysics(r.Optional("physics") ? r.Required("physics") : Config());
+  t.world.object = ReadObject(r.Required("object"), file);
+  t.world.environment = ReadEnvironment(r.Optional("environment") ? r.Required("environment") : Config(), file);
+  t.world.physics = ReadPhysics(r.Optional("physics") ? r.Required("physics") : Config());
   t.robot = ReadPlugin(r.Required("robot"), "robot");
   t.mechanics = ReadPlugin(r.Required("mechanics"), "mechanics");
   t.task = ReadPlugin(r.Required("task"), "task");

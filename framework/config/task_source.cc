@@ -1,9 +1,9 @@
-#include "config/task_source.h"
+#include "dexplan/config/task_source.h"
 
 #include <filesystem>
 
-#include "config/hidex_import.h"
-#include "config/yaml_config.h"
+#include "dexplan/config/hidex_import.h"
+#include "dexplan/config/yaml_config.h"
 #include "dexplan/sdk/errors.h"
 
 namespace dexplan {

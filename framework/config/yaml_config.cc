@@ -1,4 +1,4 @@
-#include "config/yaml_config.h"
+#include "dexplan/config/yaml_config.h"
 
 #include <cerrno>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "modes/contact_modes.h"
+#include "dexplan/modes/contact_modes.h"
 
 #include <algorithm>
 #include <string>

@@ -1,4 +1,4 @@
-#include "motion/motion.h"
+#include "dexplan/motion/motion.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include "dexplan/sdk/errors.h"
 #include "dexplan/sdk/math.h"
 #include "dexplan/sdk/solvers.h"
-#include "modes/contact_modes.h"
+#include "dexplan/modes/contact_modes.h"
 
 namespace dexplan {
 

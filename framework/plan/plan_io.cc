@@ -1,4 +1,4 @@
-#include "plan/plan_io.h"
+#include "dexplan/plan/plan_io.h"
 
 #include <unistd.h>
 

@@ -1,23 +1,13 @@
-#include "plan/verify.h"
+#include "dexplan/plan/verify.h"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
 #include "dexplan/sdk/math.h"
-#include "modes/contact_modes.h"
+#include "dexplan/modes/contact_modes.h"
 
 namespace dexplan {
-
-namespace {
-
-std::string Num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-}  // namespace
 
 std::string VerifyReport::Summary(std::size_t max_issues) const {
   if (ok) return "ok: " + std::to_string(steps_checked) + " steps verified";
@@ -80,7 +70,7 @@ VerifyReport VerifyPlan(const Plan& plan, const WorldView& world, const ObjectPr
     // The environment, recomputed: no penetration anywhere.
     for (const auto& c : world.EnvironmentContacts(step.object_pose)) {
       if (c.signed_distance < -options.penetration_limit) {
-        fail(si, "the object penetrates the environment by " + Num(-c.signed_distance));
+        fail(si, "the object penetrates the environment by " + NumberText(-c.signed_distance));
         break;
       }
     }
@@ -91,7 +81,7 @@ VerifyReport VerifyPlan(const Plan& plan, const WorldView& world, const ObjectPr
       const Vector3 at = step.object_pose.TransformPoint(environment[k].position);
       const double gap = world.DistanceToEnvironment(Shape::Sphere(1e-6), Pose(at, Eigen::Quaterniond::Identity()));
       if (gap > options.contact_gap_limit) {
-        fail(si, "environment contact " + std::to_string(k) + " is " + Num(gap) + " away from the environment");
+        fail(si, "environment contact " + std::to_string(k) + " is " + NumberText(gap) + " away from the environment");
         break;
       }
     }
@@ -153,7 +143,7 @@ VerifyReport VerifyPlan(const Plan& plan, const WorldView& world, const ObjectPr
       continue;
     }
     const double jump = PoseDistance(step.object_pose, next->object_pose, plan.translation_weight, plan.rotation_weight);
-    if (jump > options.max_step) fail(si, "the object jumps by " + Num(jump) + " to the next step");
+    if (jump > options.max_step) fail(si, "the object jumps by " + NumberText(jump) + " to the next step");
     query.object_twist = BodyTwistTowards(step.object_pose, next->object_pose);
     query.environment_mode = ModeOfVelocity(environment, query.object_twist);
     if (!mechanics.CheckStep(query, object).feasible) fail(si, "the mechanics do not allow this step with these contacts");
@@ -177,7 +167,7 @@ VerifyReport VerifyPlan(const Plan& plan, const WorldView& world, const ObjectPr
   }
   const double to_goal = PoseDistance(plan.steps.back().object_pose, plan.goal, plan.translation_weight, plan.rotation_weight);
   if (to_goal > plan.goal_threshold + 1e-9) {
-    fail(static_cast<int>(n) - 1, "the plan ends " + Num(to_goal) + " from the goal (threshold " + Num(plan.goal_threshold) + ")");
+    fail(static_cast<int>(n) - 1, "the plan ends " + NumberText(to_goal) + " from the goal (threshold " + NumberText(plan.goal_threshold) + ")");
   }
   report.ok = report.issues.empty();
   return report;

@@ -1,4 +1,4 @@
-#include "plugin_host/plugin_host.h"
+#include "dexplan/plugin_host/plugin_host.h"
 
 #include <dlfcn.h>
 

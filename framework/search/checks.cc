@@ -1,4 +1,4 @@
-#include "search/checks.h"
+#include "dexplan/search/checks.h"
 
 #include <algorithm>
 

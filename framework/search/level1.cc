@@ -1,10 +1,10 @@
-#include "search/level1.h"
+#include "dexplan/search/level1.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "dexplan/sdk/math.h"
-#include "search/mcts.h"
+#include "mcts.h"
 
 namespace dexplan {
 
@@ -31,7 +31,7 @@ std::shared_ptr<ObjectTrajectory> MakeTrajectory(const ContactRrt& rrt, const st
       const bool end = j + 1 == path.size();
       // A timestep where the RRT changed the robot contacts, so that Level 2 can relocate there.
       // (chain_contacts; otherwise a step's contacts are those the edge ended with).
-      const bool chain = rrt.options().chain_contacts && placements.size() + 1 == path.size();
+      const bool chain = rrt.options().feasibility == ContactFeasibility::kChainContacts && placements.size() + 1 == path.size();
       const bool changed = chain && placements[j - 1] != placements[std::min(j, placements.size() - 1)];
       const bool split = changed || (refine_distance > 0 && rrt.Distance(path[begin], path[j]) >= refine_distance);
       if (!end && !split) continue;
@@ -177,7 +177,7 @@ double Level1Search::Evaluate(int leaf, Rng& rng, const Deadline& deadline) {
   std::vector<Placement> edge_contacts = trajectory->step_placements;
   if (!edge_contacts.empty()) edge_contacts.push_back(edge_contacts.back());
   std::vector<TimedPlacement> carried;
-  if (rrt_.options().keep_contacts || rrt_.options().chain_contacts) {
+  if (rrt_.options().feasibility != ContactFeasibility::kAnyContacts) {
     for (int t = 0; t + 1 < trajectory->size(); ++t) {
       const Placement& p = edge_contacts[static_cast<std::size_t>(t)];
       if (carried.empty() || carried.back().placement != p) carried.push_back({t, p});
@@ -209,8 +209,8 @@ double Level1Search::Evaluate(int leaf, Rng& rng, const Deadline& deadline) {
     }
     summary.start = summary.object_poses.front();
     summary.goal = rrt_.goal();
-    summary.translation_weight = rrt_.options().translation_weight;
-    summary.rotation_weight = rrt_.options().rotation_weight;
+    summary.translation_weight = rrt_.options().motion.translation_weight;
+    summary.rotation_weight = rrt_.options().motion.rotation_weight;
     summary.num_fingers = checker_.num_fingers();
     summary.object_center = checker_.world().ObjectCenter();
     summary.last_feasible_timestep = static_cast<int>(states.size()) - 1;

@@ -1,11 +1,11 @@
-#include "search/level2.h"
+#include "dexplan/search/level2.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "dexplan/sdk/math.h"
-#include "modes/contact_modes.h"
-#include "search/mcts.h"
+#include "dexplan/modes/contact_modes.h"
+#include "mcts.h"
 
 namespace dexplan {
 

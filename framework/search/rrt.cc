@@ -1,13 +1,22 @@
-#include "search/rrt.h"
+#include "dexplan/search/rrt.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "dexplan/sdk/math.h"
-#include "modes/contact_modes.h"
+#include "dexplan/modes/contact_modes.h"
 
 namespace dexplan {
+
+const char* ContactFeasibilityName(ContactFeasibility feasibility) {
+  switch (feasibility) {
+    case ContactFeasibility::kAnyContacts: return "any_contacts";
+    case ContactFeasibility::kKeepContacts: return "keep_contacts";
+    case ContactFeasibility::kChainContacts: return "chain_contacts";
+  }
+  return "?";
+}
 
 // The nodes reachable from the root of an Explore call through its selected mode, with a flag for those on a
 // branch already handed out (their descendants are not extended again, so each path is new).
@@ -35,7 +44,7 @@ ContactRrt::ContactRrt(const FeasibilityChecker& checker, const Pose& start, con
 }
 
 double ContactRrt::Distance(const Pose& a, const Pose& b) const {
-  return PoseDistance(a, b, options_.translation_weight, options_.rotation_weight);
+  return PoseDistance(a, b, options_.motion.translation_weight, options_.motion.rotation_weight);
 }
 
 const std::vector<ContactMode>& ContactRrt::Modes(int node) {
@@ -91,11 +100,11 @@ std::optional<Placement> ContactRrt::ChainedContacts(const Pose& pose, const Twi
 std::optional<Placement> ContactRrt::StartContacts(int near, const Twist& velocity, const ContactMode& mode,
                                                    Rng& rng) const {
   const RrtNode& n = node(near);
-  if (options_.chain_contacts && !checker_.IsEmpty(n.placement)) {
+  if (options_.feasibility == ContactFeasibility::kChainContacts && !checker_.IsEmpty(n.placement)) {
     if (checker_.StepFeasible(n.pose, velocity, n.contacts, mode, n.placement)) return n.placement;
     return ChainedContacts(n.pose, velocity, n.contacts, mode, n.placement, rng);
   }
-  if (!options_.keep_contacts || checker_.IsEmpty(n.placement)) {
+  if (options_.feasibility != ContactFeasibility::kKeepContacts || checker_.IsEmpty(n.placement)) {
     return checker_.FindFeasibleContacts(n.pose, velocity, n.contacts, mode, n.placement, rng);
   }
   if (checker_.StepFeasible(n.pose, velocity, n.contacts, mode, n.placement)) return n.placement;
@@ -135,8 +144,8 @@ void ContactRrt::ExtendNode(int near, const Pose& target, Subtree& subtree, Rng&
           return placement.has_value();
         }
         if (checker_.StepFeasible(pose, velocity, contacts, step_mode, *placement)) return true;
-        if (options_.keep_contacts) return false;
-        const auto found = options_.chain_contacts
+        if (options_.feasibility == ContactFeasibility::kKeepContacts) return false;
+        const auto found = options_.feasibility == ContactFeasibility::kChainContacts
                                ? ChainedContacts(pose, velocity, contacts, step_mode, *placement, rng)
                                : checker_.FindFeasibleContacts(pose, velocity, contacts, step_mode, *placement, rng);
         if (!found) return false;

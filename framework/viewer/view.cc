@@ -1,11 +1,11 @@
-#include "viewer/view.h"
+#include "dexplan/viewer/view.h"
 
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
 
-#include "plan/plan_io.h"
-#include "world/geometry.h"
+#include "dexplan/plan/plan_io.h"
+#include "dexplan/world/geometry.h"
 
 namespace dexplan {
 
@@ -39,8 +39,8 @@ json ViewData(const Plan& plan, const World& world, const std::string& title) {
   scene["object"] = MeshJson(world.object().mesh());
   json environment = json::array();
   for (std::size_t i = 0; i < world.environment().size(); ++i) {
-    const EnvironmentBodySpec& body = world.environment().body(i);
-    const TriangleMesh mesh = body.geometry.kind == GeometrySpec::Kind::kMesh
+    const EnvironmentBody& body = world.environment().body(i);
+    const TriangleMesh mesh = body.geometry.kind == Geometry::Kind::kMesh
                                   ? LoadMesh(body.geometry.mesh_file, body.geometry.size.x())
                                   : TessellatePrimitive(body.geometry, 32);
     json b = MeshJson(mesh);

@@ -1,10 +1,10 @@
-#include "world/contacts.h"
+#include "dexplan/world/contacts.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "world/shapes.h"
+#include "shapes.h"
 
 namespace dexplan {
 
@@ -237,8 +237,8 @@ void ReducePatch(const ObjectModel& object, const Matrix3& object_rotation_t, co
 bool OnExposedSurface(const Environment& environment, std::size_t b, const Vector3& point, double probe, double& gap,
                       Vector3& normal) {
   if (!environment.SurfaceCovered(b, point - gap * normal, normal, probe)) return true;
-  const EnvironmentBodySpec& body = environment.body(b);
-  if (body.geometry.kind != GeometrySpec::Kind::kBox || gap > 0.0) return false;
+  const EnvironmentBody& body = environment.body(b);
+  if (body.geometry.kind != Geometry::Kind::kBox || gap > 0.0) return false;
   const Matrix3 rotation = body.pose.Rotation();
   const Vector3 local = rotation.transpose() * (point - body.pose.position);
   const Vector3 half = 0.5 * body.geometry.size;
@@ -267,7 +267,7 @@ bool OnExposedSurface(const Environment& environment, std::size_t b, const Vecto
 // ends (one point when short), with the face's inward normal.
 void AppendEnvironmentEdgeContacts(const ObjectModel& object, const Environment& environment, const Pose& object_pose,
                                    const ContactDetectionOptions& options, std::vector<ContactPoint>& out) {
-  if (object.geometry().kind != GeometrySpec::Kind::kBox) return;
+  if (object.geometry().kind != Geometry::Kind::kBox) return;
   const Vector3 half = 0.5 * object.geometry().size;
   const Matrix3 rotation_t = object_pose.Rotation().transpose();
   const Vector3& origin = object_pose.position;
@@ -276,8 +276,8 @@ void AppendEnvironmentEdgeContacts(const ObjectModel& object, const Environment&
   const double margin = options.merge_distance;
   const std::size_t first_new = out.size();
   for (std::size_t b = 0; b < environment.size(); ++b) {
-    const EnvironmentBodySpec& body = environment.body(b);
-    if (body.geometry.kind != GeometrySpec::Kind::kBox) continue;
+    const EnvironmentBody& body = environment.body(b);
+    if (body.geometry.kind != Geometry::Kind::kBox) continue;
     if (environment.DistanceBound(b, origin, object.bounding_radius()) >= options.threshold) continue;
     const Vector3 e = 0.5 * body.geometry.size;
     const Matrix3 body_rotation = body.pose.Rotation();
@@ -377,10 +377,10 @@ std::vector<ContactPoint> DetectEnvironmentContacts(const ObjectModel& object, c
   const Matrix3 rotation_t = rotation.transpose();
   const Vector3& origin = object_pose.position;
 
-  const GeometrySpec::Kind kind = object.geometry().kind;
+  const Geometry::Kind kind = object.geometry().kind;
   // Spheres and ellipsoids touch a convex body at one point: each patch of samples near a body is refined to the
   // exact closest point (support-point iteration), so samples a little farther than the threshold are candidates.
-  const bool smooth = kind == GeometrySpec::Kind::kSphere || kind == GeometrySpec::Kind::kEllipsoid;
+  const bool smooth = kind == Geometry::Kind::kSphere || kind == Geometry::Kind::kEllipsoid;
   const double candidate_threshold = options.threshold + (smooth ? 0.15 * object.bounding_radius() : 0.0);
   const double cos_patch = std::cos(options.patch_normal_angle_deg * world_internal::kPi / 180.0);
 

@@ -1,4 +1,4 @@
-#include "world/environment.h"
+#include "dexplan/world/environment.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <string>
 
 #include "dexplan/sdk/errors.h"
-#include "world/fcl_util.h"
-#include "world/shapes.h"
+#include "fcl_util.h"
+#include "shapes.h"
 
 namespace dexplan {
 
@@ -48,7 +48,7 @@ double SegmentMinimum(const Vector3& a, const Vector3& b, const Sdf& sdf) {
 
 struct Environment::Impl {
   struct Body {
-    EnvironmentBodySpec spec;
+    EnvironmentBody spec;
     Matrix3 rotation = Matrix3::Identity();  ///< body to world
     Vector3 translation = Vector3::Zero();
     std::shared_ptr<const world_internal::MeshDistance> mesh;  ///< kMesh only
@@ -72,30 +72,30 @@ struct Environment::Impl {
   }
 };
 
-Environment::Environment(const std::vector<EnvironmentBodySpec>& bodies) : impl_(std::make_unique<Impl>()) {
+Environment::Environment(const std::vector<EnvironmentBody>& bodies) : impl_(std::make_unique<Impl>()) {
   impl_->bodies.reserve(bodies.size());
-  for (const EnvironmentBodySpec& spec : bodies) {
+  for (const EnvironmentBody& spec : bodies) {
     Impl::Body b;
     b.spec = spec;
     b.spec.pose.orientation.normalize();
     b.rotation = b.spec.pose.Rotation();
     b.translation = b.spec.pose.position;
-    const GeometrySpec& g = spec.geometry;
+    const Geometry& g = spec.geometry;
     TriangleMesh mesh;
     switch (g.kind) {
-      case GeometrySpec::Kind::kBox:
+      case Geometry::Kind::kBox:
         b.local_hi = 0.5 * g.size;
         break;
-      case GeometrySpec::Kind::kCylinder:
+      case Geometry::Kind::kCylinder:
         b.local_hi = Vector3(g.size.x(), g.size.x(), 0.5 * g.size.z());
         break;
-      case GeometrySpec::Kind::kSphere:
+      case Geometry::Kind::kSphere:
         b.local_hi = Vector3::Constant(g.size.x());
         break;
-      case GeometrySpec::Kind::kEllipsoid:
+      case Geometry::Kind::kEllipsoid:
         b.local_hi = g.size;
         break;
-      case GeometrySpec::Kind::kMesh:
+      case Geometry::Kind::kMesh:
         try {
           mesh = LoadMesh(g.mesh_file, g.size.x());
         } catch (const InputError& e) {
@@ -107,7 +107,7 @@ Environment::Environment(const std::vector<EnvironmentBodySpec>& bodies) : impl_
         b.local_hi = mesh.Max();
         break;
     }
-    if (g.kind != GeometrySpec::Kind::kMesh) b.local_lo = -b.local_hi;
+    if (g.kind != Geometry::Kind::kMesh) b.local_lo = -b.local_hi;
     b.fcl_geometry = world_internal::MakeFclGeometry(g, mesh);
     b.fcl_pose = world_internal::ToFcl(b.spec.pose);
     impl_->bodies.push_back(std::move(b));
@@ -120,7 +120,7 @@ Environment& Environment::operator=(Environment&&) noexcept = default;
 
 std::size_t Environment::size() const { return impl_->bodies.size(); }
 
-const EnvironmentBodySpec& Environment::body(std::size_t i) const { return impl_->At(i).spec; }
+const EnvironmentBody& Environment::body(std::size_t i) const { return impl_->At(i).spec; }
 
 double Environment::SignedDistance(std::size_t i, const Vector3& world_point, Vector3* outward_normal) const {
   const Impl::Body& b = impl_->At(i);
@@ -137,7 +137,7 @@ void Environment::SignedDistances(std::size_t i, const Pose& frame, const std::v
   const Matrix3 to_body = b.rotation.transpose() * frame.Rotation();
   const Vector3 offset = b.rotation.transpose() * (frame.position - b.translation);
   const std::size_t n = points.size();
-  const GeometrySpec& g = b.spec.geometry;
+  const Geometry& g = b.spec.geometry;
   auto run = [&](const auto& sdf) {
     for (std::size_t k = 0; k < n; ++k) {
       Vector3 local_normal;
@@ -146,12 +146,12 @@ void Environment::SignedDistances(std::size_t i, const Pose& frame, const std::v
     }
   };
   switch (g.kind) {
-    case GeometrySpec::Kind::kBox: {
+    case Geometry::Kind::kBox: {
       const Vector3 half = 0.5 * g.size;
       run([&](const Vector3& p, Vector3* normal) { return world_internal::BoxSignedDistance(half, p, normal); });
       break;
     }
-    case GeometrySpec::Kind::kSphere: {
+    case Geometry::Kind::kSphere: {
       const double r = g.size.x();
       run([&](const Vector3& p, Vector3* normal) { return world_internal::SphereSignedDistance(r, p, normal); });
       break;
@@ -178,10 +178,10 @@ double Environment::DistanceBound(std::size_t i, const Vector3& center, double r
   const Vector3 p = b.ToLocal(center);
   double d = 0.0;
   switch (b.spec.geometry.kind) {
-    case GeometrySpec::Kind::kSphere:
+    case Geometry::Kind::kSphere:
       d = p.norm() - b.spec.geometry.size.x();
       break;
-    case GeometrySpec::Kind::kCylinder: {
+    case Geometry::Kind::kCylinder: {
       const double dr = std::max(0.0, std::hypot(p.x(), p.y()) - b.spec.geometry.size.x());
       const double dz = std::max(0.0, std::abs(p.z()) - 0.5 * b.spec.geometry.size.z());
       d = std::hypot(dr, dz);

@@ -1,4 +1,4 @@
-#include "world/fcl_util.h"
+#include "fcl_util.h"
 
 #include <algorithm>
 #include <cmath>
@@ -20,14 +20,14 @@ FclGeometry MakeFclShape(const Shape& shape) {
   throw std::invalid_argument("unknown shape kind");
 }
 
-FclGeometry MakeFclGeometry(const GeometrySpec& geometry, const TriangleMesh& mesh) {
+FclGeometry MakeFclGeometry(const Geometry& geometry, const TriangleMesh& mesh) {
   const Vector3& s = geometry.size;
   switch (geometry.kind) {
-    case GeometrySpec::Kind::kBox: return std::make_shared<fcl::Boxd>(s.x(), s.y(), s.z());
-    case GeometrySpec::Kind::kCylinder: return std::make_shared<fcl::Cylinderd>(s.x(), s.z());
-    case GeometrySpec::Kind::kSphere: return std::make_shared<fcl::Sphered>(s.x());
-    case GeometrySpec::Kind::kEllipsoid: return std::make_shared<fcl::Ellipsoidd>(s.x(), s.y(), s.z());
-    case GeometrySpec::Kind::kMesh: {
+    case Geometry::Kind::kBox: return std::make_shared<fcl::Boxd>(s.x(), s.y(), s.z());
+    case Geometry::Kind::kCylinder: return std::make_shared<fcl::Cylinderd>(s.x(), s.z());
+    case Geometry::Kind::kSphere: return std::make_shared<fcl::Sphered>(s.x());
+    case Geometry::Kind::kEllipsoid: return std::make_shared<fcl::Ellipsoidd>(s.x(), s.y(), s.z());
+    case Geometry::Kind::kMesh: {
       auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
       std::vector<fcl::Vector3d> points(mesh.vertices.begin(), mesh.vertices.end());
       std::vector<fcl::Triangle> triangles;

@@ -17,9 +17,9 @@
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
-#include "config/task_file.h"
+#include "dexplan/world/description.h"
 #include "dexplan/sdk/types.h"
-#include "world/geometry.h"
+#include "dexplan/world/geometry.h"
 
 namespace dexplan {
 namespace world_internal {
@@ -38,7 +38,7 @@ inline fcl::Transform3d ToFcl(const Pose& pose) {
 FclGeometry MakeFclShape(const Shape& shape);
 
 /// The FCL geometry of a task shape; meshes become an OBBRSS BVH of `mesh` (used for kMesh only).
-FclGeometry MakeFclGeometry(const GeometrySpec& geometry, const TriangleMesh& mesh);
+FclGeometry MakeFclGeometry(const Geometry& geometry, const TriangleMesh& mesh);
 
 /// The radius of a sphere about the shape's origin that contains it.
 double ShapeBoundingRadius(const Shape& shape);

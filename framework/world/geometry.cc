@@ -1,4 +1,4 @@
-#include "world/geometry.h"
+#include "dexplan/world/geometry.h"
 
 #include <algorithm>
 #include <array>
@@ -13,7 +13,7 @@
 #include <assimp/scene.h>
 
 #include "dexplan/sdk/errors.h"
-#include "world/shapes.h"
+#include "shapes.h"
 
 namespace dexplan {
 
@@ -188,25 +188,25 @@ Vector3 UniformOnSphere(Rng& rng) {
 
 }  // namespace
 
-TriangleMesh TessellatePrimitive(const GeometrySpec& geometry, int resolution) {
+TriangleMesh TessellatePrimitive(const Geometry& geometry, int resolution) {
   const int n = std::max(3, resolution);
   switch (geometry.kind) {
-    case GeometrySpec::Kind::kBox: return TessellateBox(geometry.size);
-    case GeometrySpec::Kind::kCylinder: return TessellateCylinder(geometry.size.x(), geometry.size.z(), n);
-    case GeometrySpec::Kind::kSphere: return TessellateEllipsoid(Vector3::Constant(geometry.size.x()), n);
-    case GeometrySpec::Kind::kEllipsoid: return TessellateEllipsoid(geometry.size, n);
-    case GeometrySpec::Kind::kMesh: return LoadMesh(geometry.mesh_file, geometry.size.x());
+    case Geometry::Kind::kBox: return TessellateBox(geometry.size);
+    case Geometry::Kind::kCylinder: return TessellateCylinder(geometry.size.x(), geometry.size.z(), n);
+    case Geometry::Kind::kSphere: return TessellateEllipsoid(Vector3::Constant(geometry.size.x()), n);
+    case Geometry::Kind::kEllipsoid: return TessellateEllipsoid(geometry.size, n);
+    case Geometry::Kind::kMesh: return LoadMesh(geometry.mesh_file, geometry.size.x());
   }
   return {};
 }
 
-std::vector<ContactPoint> SampleSurfaceByArea(const GeometrySpec& geometry, const TriangleMesh& mesh, int count,
+std::vector<ContactPoint> SampleSurfaceByArea(const Geometry& geometry, const TriangleMesh& mesh, int count,
                                               Rng& rng) {
   std::vector<ContactPoint> out;
   if (count <= 0) return out;
   out.reserve(static_cast<std::size_t>(count));
   switch (geometry.kind) {
-    case GeometrySpec::Kind::kBox: {
+    case Geometry::Kind::kBox: {
       const Vector3 h = 0.5 * geometry.size;
       const Vector3& s = geometry.size;
       const std::vector<double> areas = {s.y() * s.z(), s.y() * s.z(), s.x() * s.z(),
@@ -226,7 +226,7 @@ std::vector<ContactPoint> SampleSurfaceByArea(const GeometrySpec& geometry, cons
       }
       break;
     }
-    case GeometrySpec::Kind::kCylinder: {
+    case Geometry::Kind::kCylinder: {
       const double r = geometry.size.x(), hh = 0.5 * geometry.size.z();
       const std::vector<double> areas = {2.0 * kPi * r * 2.0 * hh, kPi * r * r, kPi * r * r};
       for (int i = 0; i < count; ++i) {
@@ -243,7 +243,7 @@ std::vector<ContactPoint> SampleSurfaceByArea(const GeometrySpec& geometry, cons
       }
       break;
     }
-    case GeometrySpec::Kind::kSphere: {
+    case Geometry::Kind::kSphere: {
       const double r = geometry.size.x();
       for (int i = 0; i < count; ++i) {
         const Vector3 u = UniformOnSphere(rng);
@@ -251,7 +251,7 @@ std::vector<ContactPoint> SampleSurfaceByArea(const GeometrySpec& geometry, cons
       }
       break;
     }
-    case GeometrySpec::Kind::kEllipsoid: {
+    case Geometry::Kind::kEllipsoid: {
       // Exact: a uniform direction u maps to the point A u; the area element there is abc |A^-1 u| times the
       // sphere's, so accepting u with probability |A^-1 u| / max |A^-1 u| = min(a) |A^-1 u| is uniform by area.
       // The acceptance rate is at least one half for any semi-axes.
@@ -266,7 +266,7 @@ std::vector<ContactPoint> SampleSurfaceByArea(const GeometrySpec& geometry, cons
       }
       break;
     }
-    case GeometrySpec::Kind::kMesh: {
+    case Geometry::Kind::kMesh: {
       if (mesh.empty()) throw InputError("cannot sample the surface of " + DescribeGeometry(geometry) + ": no mesh");
       std::vector<double> cumulative;
       cumulative.reserve(mesh.triangles.size());

@@ -1,4 +1,4 @@
-#include "world/object.h"
+#include "dexplan/world/object.h"
 
 #include <algorithm>
 #include <charconv>
@@ -7,7 +7,7 @@
 #include <string_view>
 
 #include "dexplan/sdk/errors.h"
-#include "world/shapes.h"
+#include "shapes.h"
 
 namespace dexplan {
 
@@ -181,10 +181,10 @@ std::vector<ContactPoint> CylinderContactSamples(double r, double height, double
 
 // Area-weighted samples, plus for meshes the vertices that are extreme in some direction (convex-hull vertices:
 // where a mesh touches a plane), capped by an even subsampling.
-std::vector<ContactPoint> SampledContactSamples(const GeometrySpec& g, const TriangleMesh& mesh) {
+std::vector<ContactPoint> SampledContactSamples(const Geometry& g, const TriangleMesh& mesh) {
   Rng rng(kContactSampleSeed);
   std::vector<ContactPoint> out;
-  if (g.kind == GeometrySpec::Kind::kMesh) {
+  if (g.kind == Geometry::Kind::kMesh) {
     std::vector<int> hull = world_internal::SupportVertices(mesh, 2048);
     const std::vector<Vector3> normals = world_internal::VertexNormals(mesh);
     const std::size_t cap = 600;
@@ -252,23 +252,23 @@ bool MeshInertia(const TriangleMesh& mesh, double m, Matrix6* out) {
   return true;
 }
 
-Matrix6 ShapeInertia(const GeometrySpec& g, const TriangleMesh& mesh, double m) {
+Matrix6 ShapeInertia(const Geometry& g, const TriangleMesh& mesh, double m) {
   const Vector3& s = g.size;
   switch (g.kind) {
-    case GeometrySpec::Kind::kBox: return SpatialInertia(m, Vector3::Zero(), BoxInertia(m, s));
-    case GeometrySpec::Kind::kCylinder: {
+    case Geometry::Kind::kBox: return SpatialInertia(m, Vector3::Zero(), BoxInertia(m, s));
+    case Geometry::Kind::kCylinder: {
       const double r2 = s.x() * s.x(), h2 = s.z() * s.z();
       const double side = m * (3.0 * r2 + h2) / 12.0;
       return SpatialInertia(m, Vector3::Zero(), Vector3(side, side, 0.5 * m * r2).asDiagonal());
     }
-    case GeometrySpec::Kind::kSphere:
+    case Geometry::Kind::kSphere:
       return SpatialInertia(m, Vector3::Zero(), Matrix3::Identity() * (0.4 * m * s.x() * s.x()));
-    case GeometrySpec::Kind::kEllipsoid: {
+    case Geometry::Kind::kEllipsoid: {
       const Vector3 a2 = s.cwiseProduct(s);
       return SpatialInertia(m, Vector3::Zero(),
                             (m / 5.0) * Vector3(a2.y() + a2.z(), a2.x() + a2.z(), a2.x() + a2.y()).asDiagonal());
     }
-    case GeometrySpec::Kind::kMesh: {
+    case Geometry::Kind::kMesh: {
       Matrix6 out;
       if (MeshInertia(mesh, m, &out)) return out;
       // Not closed: the mesh's bounding box, solid and uniform.
@@ -279,7 +279,7 @@ Matrix6 ShapeInertia(const GeometrySpec& g, const TriangleMesh& mesh, double m) 
 }
 
 // Called from a catch block: the error again, with the task file position of the geometry when it is known.
-[[noreturn]] void Rethrow(const GeometrySpec& g, const InputError& e, const std::string& what) {
+[[noreturn]] void Rethrow(const Geometry& g, const InputError& e, const std::string& what) {
   if (g.where.IsKnown()) throw ConfigError(g.where, what + ": " + e.what());
   throw;
 }
@@ -318,16 +318,16 @@ std::vector<ContactPoint> ReadSurfacePointCsv(const std::string& file, const Vec
   return out;
 }
 
-Vector3 UnitCsvScale(const GeometrySpec& geometry) {
+Vector3 UnitCsvScale(const Geometry& geometry) {
   // Box: the sides; ellipsoid: the semi-axes; cylinder: (r, r, h); sphere: (r, r, r); mesh: the scale on each axis.
   return geometry.size;
 }
 
-ObjectModel ObjectModel::Build(const ObjectSpec& spec, const PhysicsSpec& physics, Rng& rng) {
+ObjectModel ObjectModel::Build(const ObjectDescription& spec, const PhysicsDescription& physics, Rng& rng) {
   ObjectModel o;
-  const GeometrySpec& g = spec.geometry;
+  const Geometry& g = spec.geometry;
   o.geometry_ = g;
-  if (g.kind == GeometrySpec::Kind::kMesh) {
+  if (g.kind == Geometry::Kind::kMesh) {
     try {
       o.mesh_ = LoadMesh(g.mesh_file, g.size.x());
     } catch (const InputError& e) {
@@ -339,11 +339,11 @@ ObjectModel ObjectModel::Build(const ObjectSpec& spec, const PhysicsSpec& physic
     o.mesh_ = TessellatePrimitive(g, 48);
     o.center_ = Vector3::Zero();
     switch (g.kind) {
-      case GeometrySpec::Kind::kBox: o.bounding_radius_ = 0.5 * g.size.norm(); break;
-      case GeometrySpec::Kind::kCylinder: o.bounding_radius_ = std::hypot(g.size.x(), 0.5 * g.size.z()); break;
-      case GeometrySpec::Kind::kSphere: o.bounding_radius_ = g.size.x(); break;
-      case GeometrySpec::Kind::kEllipsoid: o.bounding_radius_ = g.size.maxCoeff(); break;
-      case GeometrySpec::Kind::kMesh: break;
+      case Geometry::Kind::kBox: o.bounding_radius_ = 0.5 * g.size.norm(); break;
+      case Geometry::Kind::kCylinder: o.bounding_radius_ = std::hypot(g.size.x(), 0.5 * g.size.z()); break;
+      case Geometry::Kind::kSphere: o.bounding_radius_ = g.size.x(); break;
+      case Geometry::Kind::kEllipsoid: o.bounding_radius_ = g.size.maxCoeff(); break;
+      case Geometry::Kind::kMesh: break;
     }
   }
 
@@ -392,13 +392,13 @@ ObjectModel ObjectModel::Build(const ObjectSpec& spec, const PhysicsSpec& physic
 
   // Environment-contact detection samples.
   switch (g.kind) {
-    case GeometrySpec::Kind::kBox: o.contact_samples_ = BoxContactSamples(g.size); break;
-    case GeometrySpec::Kind::kCylinder:
+    case Geometry::Kind::kBox: o.contact_samples_ = BoxContactSamples(g.size); break;
+    case Geometry::Kind::kCylinder:
       o.contact_samples_ = CylinderContactSamples(g.size.x(), g.size.z(), physics.contact_threshold);
       break;
-    case GeometrySpec::Kind::kSphere:
-    case GeometrySpec::Kind::kEllipsoid:
-    case GeometrySpec::Kind::kMesh: o.contact_samples_ = SampledContactSamples(g, o.mesh_); break;
+    case Geometry::Kind::kSphere:
+    case Geometry::Kind::kEllipsoid:
+    case Geometry::Kind::kMesh: o.contact_samples_ = SampledContactSamples(g, o.mesh_); break;
   }
 
   // Mass properties, friction and the external wrench.

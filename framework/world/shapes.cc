@@ -1,4 +1,4 @@
-#include "world/shapes.h"
+#include "shapes.h"
 
 #include <algorithm>
 #include <cmath>
@@ -223,21 +223,21 @@ double EllipsoidSignedDistance(const Vector3& axes, const Vector3& p, Vector3* o
   return level < 1.0 ? -d : d;
 }
 
-double PrimitiveSignedDistance(const GeometrySpec& g, const Vector3& p, Vector3* outward) {
+double PrimitiveSignedDistance(const Geometry& g, const Vector3& p, Vector3* outward) {
   switch (g.kind) {
-    case GeometrySpec::Kind::kBox: return BoxSignedDistance(0.5 * g.size, p, outward);
-    case GeometrySpec::Kind::kSphere: return SphereSignedDistance(g.size.x(), p, outward);
-    case GeometrySpec::Kind::kCylinder: return CylinderSignedDistance(g.size.x(), 0.5 * g.size.z(), p, outward);
-    case GeometrySpec::Kind::kEllipsoid: return EllipsoidSignedDistance(g.size, p, outward);
-    case GeometrySpec::Kind::kMesh: break;
+    case Geometry::Kind::kBox: return BoxSignedDistance(0.5 * g.size, p, outward);
+    case Geometry::Kind::kSphere: return SphereSignedDistance(g.size.x(), p, outward);
+    case Geometry::Kind::kCylinder: return CylinderSignedDistance(g.size.x(), 0.5 * g.size.z(), p, outward);
+    case Geometry::Kind::kEllipsoid: return EllipsoidSignedDistance(g.size, p, outward);
+    case Geometry::Kind::kMesh: break;
   }
   throw std::logic_error("PrimitiveSignedDistance: a mesh is not a primitive");
 }
 
-Vector3 SmoothSupportPoint(const GeometrySpec& g, const Vector3& direction) {
+Vector3 SmoothSupportPoint(const Geometry& g, const Vector3& direction) {
   const double n = direction.norm();
   const Vector3 u = n > 0.0 ? Vector3(direction / n) : Vector3::UnitZ();
-  if (g.kind == GeometrySpec::Kind::kSphere) return g.size.x() * u;
+  if (g.kind == Geometry::Kind::kSphere) return g.size.x() * u;
   // Ellipsoid: the maximiser of u . x on sum (x_i / a_i)^2 = 1 is A^2 u / |A u|.
   const Vector3 au = g.size.cwiseProduct(u);
   return g.size.cwiseProduct(au) / au.norm();

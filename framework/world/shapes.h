@@ -9,9 +9,9 @@
 
 #include <Eigen/Core>
 
-#include "config/task_file.h"
+#include "dexplan/world/description.h"
 #include "dexplan/sdk/types.h"
-#include "world/geometry.h"
+#include "dexplan/world/geometry.h"
 
 namespace dexplan {
 namespace world_internal {
@@ -53,10 +53,10 @@ double EllipsoidSignedDistance(const Vector3& axes, const Vector3& p, Vector3* o
 Vector3 EllipsoidClosestPoint(const Vector3& axes, const Vector3& p);
 
 /// The signed distance of a point in the frame of a primitive (box, cylinder, sphere, ellipsoid).
-double PrimitiveSignedDistance(const GeometrySpec& g, const Vector3& p, Vector3* outward);
+double PrimitiveSignedDistance(const Geometry& g, const Vector3& p, Vector3* outward);
 
 /// The point of a sphere or an ellipsoid (the given kinds only) farthest along `direction`.
-Vector3 SmoothSupportPoint(const GeometrySpec& g, const Vector3& direction);
+Vector3 SmoothSupportPoint(const Geometry& g, const Vector3& direction);
 
 /// True when the mesh is closed and consistently oriented: every directed edge a->b is used as often as b->a (so
 /// the surface has no boundary and the divergence theorem applies). Edges shared by four triangles, where two

@@ -1,8 +1,8 @@
-#include "world/world.h"
+#include "dexplan/world/world.h"
 
 #include <utility>
 
-#include "world/fcl_util.h"
+#include "fcl_util.h"
 
 namespace dexplan {
 
@@ -18,11 +18,11 @@ World::World(ObjectModel object, Environment environment, ContactDetectionOption
   object_collision_ = std::move(collision);
 }
 
-std::unique_ptr<World> World::Build(const TaskSpec& task, Rng& rng) {
-  ObjectModel object = ObjectModel::Build(task.object, task.physics, rng);
-  Environment environment(task.environment);
+std::unique_ptr<World> World::Build(const WorldDescription& description, Rng& rng) {
+  ObjectModel object = ObjectModel::Build(description.object, description.physics, rng);
+  Environment environment(description.environment);
   ContactDetectionOptions options;
-  options.threshold = task.physics.contact_threshold;
+  options.threshold = description.physics.contact_threshold;
   return std::make_unique<World>(std::move(object), std::move(environment), options);
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <sstream>
 
 DEXPLAN_SDK_NAMESPACE_BEGIN
 
@@ -116,6 +117,12 @@ std::string SuggestNearest(const std::string& wrong, const std::vector<std::stri
   // Allow about one edit per three characters, at least one.
   const std::size_t allowed = std::max<std::size_t>(1, (std::max(w.size(), best.size()) + 2) / 3);
   return best_distance <= allowed ? best : "";
+}
+
+std::string NumberText(double value) {
+  std::ostringstream s;
+  s << value;
+  return s.str();
 }
 
 std::string JoinNames(const std::vector<std::string>& names, const std::string& separator) {

@@ -1,4 +1,4 @@
-#include "bench/report.h"
+#include "dexplan/bench/report.h"
 
 #include <unistd.h>
 

@@ -1,4 +1,4 @@
-#include "bench/results.h"
+#include "dexplan/bench/results.h"
 
 #include <unistd.h>
 

@@ -1,11 +1,11 @@
-#include "bench/suite.h"
+#include "dexplan/bench/suite.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
-#include "bench/runner.h"
+#include "dexplan/bench/runner.h"
 #include "dexplan/sdk/errors.h"
 
 namespace dexplan::bench {
@@ -75,7 +75,7 @@ TEST_F(SuiteTest, RandomOrientationsAreDrawnPerSeedAndReproducible) {
     EXPECT_TRUE(a[k].start->orientation.isApprox(b[k].start->orientation));
     EXPECT_FALSE(a[k].start->orientation.isApprox(a[k].goal->orientation, 1e-3));
     EXPECT_TRUE(a[k].start->position.isApprox(base.start.position));
-    EXPECT_NEAR(*a[k].goal_threshold, base.search.rrt.rotation_weight * 5.0 * M_PI / 180.0, 1e-12);
+    EXPECT_NEAR(*a[k].goal_threshold, base.search.rrt.motion.rotation_weight * 5.0 * M_PI / 180.0, 1e-12);
   }
   EXPECT_FALSE(a[0].start->orientation.isApprox(a[1].start->orientation, 1e-3));
 }
@@ -99,7 +99,7 @@ TEST_F(SuiteTest, ManifestRoundTripKeepsEveryField) {
     EXPECT_TRUE(back[k].start->orientation.isApprox(problems[k].start->orientation, 1e-12));
     EXPECT_EQ(back[k].set, problems[k].set);
   }
-  EXPECT_EQ(LoadProblemTask(back[0]).object.surface_points, 60);
+  EXPECT_EQ(LoadProblemTask(back[0]).world.object.surface_points, 60);
 }
 
 TEST_F(SuiteTest, SettingsReplaceShapesAndResolvePathsAgainstTheSuite) {
@@ -110,8 +110,8 @@ TEST_F(SuiteTest, SettingsReplaceShapesAndResolvePathsAgainstTheSuite) {
                                             "    set: {object: {box: null, ellipsoid: {semi_axes: [0.5, 0.5, 0.5]}, surface_points_file: assets/points.csv}}\n");
   const auto problems = ExpandSuite(suite, (dir_ / "out").string());
   const TaskSpec task = LoadProblemTask(problems[0]);
-  EXPECT_EQ(task.object.geometry.kind, GeometrySpec::Kind::kEllipsoid);
-  EXPECT_EQ(fs::path(task.object.surface_points_file), fs::canonical(dir_ / "assets" / "points.csv"));
+  EXPECT_EQ(task.world.object.geometry.kind, Geometry::Kind::kEllipsoid);
+  EXPECT_EQ(fs::path(task.world.object.surface_points_file), fs::canonical(dir_ / "assets" / "points.csv"));
 }
 
 TEST_F(SuiteTest, BadSuitesSayWhereAndWhat) {

@@ -1,6 +1,6 @@
 // Reading the original planner's task folders: a setup.yaml written here (no ../shared needed) maps onto the
 // same TaskSpec a task file gives, keys read differently are noted, and mistakes name their setup.yaml position.
-#include "config/hidex_import.h"
+#include "dexplan/config/hidex_import.h"
 
 #include <unistd.h>
 
@@ -83,14 +83,14 @@ TEST_F(OriginalFolder, MapsOntoTheSameTaskAsATaskFile) {
   ASSERT_TRUE(IsOriginalTaskFolder(dir_.string()));
   const ImportedTask imported = ImportOriginalTaskFolder(dir_.string());
   const TaskSpec& t = imported.task;
-  EXPECT_EQ(t.object.geometry.kind, GeometrySpec::Kind::kBox);
-  EXPECT_EQ(t.object.geometry.size, Vector3(1, 2, 1));
-  EXPECT_EQ(fs::path(t.object.surface_points_file).filename(), "points.csv");
-  EXPECT_EQ(t.object.surface_points, 50);
-  ASSERT_EQ(t.environment.size(), 1u);
-  EXPECT_EQ(t.environment[0].geometry.size, Vector3(8, 8, 1));
-  EXPECT_DOUBLE_EQ(t.physics.robot_friction, 0.7);
-  EXPECT_DOUBLE_EQ(t.physics.environment_friction, 0.4);
+  EXPECT_EQ(t.world.object.geometry.kind, Geometry::Kind::kBox);
+  EXPECT_EQ(t.world.object.geometry.size, Vector3(1, 2, 1));
+  EXPECT_EQ(fs::path(t.world.object.surface_points_file).filename(), "points.csv");
+  EXPECT_EQ(t.world.object.surface_points, 50);
+  ASSERT_EQ(t.world.environment.size(), 1u);
+  EXPECT_EQ(t.world.environment[0].geometry.size, Vector3(8, 8, 1));
+  EXPECT_DOUBLE_EQ(t.world.physics.robot_friction, 0.7);
+  EXPECT_DOUBLE_EQ(t.world.physics.environment_friction, 0.4);
   EXPECT_EQ(t.robot.id, "free_spheres");
   EXPECT_EQ(t.robot.config.At("fingers").AsInt(), 2);
   EXPECT_EQ(t.robot.config.At("contact").AsString(), "point");
@@ -101,12 +101,12 @@ TEST_F(OriginalFolder, MapsOntoTheSameTaskAsATaskFile) {
   EXPECT_DOUBLE_EQ(t.search.time_budget_s, 3.0);
   EXPECT_EQ(t.search.rrt.max_samples, 40);
   EXPECT_DOUBLE_EQ(t.search.rrt.goal_bias, 0.8);
-  EXPECT_DOUBLE_EQ(t.search.rrt.extend_rotation_deg, 30.0);
-  EXPECT_DOUBLE_EQ(t.search.rrt.rotation_weight, 0.5);
+  EXPECT_DOUBLE_EQ(t.search.rrt.extend_rotation, 30.0 * M_PI / 180.0);
+  EXPECT_DOUBLE_EQ(t.search.rrt.motion.rotation_weight, 0.5);
   ASSERT_TRUE(t.search.rrt.rotation_axis.has_value());
   EXPECT_EQ(t.search.rrt.bounds_upper, Vector3(2, 1, 1));
-  EXPECT_EQ(t.search.mcts.level1_first_iterations, 6);
-  EXPECT_EQ(t.search.mcts.final_level2_iterations, 3);
+  EXPECT_EQ(t.search.level1.first_iterations, 6);
+  EXPECT_EQ(t.search.level1.final_level2_iterations, 3);
   // Keys read differently or not at all are noted, each with its position.
   bool pruning = false, unknown = false;
   for (const auto& n : imported.notes) {

@@ -1,11 +1,12 @@
-#include "config/task_file.h"
+#include "dexplan/config/task_file.h"
 
 #include <filesystem>
 #include <fstream>
 
 #include <gtest/gtest.h>
 
-#include "config/yaml_config.h"
+#include "dexplan/config/yaml_config.h"
+#include "dexplan/world/world.h"
 
 namespace dexplan {
 namespace {
@@ -47,18 +48,18 @@ std::string Replace(std::string text, const std::string& from, const std::string
 
 TEST(TaskFile, ReadsEverySection) {
   const TaskSpec t = ReadTaskSpec(ParseYaml(kTask, "t.yaml"), "t.yaml");
-  EXPECT_EQ(t.object.geometry.kind, GeometrySpec::Kind::kBox);
-  EXPECT_EQ(t.object.geometry.size, Vector3(1, 4, 4));
-  EXPECT_EQ(t.object.surface_points, 80);
-  ASSERT_EQ(t.object.disabled_normal_directions.size(), 1u);
-  ASSERT_EQ(t.environment.size(), 3u);
-  EXPECT_EQ(t.environment[1].geometry.kind, GeometrySpec::Kind::kCylinder);
-  EXPECT_EQ(t.environment[1].pose.position, Vector3(3, 0, 1));
-  EXPECT_EQ(t.environment[2].geometry.size, Vector3::Constant(0.25));
-  EXPECT_DOUBLE_EQ(t.physics.environment_friction, 0.1);
-  EXPECT_DOUBLE_EQ(t.physics.contact_threshold, 0.02);  // default
+  EXPECT_EQ(t.world.object.geometry.kind, Geometry::Kind::kBox);
+  EXPECT_EQ(t.world.object.geometry.size, Vector3(1, 4, 4));
+  EXPECT_EQ(t.world.object.surface_points, 80);
+  ASSERT_EQ(t.world.object.disabled_normal_directions.size(), 1u);
+  ASSERT_EQ(t.world.environment.size(), 3u);
+  EXPECT_EQ(t.world.environment[1].geometry.kind, Geometry::Kind::kCylinder);
+  EXPECT_EQ(t.world.environment[1].pose.position, Vector3(3, 0, 1));
+  EXPECT_EQ(t.world.environment[2].geometry.size, Vector3::Constant(0.25));
+  EXPECT_DOUBLE_EQ(t.world.physics.environment_friction, 0.1);
+  EXPECT_DOUBLE_EQ(t.world.physics.contact_threshold, 0.02);  // default
   const std::string with_threshold = Replace(kTask, "0, 0, 0]}", "0, 0, 0], contact_threshold: 0.05}");
-  EXPECT_DOUBLE_EQ(ReadTaskSpec(ParseYaml(with_threshold, "t.yaml"), "t.yaml").physics.contact_threshold, 0.05);
+  EXPECT_DOUBLE_EQ(ReadTaskSpec(ParseYaml(with_threshold, "t.yaml"), "t.yaml").world.physics.contact_threshold, 0.05);
   EXPECT_EQ(t.robot.id, "free_spheres");
   EXPECT_EQ(t.robot.config.GetInt("fingers"), 3);
   EXPECT_EQ(t.robot.where.ToString(), "t.yaml:7:17");
@@ -69,9 +70,9 @@ TEST(TaskFile, ReadsEverySection) {
   EXPECT_EQ(t.search.rrt.bounds_upper, Vector3(1, 1, 12));
   ASSERT_TRUE(t.search.rrt.rotation_axis.has_value());
   EXPECT_EQ(*t.search.rrt.rotation_axis, Vector3(0, 0, 1));
-  EXPECT_DOUBLE_EQ(t.search.mcts.eta1, 0.2);
-  EXPECT_EQ(t.search.mcts.level2_iterations, 4);
-  EXPECT_EQ(t.search.mcts.level1_iterations, 3);  // default
+  EXPECT_DOUBLE_EQ(t.search.level1.eta, 0.2);
+  EXPECT_EQ(t.search.level1.level2_iterations, 4);
+  EXPECT_EQ(t.search.level1.iterations, 3);  // default
 }
 
 TEST(TaskFile, DefaultBoundsSpanStartAndGoal) {
@@ -125,7 +126,7 @@ TEST(TaskFile, FilesAreResolvedAgainstTheTaskFolder) {
   std::string text = Replace(kTask, "surface_points: 80,", "surface_points: 80, surface_points_file: assets/points.csv,");
   std::ofstream(dir / "task.yaml") << text;
   const TaskSpec t = LoadTaskFile((dir / "task.yaml").string());
-  EXPECT_EQ(t.object.surface_points_file, (dir / "assets" / "points.csv").string());
+  EXPECT_EQ(t.world.object.surface_points_file, (dir / "assets" / "points.csv").string());
   EXPECT_EQ(t.file, (dir / "task.yaml").string());
   std::ofstream(dir / "bad.yaml") << Replace(text, "assets/points.csv", "assets/missing.csv");
   try {
@@ -136,6 +137,28 @@ TEST(TaskFile, FilesAreResolvedAgainstTheTaskFolder) {
                            "file, so " + (dir / "assets" / "missing.csv").string() + ")");
   }
   EXPECT_THROW(LoadTaskFile(dir.string()), InputError);
+  fs::remove_all(dir);
+}
+
+
+// The world a task file describes: the config layer's translation into the world's description, built.
+TEST(TaskFile, DescribesTheWorldItBuilds) {
+  const fs::path dir = fs::temp_directory_path() / "dexplan_task_file_world";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "task.yaml") << "object: {box: {size: [2, 2, 2]}, surface_points: 30}\n"
+                                      "environment: [{box: {size: [10, 10, 1], at: [0, 0, -0.5]}}]\n"
+                                      "physics: {contact_threshold: 0.05}\n"
+                                      "robot: {plugin: r}\nmechanics: {plugin: m}\ntask: {plugin: t}\n"
+                                      "start: [0, 0, 1, 0, 0, 0, 1]\ngoal: [0, 0, 1, 0, 0, 0, 1]\n";
+  const TaskSpec task = LoadTaskFile((dir / "task.yaml").string());
+  Rng rng(1);
+  const auto world = World::Build(task.world, rng);
+  EXPECT_EQ(world->ObjectSurfacePoints().size(), 30u);
+  EXPECT_DOUBLE_EQ(world->contact_options().threshold, 0.05);
+  const Eigen::Quaterniond identity = Eigen::Quaterniond::Identity();
+  EXPECT_EQ(world->EnvironmentContacts(Pose(Vector3(0, 0, 1.04), identity)).size(), 4u);
+  EXPECT_TRUE(world->EnvironmentContacts(Pose(Vector3(0, 0, 1.06), identity)).empty());
   fs::remove_all(dir);
 }
 

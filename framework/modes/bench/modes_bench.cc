@@ -1,7 +1,7 @@
 // Contact-mode enumeration speed (issue target: under 50 us for 4 contacts).
 #include <benchmark/benchmark.h>
 
-#include "modes/contact_modes.h"
+#include "dexplan/modes/contact_modes.h"
 
 namespace {
 

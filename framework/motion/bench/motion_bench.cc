@@ -1,7 +1,7 @@
 // VELOCITY-UNDER-MODE speed (issue target: under 5 us per QP).
 #include <benchmark/benchmark.h>
 
-#include "motion/motion.h"
+#include "dexplan/motion/motion.h"
 
 namespace {
 

@@ -1,11 +1,11 @@
-#include "motion/motion.h"
+#include "dexplan/motion/motion.h"
 
 #include <gtest/gtest.h>
 
 #include "dexplan/sdk/errors.h"
 #include "dexplan/sdk/math.h"
-#include "modes/contact_modes.h"
-#include "world/world.h"
+#include "dexplan/modes/contact_modes.h"
+#include "dexplan/world/world.h"
 
 namespace dexplan {
 namespace {
@@ -195,14 +195,14 @@ TEST(ExtendWithContactMode, ProjectsDriftingContactsBackOntoTheFloor) {
 // cube, used to touch the cube's bottom face, which lies on the table: a contact pushing down where the table pushes
 // up pinned that edge, and no mode moved the block at all.)
 TEST(ExtendWithContactMode, ABlockPressedIntoTheCornerOfATableAndACubeCanPivotUp) {
-  ObjectSpec spec;
-  spec.geometry.kind = GeometrySpec::Kind::kBox;
+  ObjectDescription spec;
+  spec.geometry.kind = Geometry::Kind::kBox;
   spec.geometry.size = Vector3(3.4, 3.4, 1);
-  PhysicsSpec physics;
+  PhysicsDescription physics;
   Rng rng(1);
   auto body = [](const Vector3& size, const Vector3& at) {
-    EnvironmentBodySpec b;
-    b.geometry.kind = GeometrySpec::Kind::kBox;
+    EnvironmentBody b;
+    b.geometry.kind = Geometry::Kind::kBox;
     b.geometry.size = size;
     b.pose = Pose(at, Eigen::Quaterniond::Identity());
     return b;

@@ -7,24 +7,24 @@
 
 #include <benchmark/benchmark.h>
 
-#include "world/contacts.h"
-#include "world/environment.h"
-#include "world/object.h"
+#include "dexplan/world/contacts.h"
+#include "dexplan/world/environment.h"
+#include "dexplan/world/object.h"
 
 namespace dexplan {
 namespace {
 
-GeometrySpec Geometry(GeometrySpec::Kind kind, const Vector3& size) {
-  GeometrySpec g;
+Geometry MakeGeometry(Geometry::Kind kind, const Vector3& size) {
+  Geometry g;
   g.kind = kind;
   g.size = size;
   return g;
 }
 
-EnvironmentBodySpec BoxBody(const Vector3& size, const Vector3& at,
+EnvironmentBody BoxBody(const Vector3& size, const Vector3& at,
                             const Eigen::Quaterniond& q = Eigen::Quaterniond::Identity()) {
-  EnvironmentBodySpec b;
-  b.geometry = Geometry(GeometrySpec::Kind::kBox, size);
+  EnvironmentBody b;
+  b.geometry = MakeGeometry(Geometry::Kind::kBox, size);
   b.pose = Pose(at, q);
   return b;
 }
@@ -37,11 +37,11 @@ Environment FourBoxes() {
                       BoxBody(Vector3(4, 1, 0.2), Vector3(0, 4, 2), Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Vector3::UnitZ())))});
 }
 
-ObjectModel Object(GeometrySpec::Kind kind, const Vector3& size) {
-  ObjectSpec spec;
-  spec.geometry = Geometry(kind, size);
+ObjectModel Object(Geometry::Kind kind, const Vector3& size) {
+  ObjectDescription spec;
+  spec.geometry = MakeGeometry(kind, size);
   Rng rng(1);
-  return ObjectModel::Build(spec, PhysicsSpec(), rng);
+  return ObjectModel::Build(spec, PhysicsDescription(), rng);
 }
 
 void RunContacts(benchmark::State& state, const ObjectModel& object, const Environment& env, const Pose& pose) {
@@ -56,21 +56,21 @@ void RunContacts(benchmark::State& state, const ObjectModel& object, const Envir
 }
 
 void BM_Contacts_BoxRestingOnTable(benchmark::State& state) {
-  const ObjectModel box = Object(GeometrySpec::Kind::kBox, Vector3(1, 1, 1));
+  const ObjectModel box = Object(Geometry::Kind::kBox, Vector3(1, 1, 1));
   const Environment env = FourBoxes();
   RunContacts(state, box, env, Pose(Vector3(0.1, 0.2, 0.5), Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Vector3::UnitZ()))));
 }
 BENCHMARK(BM_Contacts_BoxRestingOnTable);
 
 void BM_Contacts_BoxAgainstTableAndWall(benchmark::State& state) {
-  const ObjectModel box = Object(GeometrySpec::Kind::kBox, Vector3(1, 1, 1));
+  const ObjectModel box = Object(Geometry::Kind::kBox, Vector3(1, 1, 1));
   const Environment env = FourBoxes();
   RunContacts(state, box, env, Pose(Vector3(-0.3, 0.0, 0.5), Eigen::Quaterniond::Identity()));
 }
 BENCHMARK(BM_Contacts_BoxAgainstTableAndWall);
 
 void BM_Contacts_BoxTiltedOnEdge(benchmark::State& state) {
-  const ObjectModel box = Object(GeometrySpec::Kind::kBox, Vector3(1, 1, 1));
+  const ObjectModel box = Object(Geometry::Kind::kBox, Vector3(1, 1, 1));
   const Environment env = FourBoxes();
   const double a = 0.2;
   RunContacts(state, box, env,
@@ -79,21 +79,21 @@ void BM_Contacts_BoxTiltedOnEdge(benchmark::State& state) {
 BENCHMARK(BM_Contacts_BoxTiltedOnEdge);
 
 void BM_Contacts_BoxInTheAir(benchmark::State& state) {
-  const ObjectModel box = Object(GeometrySpec::Kind::kBox, Vector3(1, 1, 1));
+  const ObjectModel box = Object(Geometry::Kind::kBox, Vector3(1, 1, 1));
   const Environment env = FourBoxes();
   RunContacts(state, box, env, Pose(Vector3(0.5, 0, 1.5), Eigen::Quaterniond::Identity()));
 }
 BENCHMARK(BM_Contacts_BoxInTheAir);
 
 void BM_Contacts_CylinderStanding(benchmark::State& state) {
-  const ObjectModel cyl = Object(GeometrySpec::Kind::kCylinder, Vector3(0.5, 0.5, 1));
+  const ObjectModel cyl = Object(Geometry::Kind::kCylinder, Vector3(0.5, 0.5, 1));
   const Environment env = FourBoxes();
   RunContacts(state, cyl, env, Pose(Vector3(0.5, 0, 0.5), Eigen::Quaterniond::Identity()));
 }
 BENCHMARK(BM_Contacts_CylinderStanding);
 
 void BM_Contacts_SphereOnTable(benchmark::State& state) {
-  const ObjectModel sphere = Object(GeometrySpec::Kind::kSphere, Vector3::Constant(0.5));
+  const ObjectModel sphere = Object(Geometry::Kind::kSphere, Vector3::Constant(0.5));
   const Environment env = FourBoxes();
   RunContacts(state, sphere, env, Pose(Vector3(0.5, 0, 0.5), Eigen::Quaterniond::Identity()));
 }
@@ -101,8 +101,8 @@ BENCHMARK(BM_Contacts_SphereOnTable);
 
 // A YCB mesh from the original planner's in-hand task (skipped when ../shared is absent).
 void BM_Contacts_MugMeshOnTable(benchmark::State& state) {
-  ObjectSpec spec;
-  spec.geometry.kind = GeometrySpec::Kind::kMesh;
+  ObjectDescription spec;
+  spec.geometry.kind = Geometry::Kind::kMesh;
   spec.geometry.mesh_file = std::string(DEXPLAN_SHARED_DIR) + "/hidex-tasks/inhand/assets/mug.stl";
   spec.geometry.size = Vector3::Constant(0.2);
   if (!std::ifstream(spec.geometry.mesh_file).good()) {
@@ -110,7 +110,7 @@ void BM_Contacts_MugMeshOnTable(benchmark::State& state) {
     return;
   }
   Rng rng(1);
-  const ObjectModel mug = ObjectModel::Build(spec, PhysicsSpec(), rng);
+  const ObjectModel mug = ObjectModel::Build(spec, PhysicsDescription(), rng);
   const Environment env = FourBoxes();
   RunContacts(state, mug, env, Pose(Vector3(0.5, 0, -mug.mesh().Min().z()), Eigen::Quaterniond::Identity()));
 }
@@ -126,7 +126,7 @@ std::vector<Vector3> QueryPoints(double extent) {
   return points;
 }
 
-void RunSignedDistance(benchmark::State& state, const EnvironmentBodySpec& body) {
+void RunSignedDistance(benchmark::State& state, const EnvironmentBody& body) {
   const Environment env({body});
   const std::vector<Vector3> points = QueryPoints(2.0);
   std::size_t i = 0;
@@ -145,15 +145,15 @@ void BM_SignedDistance_Box(benchmark::State& state) {
 BENCHMARK(BM_SignedDistance_Box);
 
 void BM_SignedDistance_Cylinder(benchmark::State& state) {
-  EnvironmentBodySpec b;
-  b.geometry = Geometry(GeometrySpec::Kind::kCylinder, Vector3(0.5, 0.5, 2));
+  EnvironmentBody b;
+  b.geometry = MakeGeometry(Geometry::Kind::kCylinder, Vector3(0.5, 0.5, 2));
   RunSignedDistance(state, b);
 }
 BENCHMARK(BM_SignedDistance_Cylinder);
 
 void BM_SignedDistance_Ellipsoid(benchmark::State& state) {
-  EnvironmentBodySpec b;
-  b.geometry = Geometry(GeometrySpec::Kind::kEllipsoid, Vector3(1, 0.5, 0.2));
+  EnvironmentBody b;
+  b.geometry = MakeGeometry(Geometry::Kind::kEllipsoid, Vector3(1, 0.5, 0.2));
   RunSignedDistance(state, b);
 }
 BENCHMARK(BM_SignedDistance_Ellipsoid);

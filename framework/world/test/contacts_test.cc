@@ -1,4 +1,4 @@
-#include "world/contacts.h"
+#include "dexplan/world/contacts.h"
 
 #include <algorithm>
 #include <set>
@@ -12,10 +12,10 @@ namespace {
 
 using namespace dexplan::test;
 
-ObjectModel MakeObject(const GeometrySpec& g, double threshold = 0.02) {
-  ObjectSpec spec;
+ObjectModel MakeObject(const Geometry& g, double threshold = 0.02) {
+  ObjectDescription spec;
   spec.geometry = g;
-  PhysicsSpec physics;
+  PhysicsDescription physics;
   physics.contact_threshold = threshold;
   Rng rng(1);
   return ObjectModel::Build(spec, physics, rng);
@@ -291,7 +291,7 @@ TEST(WorldContacts, OptionsAreHonoured) {
 TEST(WorldContacts, TheOrderIsDeterministic) {
   const Environment env({Table(), Body(Box(Vector3(1, 10, 10)), Vector3(-1.0, 0, 5.0)),
                          Body(Cylinder(0.3, 1), Vector3(1.0, 0, 0.5))});
-  for (const GeometrySpec& g : {Box(Vector3(1, 1, 1)), Cylinder(0.5, 1), Sphere(0.5), Ellipsoid(Vector3(0.5, 0.4, 0.3))}) {
+  for (const Geometry& g : {Box(Vector3(1, 1, 1)), Cylinder(0.5, 1), Sphere(0.5), Ellipsoid(Vector3(0.5, 0.4, 0.3))}) {
     const ObjectModel o = MakeObject(g);
     Rng rng(2);
     for (int i = 0; i < 50; ++i) {

@@ -1,4 +1,4 @@
-#include "world/environment.h"
+#include "dexplan/world/environment.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "dexplan/sdk/errors.h"
-#include "world/shapes.h"
+#include "shapes.h"
 #include "world_test_util.h"
 
 namespace dexplan {

@@ -1,4 +1,4 @@
-#include "world/geometry.h"
+#include "dexplan/world/geometry.h"
 
 #include <array>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "dexplan/sdk/errors.h"
-#include "world/shapes.h"
+#include "shapes.h"
 #include "world_test_util.h"
 
 namespace dexplan {
@@ -50,7 +50,7 @@ TEST(WorldGeometry, CurvedTessellationsApproachTheShape) {
   }
 }
 
-void ExpectOnSurfaceWithInwardNormals(const GeometrySpec& g, int count) {
+void ExpectOnSurfaceWithInwardNormals(const Geometry& g, int count) {
   Rng rng(3);
   const std::vector<ContactPoint> pts = SampleSurfaceByArea(g, TriangleMesh(), count, rng);
   ASSERT_EQ(pts.size(), static_cast<std::size_t>(count));
@@ -61,7 +61,7 @@ void ExpectOnSurfaceWithInwardNormals(const GeometrySpec& g, int count) {
     EXPECT_NEAR(p.normal.norm(), 1.0, 1e-12);
     // Into the body: a step along the normal goes inside.
     EXPECT_LT(PrimitiveSignedDistance(g, p.position + 1e-4 * p.normal, nullptr), 0.0);
-    if (g.kind != GeometrySpec::Kind::kBox && g.kind != GeometrySpec::Kind::kCylinder) {
+    if (g.kind != Geometry::Kind::kBox && g.kind != Geometry::Kind::kCylinder) {
       EXPECT_NEAR(p.normal.dot(-outward), 1.0, 1e-9);  // the exact normal of a smooth surface
     }
   }
@@ -125,7 +125,7 @@ TEST(WorldGeometry, EllipsoidSamplesAreUniformByArea) {
 }
 
 TEST(WorldGeometry, SamplingIsDeterministicForAGivenRngState) {
-  for (const GeometrySpec& g : {Box(Vector3(1, 2, 3)), Cylinder(1, 1), Sphere(1), Ellipsoid(Vector3(1, 2, 3))}) {
+  for (const Geometry& g : {Box(Vector3(1, 2, 3)), Cylinder(1, 1), Sphere(1), Ellipsoid(Vector3(1, 2, 3))}) {
     Rng a(42), b(42);
     const auto pa = SampleSurfaceByArea(g, TriangleMesh(), 100, a);
     const auto pb = SampleSurfaceByArea(g, TriangleMesh(), 100, b);
@@ -140,7 +140,7 @@ TEST(WorldGeometry, SamplingIsDeterministicForAGivenRngState) {
 TEST(WorldGeometry, MeshSamplingPicksTrianglesByArea) {
   // A tessellated box: samples on the mesh, and face shares by area.
   const TriangleMesh m = TessellatePrimitive(Box(Vector3(1, 2, 3)));
-  GeometrySpec g = Mesh("box.obj", 1.0);
+  Geometry g = Mesh("box.obj", 1.0);
   Rng rng(9);
   const int n = 30000;
   const auto pts = SampleSurfaceByArea(g, m, n, rng);

@@ -1,4 +1,4 @@
-#include "world/object.h"
+#include "dexplan/world/object.h"
 
 #include <fstream>
 #include <sstream>
@@ -8,7 +8,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "dexplan/sdk/errors.h"
-#include "world/shapes.h"
+#include "shapes.h"
 #include "world_test_util.h"
 
 namespace dexplan {
@@ -42,8 +42,8 @@ std::vector<std::array<double, 6>> RawCsv(const std::string& file) {
   return rows;
 }
 
-ObjectSpec ObjectOf(const GeometrySpec& g, int surface_points = 100) {
-  ObjectSpec o;
+ObjectDescription ObjectOf(const Geometry& g, int surface_points = 100) {
+  ObjectDescription o;
   o.geometry = g;
   o.surface_points = surface_points;
   return o;
@@ -159,10 +159,10 @@ TEST(WorldObject, AMissingCsvIsAnInputErrorNamingIt) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find(file), std::string::npos) << e.what();
   }
-  ObjectSpec spec = ObjectOf(Box(Vector3::Ones()));
+  ObjectDescription spec = ObjectOf(Box(Vector3::Ones()));
   spec.surface_points_file = file;
   Rng rng(1);
-  EXPECT_THROW(ObjectModel::Build(spec, PhysicsSpec(), rng), InputError);
+  EXPECT_THROW(ObjectModel::Build(spec, PhysicsDescription(), rng), InputError);
 }
 
 TEST(WorldObject, UnitCsvScale) {
@@ -174,11 +174,11 @@ TEST(WorldObject, UnitCsvScale) {
 
 TEST(WorldObject, CsvPointsAreSubsampledInFileOrder) {
   DEXPLAN_REQUIRE_SHARED(tasks);
-  ObjectSpec spec = ObjectOf(Box(Vector3(1, 4, 4)), 50);
+  ObjectDescription spec = ObjectOf(Box(Vector3(1, 4, 4)), 50);
   spec.surface_points_file = tasks + "/reorient/assets/box_l1.csv";
   const auto all = ReadSurfacePointCsv(spec.surface_points_file, Vector3(1, 4, 4), false, {});
   Rng a(7), b(7), c(8);
-  const ObjectModel o = ObjectModel::Build(spec, PhysicsSpec(), a);
+  const ObjectModel o = ObjectModel::Build(spec, PhysicsDescription(), a);
   ASSERT_EQ(o.surface_points().size(), 50u);
   // Each survivor is a point of the file, in the file's order.
   std::size_t at = 0;
@@ -188,8 +188,8 @@ TEST(WorldObject, CsvPointsAreSubsampledInFileOrder) {
     EXPECT_EQ(all[at].normal, p.normal);
     ++at;
   }
-  const ObjectModel same = ObjectModel::Build(spec, PhysicsSpec(), b);
-  const ObjectModel other = ObjectModel::Build(spec, PhysicsSpec(), c);
+  const ObjectModel same = ObjectModel::Build(spec, PhysicsDescription(), b);
+  const ObjectModel other = ObjectModel::Build(spec, PhysicsDescription(), c);
   bool differs = false;
   for (std::size_t i = 0; i < 50; ++i) {
     EXPECT_EQ(same.surface_points()[i].position, o.surface_points()[i].position);
@@ -198,14 +198,14 @@ TEST(WorldObject, CsvPointsAreSubsampledInFileOrder) {
   EXPECT_TRUE(differs);
   // Fewer points than the cap: all of them.
   spec.surface_points = 1000;
-  EXPECT_EQ(ObjectModel::Build(spec, PhysicsSpec(), a).surface_points().size(), 400u);
+  EXPECT_EQ(ObjectModel::Build(spec, PhysicsDescription(), a).surface_points().size(), 400u);
 }
 
 TEST(WorldObject, SampledSurfacePointsWithoutDisabledDirections) {
-  ObjectSpec spec = ObjectOf(Box(Vector3(1, 1, 1)), 600);
+  ObjectDescription spec = ObjectOf(Box(Vector3(1, 1, 1)), 600);
   spec.disabled_normal_directions = {Vector3(0, 0, 1), Vector3(-1, 0, 0)};
   Rng rng(3);
-  const ObjectModel o = ObjectModel::Build(spec, PhysicsSpec(), rng);
+  const ObjectModel o = ObjectModel::Build(spec, PhysicsDescription(), rng);
   EXPECT_LT(o.surface_points().size(), 600u);
   EXPECT_GT(o.surface_points().size(), 300u);
   for (const auto& p : o.surface_points()) {
@@ -215,15 +215,15 @@ TEST(WorldObject, SampledSurfacePointsWithoutDisabledDirections) {
   // All directions disabled: an error.
   spec.disabled_normal_directions = {Vector3(1, 0, 0), Vector3(-1, 0, 0), Vector3(0, 1, 0), Vector3(0, -1, 0),
                                      Vector3(0, 0, 1), Vector3(0, 0, -1)};
-  EXPECT_THROW(ObjectModel::Build(spec, PhysicsSpec(), rng), InputError);
+  EXPECT_THROW(ObjectModel::Build(spec, PhysicsDescription(), rng), InputError);
 }
 
 TEST(WorldObject, OutlinePointsLieOnThePlaneCutWithInwardNormals) {
   // A 3.4 x 2 x 1 box cut by the xz plane: its outline is the 3.4 x 1 rectangle (perimeter 8.8).
-  ObjectSpec spec = ObjectOf(Box(Vector3(3.4, 2, 1)), 44);
+  ObjectDescription spec = ObjectOf(Box(Vector3(3.4, 2, 1)), 44);
   spec.surface_points_plane = Vector3(0, 1, 0);
   Rng rng(3);
-  const ObjectModel o = ObjectModel::Build(spec, PhysicsSpec(), rng);
+  const ObjectModel o = ObjectModel::Build(spec, PhysicsDescription(), rng);
   ASSERT_EQ(o.surface_points().size(), 44u);
   int on_long_sides = 0;
   for (const auto& p : o.surface_points()) {
@@ -248,7 +248,7 @@ TEST(WorldObject, BoxContactSamplesIncludeCornersAndEdges) {
                              Vector3(5, 5, 0.05), Vector3(100, 1, 1)}) {
     SCOPED_TRACE(size.transpose());
     Rng rng(1);
-    const ObjectModel o = ObjectModel::Build(ObjectOf(Box(size)), PhysicsSpec(), rng);
+    const ObjectModel o = ObjectModel::Build(ObjectOf(Box(size)), PhysicsDescription(), rng);
     const auto& s = o.contact_samples();
     EXPECT_GE(s.size(), 90u);
     EXPECT_LE(s.size(), 200u);
@@ -266,10 +266,10 @@ TEST(WorldObject, BoxContactSamplesIncludeCornersAndEdges) {
 }
 
 TEST(WorldObject, CylinderAndSmoothContactSamplesLieOnTheSurface) {
-  for (const GeometrySpec& g : {Cylinder(0.5, 2), Cylinder(2, 0.1), Sphere(0.5), Ellipsoid(Vector3(1, 0.5, 0.2))}) {
+  for (const Geometry& g : {Cylinder(0.5, 2), Cylinder(2, 0.1), Sphere(0.5), Ellipsoid(Vector3(1, 0.5, 0.2))}) {
     SCOPED_TRACE(DescribeGeometry(g));
     Rng rng(1);
-    const ObjectModel o = ObjectModel::Build(ObjectOf(g), PhysicsSpec(), rng);
+    const ObjectModel o = ObjectModel::Build(ObjectOf(g), PhysicsDescription(), rng);
     EXPECT_GE(o.contact_samples().size(), 50u);
     EXPECT_LE(o.contact_samples().size(), 500u);
     for (const auto& p : o.contact_samples()) {
@@ -283,38 +283,38 @@ TEST(WorldObject, CylinderAndSmoothContactSamplesLieOnTheSurface) {
 
 TEST(WorldObject, InertiaOfPrimitives) {
   Rng rng(1);
-  ObjectSpec box = ObjectOf(Box(Vector3(1, 2, 3)));
+  ObjectDescription box = ObjectOf(Box(Vector3(1, 2, 3)));
   box.mass = 2.0;
-  const Matrix6 mb = ObjectModel::Build(box, PhysicsSpec(), rng).properties().inertia;
+  const Matrix6 mb = ObjectModel::Build(box, PhysicsDescription(), rng).properties().inertia;
   Vector6 expected;
   expected << 2, 2, 2, 2.0 / 12 * (4 + 9), 2.0 / 12 * (1 + 9), 2.0 / 12 * (1 + 4);
   EXPECT_TRUE(mb.isApprox(Matrix6(expected.asDiagonal()), 1e-12)) << mb;
-  ObjectSpec cyl = ObjectOf(Cylinder(0.5, 2));
+  ObjectDescription cyl = ObjectOf(Cylinder(0.5, 2));
   cyl.mass = 3.0;
-  const Matrix6 mc = ObjectModel::Build(cyl, PhysicsSpec(), rng).properties().inertia;
+  const Matrix6 mc = ObjectModel::Build(cyl, PhysicsDescription(), rng).properties().inertia;
   expected << 3, 3, 3, 3 * (3 * 0.25 + 4) / 12, 3 * (3 * 0.25 + 4) / 12, 3 * 0.25 / 2;
   EXPECT_TRUE(mc.isApprox(Matrix6(expected.asDiagonal()), 1e-12)) << mc;
-  ObjectSpec ell = ObjectOf(Ellipsoid(Vector3(1, 2, 3)));
+  ObjectDescription ell = ObjectOf(Ellipsoid(Vector3(1, 2, 3)));
   ell.mass = 0.5;
-  const Matrix6 me = ObjectModel::Build(ell, PhysicsSpec(), rng).properties().inertia;
+  const Matrix6 me = ObjectModel::Build(ell, PhysicsDescription(), rng).properties().inertia;
   expected << 0.5, 0.5, 0.5, 0.1 * (4 + 9), 0.1 * (1 + 9), 0.1 * (1 + 4);
   EXPECT_TRUE(me.isApprox(Matrix6(expected.asDiagonal()), 1e-12)) << me;
   // A given inertia is used as it is.
   Matrix6 given = Matrix6::Identity() * 7;
   box.inertia = given;
-  EXPECT_EQ(ObjectModel::Build(box, PhysicsSpec(), rng).properties().inertia, given);
+  EXPECT_EQ(ObjectModel::Build(box, PhysicsDescription(), rng).properties().inertia, given);
 }
 
 TEST(WorldObject, InertiaOfAClosedMeshMatchesTheShape) {
   const auto dir = TempDir("inertia");
   WriteObj(TessellatePrimitive(Box(Vector3(1, 2, 3))), dir / "box.obj");
   Rng rng(1);
-  ObjectSpec spec = ObjectOf(Mesh((dir / "box.obj").string(), 1.0));
+  ObjectDescription spec = ObjectOf(Mesh((dir / "box.obj").string(), 1.0));
   spec.mass = 2.0;
-  const ObjectModel o = ObjectModel::Build(spec, PhysicsSpec(), rng);
-  ObjectSpec prim = ObjectOf(Box(Vector3(1, 2, 3)));
+  const ObjectModel o = ObjectModel::Build(spec, PhysicsDescription(), rng);
+  ObjectDescription prim = ObjectOf(Box(Vector3(1, 2, 3)));
   prim.mass = 2.0;
-  const Matrix6 expected = ObjectModel::Build(prim, PhysicsSpec(), rng).properties().inertia;
+  const Matrix6 expected = ObjectModel::Build(prim, PhysicsDescription(), rng).properties().inertia;
   EXPECT_LT((o.properties().inertia - expected).norm(), 1e-12) << o.properties().inertia;
   EXPECT_EQ(o.center(), Vector3::Zero());
   // Offset by (1, 0, 0): the parallel-axis terms and the coupling of the spatial inertia about the object frame.
@@ -322,7 +322,7 @@ TEST(WorldObject, InertiaOfAClosedMeshMatchesTheShape) {
   for (auto& v : shifted.vertices) v += Vector3(1, 0, 0);
   WriteObj(shifted, dir / "shifted.obj");
   spec.geometry = Mesh((dir / "shifted.obj").string(), 1.0);
-  const ObjectModel s = ObjectModel::Build(spec, PhysicsSpec(), rng);
+  const ObjectModel s = ObjectModel::Build(spec, PhysicsDescription(), rng);
   const Matrix6& m = s.properties().inertia;
   EXPECT_NEAR(m(3, 3), expected(3, 3), 1e-12);
   EXPECT_NEAR(m(4, 4), expected(4, 4) + 2.0, 1e-12);
@@ -337,15 +337,15 @@ TEST(WorldObject, InertiaOfAClosedMeshMatchesTheShape) {
   open.triangles.pop_back();
   WriteObj(open, dir / "open.obj");
   spec.geometry = Mesh((dir / "open.obj").string(), 1.0);
-  EXPECT_LT((ObjectModel::Build(spec, PhysicsSpec(), rng).properties().inertia - expected).norm(), 1e-12);
+  EXPECT_LT((ObjectModel::Build(spec, PhysicsDescription(), rng).properties().inertia - expected).norm(), 1e-12);
 }
 
 TEST(WorldObject, PropertiesComeFromTheSpecAndPhysics) {
-  PhysicsSpec physics;
+  PhysicsDescription physics;
   physics.robot_friction = 0.9;
   physics.environment_friction = 0.1;
   physics.weight << 0, 0, -9.81, 0, 0, 0;
-  ObjectSpec spec = ObjectOf(Box(Vector3(1, 1, 1)));
+  ObjectDescription spec = ObjectOf(Box(Vector3(1, 1, 1)));
   spec.mass = 1.5;
   Rng rng(1);
   const ObjectModel o = ObjectModel::Build(spec, physics, rng);
@@ -353,7 +353,7 @@ TEST(WorldObject, PropertiesComeFromTheSpecAndPhysics) {
   EXPECT_EQ(o.properties().robot_friction, 0.9);
   EXPECT_EQ(o.properties().environment_friction, 0.1);
   EXPECT_EQ(o.properties().external_wrench_world, physics.weight);
-  EXPECT_EQ(o.geometry().kind, GeometrySpec::Kind::kBox);
+  EXPECT_EQ(o.geometry().kind, Geometry::Kind::kBox);
   EXPECT_EQ(o.mesh().triangles.size(), 12u);
   EXPECT_EQ(o.surface_points().size(), 100u);
 }
@@ -363,8 +363,8 @@ TEST(WorldObject, EveryOriginalMeshBuildsAnObject) {
   for (const std::string& file : MeshFilesUnder(tasks)) {
     SCOPED_TRACE(file);
     Rng rng(1);
-    ObjectSpec spec = ObjectOf(Mesh(file, 0.5), 80);
-    const ObjectModel o = ObjectModel::Build(spec, PhysicsSpec(), rng);
+    ObjectDescription spec = ObjectOf(Mesh(file, 0.5), 80);
+    const ObjectModel o = ObjectModel::Build(spec, PhysicsDescription(), rng);
     EXPECT_EQ(o.surface_points().size(), 80u);
     EXPECT_GE(o.contact_samples().size(), 300u);
     EXPECT_LE(o.contact_samples().size(), 1000u);
@@ -381,7 +381,7 @@ TEST(WorldObject, EveryOriginalMeshBuildsAnObject) {
     const std::string csv = file.substr(0, file.size() - 4) + ".csv";
     if (std::ifstream(csv).good()) {
       spec.surface_points_file = csv;
-      EXPECT_GT(ObjectModel::Build(spec, PhysicsSpec(), rng).surface_points().size(), 0u);
+      EXPECT_GT(ObjectModel::Build(spec, PhysicsDescription(), rng).surface_points().size(), 0u);
     }
   }
 }

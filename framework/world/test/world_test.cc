@@ -1,7 +1,6 @@
-#include "world/world.h"
+#include "dexplan/world/world.h"
 
 #include <atomic>
-#include <fstream>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -13,8 +12,8 @@ namespace {
 
 using namespace dexplan::test;
 
-TaskSpec BoxTask(double threshold = 0.02) {
-  TaskSpec task;
+WorldDescription BoxTask(double threshold = 0.02) {
+  WorldDescription task;
   task.object.geometry = Box(Vector3(1, 1, 1));
   task.object.surface_points = 60;
   task.environment = {Table(), Body(Box(Vector3(1, 10, 10)), Vector3(-1.0, 0, 5.0))};
@@ -28,7 +27,7 @@ TEST(WorldView, BuildsTheObjectAndTheEnvironmentOfATask) {
   Rng rng(1);
   const auto world = World::Build(BoxTask(0.05), rng);
   EXPECT_EQ(world->environment().size(), 2u);
-  EXPECT_EQ(world->object().geometry().kind, GeometrySpec::Kind::kBox);
+  EXPECT_EQ(world->object().geometry().kind, Geometry::Kind::kBox);
   EXPECT_DOUBLE_EQ(world->contact_options().threshold, 0.05);
   const WorldView& view = *world;
   EXPECT_EQ(view.ObjectSurfacePoints().size(), 60u);
@@ -65,7 +64,7 @@ TEST(WorldView, AMeshObjectCollidesThroughItsBvh) {
   TriangleMesh m = TessellatePrimitive(Cylinder(0.5, 1.0), 64);
   for (auto& v : m.vertices) v += Vector3(0, 0, 0.5);  // the mesh's frame is at its bottom
   WriteObj(m, dir / "can.obj");
-  TaskSpec task = BoxTask();
+  WorldDescription task = BoxTask();
   task.object.geometry = Mesh((dir / "can.obj").string(), 1.0);
   Rng rng(1);
   const auto world = World::Build(task, rng);
@@ -81,29 +80,12 @@ TEST(WorldView, AMeshObjectCollidesThroughItsBvh) {
   for (const auto& c : contacts) EXPECT_NEAR(c.position.z(), 0.0, 1e-12);
 }
 
-TEST(WorldView, BuildsFromATaskFile) {
-  const auto dir = TempDir("world_task_file");
-  WriteObj(TessellatePrimitive(Box(Vector3(1, 1, 1))), dir / "cube.obj");
-  std::ofstream(dir / "task.yaml") << "object: {mesh: {file: cube.obj, scale: 2}, surface_points: 30}\n"
-                                      "environment: [{box: {size: [10, 10, 1], at: [0, 0, -0.5]}}]\n"
-                                      "physics: {contact_threshold: 0.05}\n"
-                                      "robot: {plugin: r}\nmechanics: {plugin: m}\ntask: {plugin: t}\n"
-                                      "start: [0, 0, 1, 0, 0, 0, 1]\ngoal: [0, 0, 1, 0, 0, 0, 1]\n";
-  const TaskSpec task = LoadTaskFile((dir / "task.yaml").string());
-  Rng rng(1);
-  const auto world = World::Build(task, rng);
-  EXPECT_EQ(world->ObjectSurfacePoints().size(), 30u);
-  EXPECT_DOUBLE_EQ(world->contact_options().threshold, 0.05);
-  EXPECT_EQ(world->EnvironmentContacts(At(Vector3(0, 0, 1.04))).size(), 4u);
-  EXPECT_TRUE(world->EnvironmentContacts(At(Vector3(0, 0, 1.06))).empty());
-}
-
 TEST(WorldView, ConcurrentQueriesGiveTheSameResults) {
   const auto dir = TempDir("world_threads");
   WriteObj(TessellatePrimitive(Ellipsoid(Vector3(0.3, 0.2, 0.4)), 24), dir / "blob.obj");
-  for (const GeometrySpec& g : {Box(Vector3(1, 1, 1)), Cylinder(0.4, 1.0), Sphere(0.5),
+  for (const Geometry& g : {Box(Vector3(1, 1, 1)), Cylinder(0.4, 1.0), Sphere(0.5),
                                 Mesh((dir / "blob.obj").string(), 1.0)}) {
-    TaskSpec task = BoxTask();
+    WorldDescription task = BoxTask();
     task.object.geometry = g;
     task.environment.push_back(Body(Mesh((dir / "blob.obj").string(), 1.0), Vector3(0.6, 0.6, 0.3)));
     task.environment.push_back(Body(Ellipsoid(Vector3(0.3, 0.2, 0.4)), Vector3(0.6, -0.6, 0.3)));

@@ -11,57 +11,57 @@
 
 #include <gtest/gtest.h>
 
-#include "config/task_file.h"
+#include "dexplan/world/description.h"
 #include "dexplan/sdk/types.h"
-#include "world/geometry.h"
+#include "dexplan/world/geometry.h"
 
 namespace dexplan {
 namespace test {
 
 constexpr double kPi = 3.14159265358979323846;
 
-inline GeometrySpec Box(const Vector3& size) {
-  GeometrySpec g;
-  g.kind = GeometrySpec::Kind::kBox;
+inline Geometry Box(const Vector3& size) {
+  Geometry g;
+  g.kind = Geometry::Kind::kBox;
   g.size = size;
   return g;
 }
-inline GeometrySpec Cylinder(double radius, double height) {
-  GeometrySpec g;
-  g.kind = GeometrySpec::Kind::kCylinder;
+inline Geometry Cylinder(double radius, double height) {
+  Geometry g;
+  g.kind = Geometry::Kind::kCylinder;
   g.size = Vector3(radius, radius, height);
   return g;
 }
-inline GeometrySpec Sphere(double radius) {
-  GeometrySpec g;
-  g.kind = GeometrySpec::Kind::kSphere;
+inline Geometry Sphere(double radius) {
+  Geometry g;
+  g.kind = Geometry::Kind::kSphere;
   g.size = Vector3::Constant(radius);
   return g;
 }
-inline GeometrySpec Ellipsoid(const Vector3& axes) {
-  GeometrySpec g;
-  g.kind = GeometrySpec::Kind::kEllipsoid;
+inline Geometry Ellipsoid(const Vector3& axes) {
+  Geometry g;
+  g.kind = Geometry::Kind::kEllipsoid;
   g.size = axes;
   return g;
 }
-inline GeometrySpec Mesh(const std::string& file, double scale) {
-  GeometrySpec g;
-  g.kind = GeometrySpec::Kind::kMesh;
+inline Geometry Mesh(const std::string& file, double scale) {
+  Geometry g;
+  g.kind = Geometry::Kind::kMesh;
   g.size = Vector3::Constant(scale);
   g.mesh_file = file;
   return g;
 }
 
-inline EnvironmentBodySpec Body(const GeometrySpec& g, const Vector3& at,
+inline EnvironmentBody Body(const Geometry& g, const Vector3& at,
                                 const Eigen::Quaterniond& q = Eigen::Quaterniond::Identity()) {
-  EnvironmentBodySpec b;
+  EnvironmentBody b;
   b.geometry = g;
   b.pose = Pose(at, q);
   return b;
 }
 
 /// A 10 x 10 x 1 table whose top is the plane z = 0.
-inline EnvironmentBodySpec Table() { return Body(Box(Vector3(10, 10, 1)), Vector3(0, 0, -0.5)); }
+inline EnvironmentBody Table() { return Body(Box(Vector3(10, 10, 1)), Vector3(0, 0, -0.5)); }
 
 inline Eigen::Quaterniond AxisAngle(double degrees, const Vector3& axis) {
   return Eigen::Quaterniond(Eigen::AngleAxisd(degrees * kPi / 180.0, axis.normalized()));

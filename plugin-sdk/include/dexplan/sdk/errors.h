@@ -98,6 +98,9 @@ DEXPLAN_SDK_API std::string SuggestNearest(const std::string& wrong, const std::
 DEXPLAN_SDK_API std::vector<std::string> NearestNames(const std::string& wrong, const std::vector<std::string>& candidates,
                                                       std::size_t count);
 
+/// A number for a message, as a stream writes it by default: "0.05", "1e+06", "120".
+DEXPLAN_SDK_API std::string NumberText(double value);
+
 /// "a, b, c".
 DEXPLAN_SDK_API std::string JoinNames(const std::vector<std::string>& names, const std::string& separator = ", ");
 

@@ -1,5 +1,0 @@
-add_executable(dexplan_bench_tests results_test.cc report_test.cc suite_test.cc)
-target_link_libraries(dexplan_bench_tests PRIVATE dexplan_framework GTest::gtest GTest::gtest_main)
-target_compile_definitions(dexplan_bench_tests PRIVATE DEXPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-dexplan_warnings(dexplan_bench_tests)
-gtest_discover_tests(dexplan_bench_tests DISCOVERY_TIMEOUT 60)

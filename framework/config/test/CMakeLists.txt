@@ -1,4 +1,0 @@
-add_executable(dexplan_config_tests yaml_config_test.cc task_file_test.cc hidex_import_test.cc)
-target_link_libraries(dexplan_config_tests PRIVATE dexplan_framework GTest::gtest GTest::gtest_main)
-dexplan_warnings(dexplan_config_tests)
-gtest_discover_tests(dexplan_config_tests DISCOVERY_TIMEOUT 60)

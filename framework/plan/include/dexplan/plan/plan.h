@@ -1,0 +1,116 @@
+#pragma once
+/// @file
+/// A manipulation plan as dexplan writes it: every step of the object's motion with its environment contacts and
+/// mode, where the fingers are, when they relocate, the contact forces, the robot's joints, and how the plan was
+/// found.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "dexplan/sdk/config.h"
+#include "dexplan/sdk/robot.h"
+#include "dexplan/sdk/task.h"
+#include "dexplan/sdk/types.h"
+
+namespace dexplan {
+
+/// Where each finger touches: the index of an object surface point, or -1 for a finger not in contact.
+using Placement = std::vector<int>;
+
+/// The reward of one Level-1 iteration (0 when its rollout reached no plan), and the best so far.
+struct RewardSample {
+  int iteration = 0;
+  double reward = 0.0;
+  double best_reward = 0.0;
+  double seconds = 0.0;  ///< since the start of the search
+};
+
+/// What the search did to find a plan: its counts and timings, recorded in plan.json.
+struct SearchStats {
+  double time_to_first_plan_s = -1.0;
+  double total_time_s = 0.0;
+  int level1_iterations = 0;
+  int level1_nodes = 0;
+  int rrt_nodes = 0;
+  int level2_searches = 0;
+  bool stopped_by_budget = false;
+  /// One sample per Level-1 iteration, in order.
+  std::vector<RewardSample> reward_history;
+};
+
+struct PluginRecord {
+  std::string kind;
+  std::string id;
+  std::string version;
+  Config config;
+};
+
+/// How the fingers travel at one relocation step, from the robot's relocation planner.
+struct RelocationMotion {
+  int step = -1;  ///< the relocation step (its contacts are the new ones; the step before holds the old ones)
+  RelocationPath path;
+};
+
+/// The joint trajectory that executes a plan, from the robot's joint export: one row per plan step (fingers on
+/// their contacts, pushed in by the contact-force offset), and before each relocation step the rows of the
+/// fingers travelling to their new contacts.
+struct ExecutionTrajectory {
+  JointTrajectory joints;
+  std::vector<int> steps;         ///< the plan step each row belongs to
+  std::vector<bool> travelling;   ///< the row is a relocation waypoint (a finger between contacts)
+  bool empty() const { return joints.positions.empty(); }
+};
+
+struct Plan {
+  // How it was made.
+  std::string dexplan_version;
+  std::string sdk_version;
+  std::string task_file;
+  std::uint64_t seed = 0;
+  double time_budget_s = 0.0;
+  std::vector<PluginRecord> plugins;
+
+  // The problem.
+  int num_fingers = 0;
+  Pose start;
+  Pose goal;
+  double goal_threshold = 0.0;
+  double translation_weight = 1.0;
+  double rotation_weight = 1.0;
+
+  // The plan: one entry per step, in order. A relocation step keeps the object where the previous step left it
+  // and changes the robot contacts.
+  bool found = false;
+  std::vector<PlanStep> steps;
+  std::vector<Placement> placements;  ///< surface point index per finger, per step
+  std::vector<int> timesteps;         ///< the Level-2 timestep each step belongs to
+  JointTrajectory joints;             ///< robot joint values per step (empty when the robot has none)
+  std::vector<double> step_times;     ///< seconds from the start per step, where a Level-3 optimizer timed the plan
+  std::vector<RelocationMotion> relocation_motions;  ///< per relocation step, for robots with a relocation planner
+  ExecutionTrajectory execution;      ///< for robots with a joint export
+
+  // How good it is.
+  Features level1_features;
+  Features level2_features;
+  double level1_reward = 0.0;
+  double level2_reward = 0.0;
+  int relocations = 0;
+  int environment_contact_changes = 0;
+
+  // The search (not part of the plan's content: timings differ between runs).
+  SearchStats stats;
+  std::string optimizer_message;
+};
+
+/// The fingers' contacts just before step `i` (none before the first step).
+RobotContacts ContactsBefore(const Plan& plan, std::size_t i);
+
+/// The relocation paths of every relocation step of `plan`, from the robot's planner (empty when it has none).
+std::vector<RelocationMotion> PlanRelocationMotions(const Robot& robot, const WorldView& world, const Plan& plan);
+
+/// The execution trajectory of `plan` with its relocation motions, from the robot's joint export (empty when it
+/// has none).
+ExecutionTrajectory ExportExecution(const Robot& robot, const Plan& plan);
+
+}  // namespace dexplan

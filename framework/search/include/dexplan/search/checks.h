@@ -1,0 +1,114 @@
+#pragma once
+/// @file
+/// The feasibility checks of the search (appendix II-A.3, II-B.3, II-C.2): robot reachability and collision,
+/// task mechanics of a step, the finger-relocation check, and sampling candidate robot contacts on the object
+/// surface. They go through the plugin interfaces only.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dexplan/sdk/mechanics.h"
+#include "dexplan/sdk/random.h"
+#include "dexplan/sdk/robot.h"
+#include "dexplan/sdk/task.h"
+#include "dexplan/sdk/world.h"
+#include "dexplan/plan/plan.h"
+
+namespace dexplan {
+
+
+/// "3,-1,17" (for keys and messages).
+std::string PlacementKey(const Placement& placement);
+
+/// How candidate robot contacts are drawn (algorithm.md 6.5, both samplers in one): each finger keeps its
+/// previous point with keep_probability while that point stays reachable, else touches a random reachable point
+/// with active_probability, else stays free; no two fingers share a point.
+struct ContactSampling {
+  double active_probability = 0.9;
+  double keep_probability = 0.7;
+  /// Candidates drawn per feasibility check (SELECT-CONTACT-MODES, Level 2 actions).
+  int candidates = 100;
+};
+
+/// The plugins and the world as the search uses them.
+class FeasibilityChecker {
+ public:
+  FeasibilityChecker(const WorldView& world, const ObjectProperties& object, const Robot& robot,
+                     const Mechanics& mechanics, const Task& task, ContactSampling sampling = {});
+
+  const WorldView& world() const { return world_; }
+  const Robot& robot() const { return robot_; }
+  const Mechanics& mechanics() const { return mechanics_; }
+  const Task& task() const { return task_; }
+  const ObjectProperties& object() const { return object_; }
+  int num_fingers() const { return num_fingers_; }
+  const std::vector<ContactPoint>& surface_points() const { return world_.ObjectSurfacePoints(); }
+
+  RobotContacts ToRobotContacts(const Placement& placement) const;
+  bool IsEmpty(const Placement& placement) const;
+
+  /// The robot can hold these contacts at this pose: reachable, and not colliding with the world.
+  bool RobotHolds(const Pose& pose, const Placement& placement) const;
+
+  /// The task mechanics allow the object at `pose` to move by `twist` with these environment contacts in `mode`
+  /// and this robot placement.
+  bool MechanicsAllow(const Pose& pose, const Twist& twist, const std::vector<ContactPoint>& environment,
+                      const ContactMode& mode, const Placement& placement, MechanicsResult* forces = nullptr) const;
+
+  /// RobotHolds and MechanicsAllow.
+  bool StepFeasible(const Pose& pose, const Twist& twist, const std::vector<ContactPoint>& environment,
+                    const ContactMode& mode, const Placement& placement) const;
+
+  /// The finger-relocation check: going from `before` to `after` with the object still at `pose`, the fingers
+  /// present throughout (those that stay, and newly placed ones, which can be put down before any is lifted) and
+  /// the environment contacts hold the object at rest; the robot can reach and hold `after`; and where the robot
+  /// has a relocation planner, it finds a path.
+  bool RelocationFeasible(const Pose& pose, const std::vector<ContactPoint>& environment, const Placement& before,
+                          const Placement& after) const;
+
+  /// A candidate placement near `previous` (see ContactSampling), with its equation-5 weight from the task.
+  Placement SampleContacts(const Pose& pose, const std::vector<ContactPoint>& environment, const Placement& previous,
+                           Rng& rng, double* weight = nullptr) const;
+  /// The same, with the reachable surface points of each finger at `pose` precomputed (ReachablePoints).
+  Placement SampleContacts(const Pose& pose, const std::vector<std::vector<int>>& reachable,
+                           const std::vector<ContactPoint>& environment, const Placement& previous, Rng& rng,
+                           double* weight = nullptr) const;
+  /// The reachable surface points of each finger at a pose (sorted).
+  std::vector<std::vector<int>> ReachablePoints(const Pose& pose) const;
+
+  /// The first of up to `sampling.candidates` sampled placements that makes the step feasible (and, with
+  /// `relocation_from`, is reachable from those contacts by a valid relocation), or nothing. `previous` biases the
+  /// sampling towards keeping contacts.
+  std::optional<Placement> FindFeasibleContacts(const Pose& pose, const Twist& twist,
+                                                const std::vector<ContactPoint>& environment, const ContactMode& mode,
+                                                const Placement& previous, Rng& rng,
+                                                const Placement* relocation_from = nullptr) const;
+
+  const ContactSampling& sampling() const { return sampling_; }
+
+  /// Counters, for the run summary.
+  struct Counters {
+    std::uint64_t mechanics_calls = 0;
+    std::uint64_t robot_calls = 0;
+  };
+  const Counters& counters() const { return counters_; }
+
+ private:
+  /// These contacts and the environment hold the object still at pose (a relocation's check).
+  bool HeldStill(const Pose& pose, const std::vector<ContactPoint>& environment, const Placement& placement) const;
+
+  const WorldView& world_;
+  ObjectProperties object_;
+  const Robot& robot_;
+  const Mechanics& mechanics_;
+  const Task& task_;
+  ContactSampling sampling_;
+  int num_fingers_;
+  bool has_relocation_planner_;
+  bool has_contact_sampler_;
+  mutable Counters counters_;
+};
+
+}  // namespace dexplan

@@ -1,0 +1,62 @@
+#pragma once
+/// @file
+/// One planning problem made ready: the world of a task and the feasibility checks over its plugins, and the
+/// steps `dexplan plan` and `dexplan verify` take with them (search, Level-3 optimisation, plan building,
+/// verification). The world is built from the task's seed, so that a plan and its verification see the same
+/// surface points.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dexplan/config/task_file.h"
+#include "dexplan/plan/plan.h"
+#include "dexplan/plan/verify.h"
+#include "dexplan/search/planner.h"
+#include "dexplan/session/task_plugins.h"
+#include "dexplan/world/world.h"
+
+namespace dexplan {
+
+class PlanningSetup {
+ public:
+  /// Builds the world of `task` and the checks over `plugins` (which must outlive the setup).
+  /// @throws InputError / ConfigError for files or values the world cannot use.
+  static PlanningSetup Build(const TaskSpec& task, const TaskPlugins& plugins);
+
+  const World& world() const { return *world_; }
+  const FeasibilityChecker& checker() const { return *checker_; }
+
+  /// Searches within the task's time budget, builds the plan and, where the task names an optimizer, refines
+  /// it (Level 3); an optimised plan that fails verification is dropped for the search's own, with a message.
+  /// The plan's metadata (seed, budget, versions, the task file, the plugins with their configs) is filled in.
+  Plan MakePlan(const TaskSpec& task, const ProgressCallback& progress = {}) const;
+
+  VerifyReport Verify(const Plan& plan) const;
+
+  /// What VerifyAndWrite did with a plan.
+  struct Written {
+    bool ok = false;            ///< the plan verified, and its files are in the folder (WritePlanFiles)
+    VerifyReport report;
+    std::string rejected_file;  ///< when it failed verification: rejected-plan.json, where it was kept instead
+  };
+  /// Verifies a found plan and writes its files (plan.json, output.csv, execution.csv: WritePlanFiles) into
+  /// `folder` (created if needed). A plan that fails its own verification is a planner bug: it is kept as
+  /// rejected-plan.json for the report, never written as the plan. The page (plan.html) is the caller's to write,
+  /// where the viewer is built (dexplan/viewer/view.h).
+  Written VerifyAndWrite(const Plan& plan, const std::string& folder) const;
+
+ private:
+  PlanningSetup() = default;
+  const TaskPlugins* plugins_ = nullptr;
+  std::unique_ptr<World> world_;
+  std::unique_ptr<FeasibilityChecker> checker_;
+};
+
+/// What each plugin of a task is: kind, id, version and config (for plan.json and run records).
+std::vector<PluginRecord> PluginRecords(const TaskPlugins& plugins);
+
+/// The generator the world of a task is built with: a stream of its own, apart from the search's.
+Rng WorldRng(std::uint64_t seed);
+
+}  // namespace dexplan

@@ -1,0 +1,110 @@
+#include "dexplan/session/session.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "dexplan/sdk/version.h"
+#include "dexplan/plan/plan_io.h"
+#include "dexplan/search/build_plan.h"
+
+namespace dexplan {
+
+Rng WorldRng(std::uint64_t seed) { return Rng(seed ^ 0x5deece66dULL); }
+
+PlanningSetup PlanningSetup::Build(const TaskSpec& task, const TaskPlugins& plugins) {
+  PlanningSetup setup;
+  setup.plugins_ = &plugins;
+  Rng rng = WorldRng(task.search.seed);
+  setup.world_ = World::Build(task.world, rng);
+  setup.checker_ = std::make_unique<FeasibilityChecker>(*setup.world_, setup.world_->object().properties(),
+                                                        *plugins.robot, *plugins.mechanics, *plugins.task,
+                                                        task.search.sampling);
+  return setup;
+}
+
+Plan PlanningSetup::MakePlan(const TaskSpec& task, const ProgressCallback& progress) const {
+  const SearchOptions& options = task.search;
+  const Deadline deadline = Deadline::After(options.time_budget_s);
+  const SearchOutcome outcome = RunPlanner(*checker_, task.start, task.goal, options, deadline, progress);
+  Plan plan = BuildPlan(*checker_, outcome, task.goal, options.rrt.goal_threshold,
+                        options.rrt.motion.translation_weight, options.rrt.motion.rotation_weight);
+  plan.dexplan_version = DEXPLAN_FRAMEWORK_VERSION;
+  plan.sdk_version = DEXPLAN_SDK_VERSION_STRING;
+  plan.task_file = task.file;
+  plan.plugins = PluginRecords(*plugins_);
+  plan.seed = task.search.seed;
+  plan.time_budget_s = task.search.time_budget_s;
+  if (!plan.found || !plugins_->optimizer) return plan;
+
+  // Level 3: the optimizer refines the robot's motion along the plan; what it returns must still verify.
+  OptimizationProblem problem;
+  problem.steps = plan.steps;
+  problem.object = checker_->object();
+  problem.robot = plugins_->robot.get();
+  problem.mechanics = plugins_->mechanics.get();
+  problem.world = world_.get();
+  // What is left of the budget, and never less than a tenth of it: the plan is already found.
+  const double seconds = std::max(deadline.RemainingSeconds(), 0.1 * task.search.time_budget_s);
+  const OptimizationResult result = plugins_->optimizer->Optimize(problem, Deadline::After(seconds));
+  const std::string id = plugins_->optimizer->plugin_id();
+  if (!result.success) {
+    plan.optimizer_message = id + " failed (" + result.message + "); the plan is the search's own";
+    return plan;
+  }
+  if (result.steps.size() != plan.steps.size()) {
+    plan.optimizer_message = id + " returned " + std::to_string(result.steps.size()) + " steps for " +
+                             std::to_string(plan.steps.size()) + "; the plan is the search's own";
+    return plan;
+  }
+  Plan optimised = plan;
+  for (std::size_t i = 0; i < optimised.steps.size(); ++i) {
+    // The optimizer may move forces and joints; the contacts stay on the placements the search chose.
+    optimised.steps[i].environment_forces = result.steps[i].environment_forces;
+    optimised.steps[i].robot_forces = result.steps[i].robot_forces;
+    optimised.steps[i].object_pose = result.steps[i].object_pose;
+  }
+  if (!result.joints.positions.empty()) optimised.joints = result.joints;
+  optimised.step_times = result.times;
+  const VerifyReport report = Verify(optimised);
+  if (!report.ok) {
+    plan.optimizer_message = id + "'s result fails verification (" + report.Summary(3) + "); the plan is the search's own";
+    return plan;
+  }
+  optimised.optimizer_message = id + ": " + result.message;
+  return optimised;
+}
+
+VerifyReport PlanningSetup::Verify(const Plan& plan) const {
+  return VerifyPlan(plan, *world_, checker_->object(), *plugins_->robot, *plugins_->mechanics);
+}
+
+PlanningSetup::Written PlanningSetup::VerifyAndWrite(const Plan& plan, const std::string& folder) const {
+  Written w;
+  w.report = Verify(plan);
+  if (!w.report.ok) {
+    std::filesystem::create_directories(folder);
+    w.rejected_file = (std::filesystem::path(folder) / "rejected-plan.json").string();
+    WriteFileAtomically(w.rejected_file, PlanJsonText(plan));
+    return w;
+  }
+  WritePlanFiles(plan, folder);
+  w.ok = true;
+  return w;
+}
+
+std::vector<PluginRecord> PluginRecords(const TaskPlugins& plugins) {
+  std::vector<PluginRecord> records;
+  auto add = [&](const char* kind, const auto& p) {
+    if (!p) return;
+    const auto& library = p.get_deleter().library;
+    const PluginInfo* info = library ? library->Find(p->plugin_id()) : nullptr;
+    records.push_back({kind, p->plugin_id(), info ? info->version : "", p->config()});
+  };
+  add("robot", plugins.robot);
+  add("mechanics", plugins.mechanics);
+  add("task", plugins.task);
+  add("optimizer", plugins.optimizer);
+  return records;
+}
+
+}  // namespace dexplan

@@ -1,0 +1,27 @@
+#pragma once
+/// @file
+/// plan.html: one self-contained page that shows a plan (the scene in 3D, the fingers, contacts, forces and mode
+/// over time, and plots), working from file:// with no network. The page's script (framework/viewer/src, bundled
+/// at build time) is compiled into the library; this writes it with the plan and the scene's geometry.
+
+#include <string>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "dexplan/plan/plan.h"
+#include "dexplan/world/world.h"
+
+namespace dexplan {
+
+/// The data the page reads: {"title", "plan" (plan.json), "scene": {"object": {vertices, triangles},
+/// "environment": [{vertices, triangles, pose}], "finger_radius"}}. The finger radius is the robot config's
+/// `radius` where the robot has one (null otherwise).
+nlohmann::json ViewData(const Plan& plan, const World& world, const std::string& title);
+
+/// The whole page.
+std::string PlanHtml(const Plan& plan, const World& world, const std::string& title);
+
+/// Writes PlanHtml to `path`, whole or not at all.
+void WritePlanHtml(const Plan& plan, const World& world, const std::string& path);
+
+}  // namespace dexplan
