@@ -1,9 +1,10 @@
 # The plugin SDK: everything a plugin author depends on. Installed as the CMake package `dexplan_sdk`.
-set(DEXPLAN_SDK_VERSION_MAJOR 1)
-set(DEXPLAN_SDK_VERSION_MINOR 1)
+set(DEXPLAN_SDK_VERSION_MAJOR 2)
+set(DEXPLAN_SDK_VERSION_MINOR 0)
 set(DEXPLAN_SDK_VERSION_PATCH 0)
 set(DEXPLAN_SDK_VERSION ${DEXPLAN_SDK_VERSION_MAJOR}.${DEXPLAN_SDK_VERSION_MINOR}.${DEXPLAN_SDK_VERSION_PATCH})
 set(DEXPLAN_SDK_VERSION ${DEXPLAN_SDK_VERSION} PARENT_SCOPE)
+set(DEXPLAN_SDK_VERSION_MAJOR ${DEXPLAN_SDK_VERSION_MAJOR} PARENT_SCOPE)
 configure_file(include/dexplan/sdk/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/dexplan/sdk/version.h @ONLY)
 
 add_library(dexplan_sdk SHARED

@@ -99,7 +99,7 @@ set_tests_properties(conformance.names_the_stateful_sampler PROPERTIES
 # End to end: every task file in configs/ planned by the dexplan binary with the shipped plugins and the plan
 # verified again by `dexplan verify`; an unreachable goal ends within its budget; a seed reproduces its plan.
 if(DEXPLAN_BUILD_PLUGINS)
-  add_executable(dexplan_plan_verify_tests plan_verify_test.cc)
+  add_executable(dexplan_plan_verify_tests plan_verify_test.cc tolerances_test.cc)
   target_link_libraries(dexplan_plan_verify_tests PRIVATE dexplan_framework nlohmann_json::nlohmann_json GTest::gtest
                         GTest::gtest_main)
   target_compile_definitions(dexplan_plan_verify_tests PRIVATE DEXPLAN_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")

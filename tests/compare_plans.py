@@ -2,13 +2,14 @@
 """Compares the plans of two `dexplan bench` output folders run by run: the same plan.json, byte for byte, apart
 from what differs between runs of one seed or between versions.
 
-    compare_plans.py BEFORE_DIR AFTER_DIR [--ignore-versions] [--show N]
+    compare_plans.py BEFORE_DIR AFTER_DIR [--ignore-versions] [--tolerance REL] [--show N]
 
 Each run is runs/<group>/<seed>/plan.json in both folders. Before comparing, the `timings` block is dropped (it
 differs between runs of the same seed), and with --ignore-versions also `dexplan_version`, `sdk_version` and each
 plugin's `version` (they differ when a version is bumped). A run whose search stopped at its time budget in either
-folder is not comparable (where the clock stopped it decides the plan) and is counted apart. Exits 1 when any
-comparable pair differs, or a plan is in one folder only.
+folder is not comparable (where the clock stopped it decides the plan) and is counted apart. With --tolerance, a
+pair that differs only in numbers within that relative tolerance is counted apart as "equal within rounding", with
+the fields where it differs. Exits 1 when any comparable pair differs otherwise, or a plan is in one folder only.
 """
 import argparse
 import json
@@ -25,7 +26,7 @@ def plans(folder):
     return found
 
 
-def normalised(path, ignore_versions):
+def load(path, ignore_versions):
     with open(path) as f:
         plan = json.load(f)
     stopped = bool(plan.get("timings", {}).get("stopped_by_budget", False))
@@ -35,7 +36,23 @@ def normalised(path, ignore_versions):
         plan.pop("sdk_version", None)
         for p in plan.get("plugins", []):
             p.pop("version", None)
-    return json.dumps(plan, sort_keys=True, indent=1), stopped
+    return plan, stopped
+
+
+def rounding_only(a, b, tolerance, where, fields):
+    """True when a and b differ only in numbers within the relative tolerance; adds where they do to fields."""
+    if isinstance(a, dict) and isinstance(b, dict):
+        return a.keys() == b.keys() and all(rounding_only(a[k], b[k], tolerance, f"{where}.{k}", fields) for k in a)
+    if isinstance(a, list) and isinstance(b, list):
+        return len(a) == len(b) and all(rounding_only(x, y, tolerance, f"{where}[]", fields) for x, y in zip(a, b))
+    if isinstance(a, (int, float)) and isinstance(b, (int, float)) and not isinstance(a, bool):
+        if a == b:
+            return True
+        if abs(a - b) <= tolerance * max(abs(a), abs(b)):
+            fields.add(where)
+            return True
+        return False
+    return a == b
 
 
 def first_difference(a, b):
@@ -50,26 +67,36 @@ def main():
     parser.add_argument("before")
     parser.add_argument("after")
     parser.add_argument("--ignore-versions", action="store_true")
+    parser.add_argument("--tolerance", type=float, default=0.0, help="relative tolerance for 'equal within rounding'")
     parser.add_argument("--show", type=int, default=10, help="differences to print (default 10)")
     args = parser.parse_args()
 
     before, after = plans(args.before), plans(args.after)
-    same, differ, budget, only = [], [], [], []
+    same, differ, budget, only, rounding = [], [], [], [], []
+    rounding_fields = set()
     for run in sorted(set(before) | set(after)):
         if run not in before or run not in after:
             only.append(run)
             continue
-        a, stopped_a = normalised(before[run], args.ignore_versions)
-        b, stopped_b = normalised(after[run], args.ignore_versions)
+        plan_a, stopped_a = load(before[run], args.ignore_versions)
+        plan_b, stopped_b = load(after[run], args.ignore_versions)
+        a = json.dumps(plan_a, sort_keys=True, indent=1)
+        b = json.dumps(plan_b, sort_keys=True, indent=1)
+        fields = set()
         if stopped_a or stopped_b:
             budget.append(run)
         elif a == b:
             same.append(run)
+        elif args.tolerance > 0 and rounding_only(plan_a, plan_b, args.tolerance, "", fields):
+            rounding.append(run)
+            rounding_fields |= fields
         else:
             differ.append((run, first_difference(a, b)))
 
-    print(f"{len(same)} identical, {len(differ)} different, {len(budget)} stopped by the time budget (not "
-          f"comparable), {len(only)} in one folder only")
+    print(f"{len(same)} identical, {len(rounding)} equal within rounding, {len(differ)} different, {len(budget)} "
+          f"stopped by the time budget (not comparable), {len(only)} in one folder only")
+    if rounding:
+        print(f"  equal within rounding ({args.tolerance:g} relative) in: {', '.join(sorted(rounding_fields))}")
     for run, why in differ[: args.show]:
         print(f"  differs: {run}: {why}")
     for run in only[: args.show]:

@@ -129,6 +129,22 @@ TEST(PluginHost, WrongSdkMajorGetsAVersionTable) {
                 "_GLIBCXX_USE_CXX11_ABI, -fsanitize=address on one side only).");
 }
 
+// A plugin compiled against SDK headers where a struct that crosses the boundary has another layout (here
+// RelocationPath, with one more member) but the same SDK version: refused, naming the struct.
+TEST(PluginHost, AChangedStructIsRefusedByName) {
+  PluginHost host = HostOn(kBad + "/changed_layout");
+  const Caught c = Catch([&] { host.Create<Robot>("changed_layout", Config()); });
+  EXPECT_EQ(c.kind, ErrorKind::kAbiMismatch) << c.message;
+  const std::string lib = Canonical(kBad + "/changed_layout/libbad_changed_layout.so");
+  EXPECT_NE(c.message.find("cannot use plugin library " + lib + ": it was compiled with another layout of "
+                           "dexplan::RelocationPath than this dexplan"),
+            std::string::npos)
+      << c.message;
+  // Only the struct that changed is named.
+  EXPECT_EQ(c.message.find("dexplan::Pose"), std::string::npos) << c.message;
+  EXPECT_NE(c.message.find("Fix: rebuild the plugin against this dexplan SDK"), std::string::npos) << c.message;
+}
+
 TEST(PluginHost, AnotherEigenAlignmentGetsAFingerprintTable) {
   PluginHost host = HostOn(kBad + "/misaligned");
   const Caught c = Catch([&] { host.Create<Robot>("misaligned", Config()); });

@@ -88,35 +88,32 @@ PluginSpec PluginChoice(const std::string& id, Config config, const SourceLocati
   return p;
 }
 
-}  // namespace
+// The import under way: the folder (the files setup.yaml names are in it) and what it reads into, the task and the
+// notes.
+struct Import {
+  const std::string& folder;
+  ImportedTask& out;
 
-bool IsOriginalTaskFolder(const std::string& path) {
-  std::error_code ec;
-  return fs::is_directory(path, ec) && fs::is_regular_file(fs::path(path) / "setup.yaml", ec);
-}
+  // A note about the key or value at `at`, with its setup.yaml position.
+  void Note(const Config& at, const std::string& text) { out.notes.push_back(at.location().ToString() + ": " + text); }
 
-ImportedTask ImportOriginalTaskFolder(const std::string& folder) {
-  const fs::path setup = fs::path(folder) / "setup.yaml";
-  std::error_code ec;
-  if (!fs::is_regular_file(setup, ec)) throw InputError(folder + " has no setup.yaml");
-  const Config root_config = LoadYamlFile(setup.string());
-  Reader root(root_config, "");
-  ImportedTask out;
-  TaskSpec& t = out.task;
-  t.file = fs::weakly_canonical(setup, ec).string();
-  auto note = [&](const Config& at, const std::string& text) {
-    out.notes.push_back(at.location().ToString() + ": " + text);
-  };
-  auto file_in_folder = [&](Reader& r, const std::string& key) {
+  // The file that r's `key` names, relative to the folder; it must exist. Absolute.
+  std::string FileInFolder(Reader& r, const std::string& key) const {
     const std::string written = r.String(key);
     const fs::path p = fs::path(folder) / written;
+    std::error_code ec;
     if (!fs::is_regular_file(p, ec)) {
-      throw ConfigError(r.Get(key).location(), "file '" + written + "' (" + r.Path(key) + ") does not exist in " + folder);
+      throw ConfigError(r.Get(key).location(),
+                        "file '" + written + "' (" + r.Path(key) + ") does not exist in " + folder);
     }
     return fs::weakly_canonical(p, ec).string();
-  };
+  }
+};
 
-  // --- the object ---
+// The object: one of box_object, ellipsoid_object, cylinder_object and mesh_object, its surface points, and the
+// top-level keys about it (maximum_surface_contact_points, object_inertia).
+void ReadObject(Reader& root, Import& in) {
+  ObjectDescription& object = in.out.task.world.object;
   const char* object_keys[] = {"box_object", "ellipsoid_object", "cylinder_object", "mesh_object"};
   std::string object_key;
   for (const char* k : object_keys) {
@@ -128,9 +125,12 @@ ImportedTask ImportOriginalTaskFolder(const std::string& folder) {
       object_key = k;
     }
   }
-  if (object_key.empty()) throw ConfigError(root_config.location(), "setup.yaml has no object (box_object, ellipsoid_object, cylinder_object or mesh_object)");
+  if (object_key.empty()) {
+    throw ConfigError(root.node().location(),
+                      "setup.yaml has no object (box_object, ellipsoid_object, cylinder_object or mesh_object)");
+  }
   Reader obj = root.Child(object_key);
-  Geometry& g = t.world.object.geometry;
+  Geometry& g = object.geometry;
   g.where = obj.node().location();
   if (object_key == "box_object") {
     g.kind = Geometry::Kind::kBox;
@@ -144,64 +144,73 @@ ImportedTask ImportOriginalTaskFolder(const std::string& folder) {
     g.size = Vector3(r, r, obj.Number("height"));
   } else {
     g.kind = Geometry::Kind::kMesh;
-    g.mesh_file = file_in_folder(obj, "mesh_file");
+    g.mesh_file = in.FileInFolder(obj, "mesh_file");
     g.size = Vector3::Constant(obj.Number("scale"));
   }
   const std::string contact_file = obj.String("contact_file");
   if (contact_file != "none") {
-    t.world.object.surface_points_file = file_in_folder(obj, "contact_file");
+    object.surface_points_file = in.FileInFolder(obj, "contact_file");
   } else {
-    note(obj.Get("contact_file"), "'contact_file: none': surface points are sampled by area on the mesh, not taken "
-                                  "from its vertices");
+    in.Note(obj.Get("contact_file"), "'contact_file: none': surface points are sampled by area on the mesh, not "
+                                     "taken from its vertices");
   }
-  t.world.object.negate_normals = obj.Bool("negate_contact_normal", false);
+  object.negate_normals = obj.Bool("negate_contact_normal", false);
   if (obj.Has("disabled_normal_directions")) {
     for (const auto& d : obj.Get("disabled_normal_directions").AsVectorList()) {
-      if (d.size() != 3) throw ConfigError(obj.Get("disabled_normal_directions").location(), "each disabled direction has 3 numbers");
-      t.world.object.disabled_normal_directions.push_back(V3(d));
+      if (d.size() != 3) {
+        throw ConfigError(obj.Get("disabled_normal_directions").location(), "each disabled direction has 3 numbers");
+      }
+      object.disabled_normal_directions.push_back(V3(d));
     }
   }
-  for (const auto& k : obj.Unread()) note(obj.node().At(k), "'" + obj.Path(k) + "' is not used");
-  t.world.object.surface_points = static_cast<int>(root.Number("maximum_surface_contact_points"));
+  for (const auto& k : obj.Unread()) in.Note(obj.node().At(k), "'" + obj.Path(k) + "' is not used");
+  object.surface_points = static_cast<int>(root.Number("maximum_surface_contact_points"));
   if (root.Has("object_inertia")) {
     const Eigen::VectorXd m = root.Vector("object_inertia", 36);
     Matrix6 inertia;
     for (int c = 0; c < 6; ++c) {
       for (int r = 0; r < 6; ++r) inertia(r, c) = m[6 * c + r];  // column-major
     }
-    t.world.object.inertia = inertia;
-    t.world.object.mass = inertia(0, 0);
+    object.inertia = inertia;
+    object.mass = inertia(0, 0);
   }
+}
 
-  // --- the environment ---
-  if (root.Has("environment")) {
-    Reader env = root.Child("environment");
-    for (int i = 1; i <= 20; ++i) {
-      for (const char* kind : {"block", "ellipsoid", "cylinder"}) {
-        const std::string key = std::string(kind) + "_" + std::to_string(i);
-        if (!env.Has(key)) continue;
-        Reader b = env.Child(key);
-        EnvironmentBody body;
-        body.geometry.where = b.node().location();
-        body.pose.position = V3(b.Vector("location", 3));
-        if (std::string(kind) == "block") {
-          body.geometry.kind = Geometry::Kind::kBox;
-          body.geometry.size = V3(b.Vector("dimension", 3));
-        } else if (std::string(kind) == "ellipsoid") {
-          body.geometry.kind = Geometry::Kind::kEllipsoid;
-          body.geometry.size = V3(b.Vector("dimension", 3));
-        } else {
-          body.geometry.kind = Geometry::Kind::kCylinder;
-          const double r = b.Number("radius");
-          body.geometry.size = Vector3(r, r, b.Number("height"));
-        }
-        t.world.environment.push_back(body);
+// The environment: block_i, ellipsoid_i and cylinder_i (i = 1..20), in that order.
+void ReadEnvironment(Reader& root, Import& in) {
+  if (!root.Has("environment")) return;
+  Reader env = root.Child("environment");
+  for (int i = 1; i <= 20; ++i) {
+    for (const char* kind : {"block", "ellipsoid", "cylinder"}) {
+      const std::string key = std::string(kind) + "_" + std::to_string(i);
+      if (!env.Has(key)) continue;
+      Reader b = env.Child(key);
+      EnvironmentBody body;
+      body.geometry.where = b.node().location();
+      body.pose.position = V3(b.Vector("location", 3));
+      if (std::string(kind) == "block") {
+        body.geometry.kind = Geometry::Kind::kBox;
+        body.geometry.size = V3(b.Vector("dimension", 3));
+      } else if (std::string(kind) == "ellipsoid") {
+        body.geometry.kind = Geometry::Kind::kEllipsoid;
+        body.geometry.size = V3(b.Vector("dimension", 3));
+      } else {
+        body.geometry.kind = Geometry::Kind::kCylinder;
+        const double r = b.Number("radius");
+        body.geometry.size = Vector3(r, r, b.Number("height"));
       }
+      in.out.task.world.environment.push_back(body);
     }
-    for (const auto& k : env.Unread()) note(env.node().At(k), "'environment." + k + "' is not a block_i, ellipsoid_i or cylinder_i (i = 1..20) and is not used");
   }
+  for (const auto& k : env.Unread()) {
+    in.Note(env.node().At(k),
+            "'environment." + k + "' is not a block_i, ellipsoid_i or cylinder_i (i = 1..20) and is not used");
+  }
+}
 
-  // --- physics ---
+// Physics: the friction coefficients, the weight and the mechanics plugin (task_dynamics). Returns the
+// characteristic length, which the search's translation weight is scaled by.
+double ReadPhysics(Reader& root, TaskSpec& t) {
   const double characteristic_length = root.Number("characteristic_length", 1.0);
   t.world.physics.robot_friction = root.Number("robot_object_friction_coefficient");
   t.world.physics.environment_friction = root.Number("environment_object_friction_coefficient");
@@ -209,124 +218,131 @@ ImportedTask ImportOriginalTaskFolder(const std::string& folder) {
   const std::string dynamics = root.String("task_dynamics");
   if (dynamics != "quasistatic" && dynamics != "quasidynamic" && dynamics != "force_closure" && dynamics != "none") {
     throw ConfigError(root.Get("task_dynamics").location(),
-                      "'task_dynamics' is '" + dynamics + "'; dexplan knows quasistatic, quasidynamic, force_closure and none");
+                      "'task_dynamics' is '" + dynamics +
+                          "'; dexplan knows quasistatic, quasidynamic, force_closure and none");
   }
   t.mechanics = PluginChoice(dynamics, Config::Map(), root.Get("task_dynamics").location());
+  return characteristic_length;
+}
 
-  // --- the robot ---
-  if (root.Has("free_sphere_robot")) {
-    Reader r = root.Child("free_sphere_robot");
-    Config config = Config::Map();
-    const double fingers = r.Number("number_of_contacts");
-    config.Set("fingers", Config::Int(static_cast<std::int64_t>(fingers), r.Get("number_of_contacts").location()));
-    config.Set("radius", Config::Double(r.Number("radius"), r.Get("radius").location()));
-    config.Set("contact", Config::String(r.Bool("patch_contact", true) ? "patch" : "point"));
-    if (r.Has("workspace_limits")) {
-      Reader w = r.Child("workspace_limits");
-      Config boxes = Config::List();
-      for (int i = 1; i <= static_cast<int>(fingers); ++i) {
-        const std::string key = "box_" + std::to_string(i);
-        // A missing box is unlimited, as in the original.
-        boxes.Append(w.Has(key) ? Config::Vector(w.Vector(key, 6))
-                                : Config::Vector((Eigen::VectorXd(6) << -1000, 1000, -1000, 1000, -1000, 1000).finished()));
-      }
-      config.Set("workspaces", boxes);
-    }
-    if (r.Has("initial_contact_locations")) {
-      note(r.Get("initial_contact_locations"),
-           "'initial_contact_locations' is not used: the search places the first fingers itself (the original "
-           "ignored them too, algorithm.md 9.4)");
-    }
-    for (const auto& k : r.Unread()) note(r.node().At(k), "'free_sphere_robot." + k + "' is not used");
-    t.robot = PluginChoice("free_spheres", config, r.node().location());
-  } else if (root.Has("fixed_ddhand")) {
-    // The two-finger direct-drive hand (algorithm.md 8.3).
-    Reader r = root.Child("fixed_ddhand");
-    Config config = Config::Map();
-    config.Set("hand_pose", Config::Vector(r.Vector("hand_pose", 7), r.Get("hand_pose").location()));
-    config.Set("finger_type", Config::String(r.String("finger_type"), r.Get("finger_type").location()));
-    config.Set("scale", Config::Double(r.Number("scale"), r.Get("scale").location()));
-    if (r.Has("relocation_distance_to_surface")) {
-      config.Set("relocation_distance", Config::Double(r.Number("relocation_distance_to_surface"),
-                                                       r.Get("relocation_distance_to_surface").location()));
-    }
-    for (const char* key : {"calibration_location", "default_locations"}) {
-      if (r.Has(key)) {
-        note(r.Get(key), std::string("'fixed_ddhand.") + key + "' is not used: it placed the original's first two "
-                         "output rows; dexplan's execution.csv starts at the plan's first step");
-      }
-    }
-    if (r.Has("initial_contact_locations")) {
-      note(r.Get("initial_contact_locations"),
-           "'initial_contact_locations' is not used: the search places the first fingers itself (the original "
-           "ignored them too, algorithm.md 9.4)");
-    }
-    for (const auto& k : r.Unread()) note(r.node().At(k), "'fixed_ddhand." + k + "' is not used");
-    t.robot = PluginChoice("ddhand", config, r.node().location());
-  } else if (root.Has("delta_array")) {
-    // An array of delta robots (algorithm.md 8.2): one finger per robot.
-    Reader r = root.Child("delta_array");
-    Config config = Config::Map();
-    Reader locations = r.Child("locations");
-    Config list = Config::List();
-    for (int i = 1; locations.Has("robot_" + std::to_string(i)); ++i) {
-      const std::string key = "robot_" + std::to_string(i);
-      list.Append(Config::Vector(locations.Vector(key.c_str(), 3), locations.Get(key.c_str()).location()));
-    }
-    if (list.AsList().empty()) {
-      throw ConfigError(locations.node().location(), "'delta_array.locations' has no robot_1; give robot_1, robot_2, "
-                                                     "... as [x, y, z], the bottom centre of each workspace");
-    }
-    for (const auto& k : locations.Unread()) {
-      note(locations.node().At(k), "'delta_array.locations." + k + "' is not used: robots are read as robot_1, "
-                                   "robot_2, ... up to the first missing one");
-    }
-    config.Set("locations", list);
-    for (const char* key : {"finger_radius", "workspace_radius", "workspace_height"}) {
-      config.Set(key, Config::Double(r.Number(key), r.Get(key).location()));
-    }
-    config.Set("contact", Config::String(r.Bool("patch_contact", true) ? "patch" : "point"));
-    if (r.Has("initial_contact_locations")) {
-      note(r.Get("initial_contact_locations"),
-           "'initial_contact_locations' is not used: the search places the first fingers itself (the original "
-           "ignored them too, algorithm.md 9.4)");
-    }
-    for (const auto& k : r.Unread()) note(r.node().At(k), "'delta_array." + k + "' is not used");
-    t.robot = PluginChoice("delta_array", config, r.node().location());
-  } else {
-    throw ConfigError(root_config.location(), "setup.yaml has no robot (free_sphere_robot, fixed_ddhand or delta_array)");
+// Every robot's 'initial_contact_locations', when given, is noted as not used.
+void NoteInitialContactLocations(Reader& r, Import& in) {
+  if (r.Has("initial_contact_locations")) {
+    in.Note(r.Get("initial_contact_locations"),
+            "'initial_contact_locations' is not used: the search places the first fingers itself (the original "
+            "ignored them too, algorithm.md 9.4)");
   }
+}
 
-  // --- the task design ---
+// free_sphere_robot: the free_spheres plugin.
+PluginSpec ReadFreeSphereRobot(Reader r, Import& in) {
+  Config config = Config::Map();
+  const double fingers = r.Number("number_of_contacts");
+  config.Set("fingers", Config::Int(static_cast<std::int64_t>(fingers), r.Get("number_of_contacts").location()));
+  config.Set("radius", Config::Double(r.Number("radius"), r.Get("radius").location()));
+  config.Set("contact", Config::String(r.Bool("patch_contact", true) ? "patch" : "point"));
+  if (r.Has("workspace_limits")) {
+    Reader w = r.Child("workspace_limits");
+    Config boxes = Config::List();
+    for (int i = 1; i <= static_cast<int>(fingers); ++i) {
+      const std::string key = "box_" + std::to_string(i);
+      // A missing box is unlimited, as in the original.
+      boxes.Append(w.Has(key)
+                       ? Config::Vector(w.Vector(key, 6))
+                       : Config::Vector((Eigen::VectorXd(6) << -1000, 1000, -1000, 1000, -1000, 1000).finished()));
+    }
+    config.Set("workspaces", boxes);
+  }
+  NoteInitialContactLocations(r, in);
+  for (const auto& k : r.Unread()) in.Note(r.node().At(k), "'free_sphere_robot." + k + "' is not used");
+  return PluginChoice("free_spheres", config, r.node().location());
+}
+
+// fixed_ddhand: the two-finger direct-drive hand (algorithm.md 8.3), the ddhand plugin.
+PluginSpec ReadDdhand(Reader r, Import& in) {
+  Config config = Config::Map();
+  config.Set("hand_pose", Config::Vector(r.Vector("hand_pose", 7), r.Get("hand_pose").location()));
+  config.Set("finger_type", Config::String(r.String("finger_type"), r.Get("finger_type").location()));
+  config.Set("scale", Config::Double(r.Number("scale"), r.Get("scale").location()));
+  if (r.Has("relocation_distance_to_surface")) {
+    config.Set("relocation_distance", Config::Double(r.Number("relocation_distance_to_surface"),
+                                                     r.Get("relocation_distance_to_surface").location()));
+  }
+  for (const char* key : {"calibration_location", "default_locations"}) {
+    if (r.Has(key)) {
+      in.Note(r.Get(key), std::string("'fixed_ddhand.") + key + "' is not used: it placed the original's first two "
+                          "output rows; dexplan's execution.csv starts at the plan's first step");
+    }
+  }
+  NoteInitialContactLocations(r, in);
+  for (const auto& k : r.Unread()) in.Note(r.node().At(k), "'fixed_ddhand." + k + "' is not used");
+  return PluginChoice("ddhand", config, r.node().location());
+}
+
+// delta_array: an array of delta robots (algorithm.md 8.2), one finger per robot, the delta_array plugin.
+PluginSpec ReadDeltaArray(Reader r, Import& in) {
+  Config config = Config::Map();
+  Reader locations = r.Child("locations");
+  Config list = Config::List();
+  for (int i = 1; locations.Has("robot_" + std::to_string(i)); ++i) {
+    const std::string key = "robot_" + std::to_string(i);
+    list.Append(Config::Vector(locations.Vector(key.c_str(), 3), locations.Get(key.c_str()).location()));
+  }
+  if (list.AsList().empty()) {
+    throw ConfigError(locations.node().location(), "'delta_array.locations' has no robot_1; give robot_1, robot_2, "
+                                                   "... as [x, y, z], the bottom centre of each workspace");
+  }
+  for (const auto& k : locations.Unread()) {
+    in.Note(locations.node().At(k), "'delta_array.locations." + k + "' is not used: robots are read as robot_1, "
+                                    "robot_2, ... up to the first missing one");
+  }
+  config.Set("locations", list);
+  for (const char* key : {"finger_radius", "workspace_radius", "workspace_height"}) {
+    config.Set(key, Config::Double(r.Number(key), r.Get(key).location()));
+  }
+  config.Set("contact", Config::String(r.Bool("patch_contact", true) ? "patch" : "point"));
+  NoteInitialContactLocations(r, in);
+  for (const auto& k : r.Unread()) in.Note(r.node().At(k), "'delta_array." + k + "' is not used");
+  return PluginChoice("delta_array", config, r.node().location());
+}
+
+// The robot: the first of free_sphere_robot, fixed_ddhand and delta_array that is given.
+void ReadRobot(Reader& root, Import& in) {
+  PluginSpec& robot = in.out.task.robot;
+  if (root.Has("free_sphere_robot")) {
+    robot = ReadFreeSphereRobot(root.Child("free_sphere_robot"), in);
+  } else if (root.Has("fixed_ddhand")) {
+    robot = ReadDdhand(root.Child("fixed_ddhand"), in);
+  } else if (root.Has("delta_array")) {
+    robot = ReadDeltaArray(root.Child("delta_array"), in);
+  } else {
+    throw ConfigError(root.node().location(),
+                      "setup.yaml has no robot (free_sphere_robot, fixed_ddhand or delta_array)");
+  }
+}
+
+// The task design: the task plugin from level_1_reward, and the keys about rewards and sampling it replaces.
+void ReadTaskDesign(Reader& root, Import& in) {
   const std::string l1 = root.Has("level_1_reward") ? root.String("level_1_reward") : "CMGLevel1Reward";
   Config task_config = Config::Map();
   const double grasp = root.Number("grasp_measure_charac_length", -1.0);
   if (grasp > 0) task_config.Set("grasp_characteristic_length", Config::Double(grasp));
-  t.task = PluginChoice(l1 == "InhandLevel1Reward" ? "inhand" : "extrinsic_dexterity", task_config,
-                  root.Has("level_1_reward") ? root.Get("level_1_reward").location() : root_config.location());
+  const SourceLocation where =
+      root.Has("level_1_reward") ? root.Get("level_1_reward").location() : root.node().location();
+  in.out.task.task = PluginChoice(l1 == "InhandLevel1Reward" ? "inhand" : "extrinsic_dexterity", task_config, where);
   if (root.Has("level_2_reward")) {
-    note(root.Get("level_2_reward"), "'level_2_reward' follows 'level_1_reward': dexplan's task plugin has its own "
-                                     "Level-2 reward with Level-2 features (the original reused the Level-1 one)");
+    in.Note(root.Get("level_2_reward"),
+            "'level_2_reward' follows 'level_1_reward': dexplan's task plugin has its own Level-2 reward with "
+            "Level-2 features (the original reused the Level-1 one)");
   }
   if (root.Has("action_probability_L2")) {
-    note(root.Get("action_probability_L2"), "'action_probability_L2' is not needed: dexplan's contact sampler "
-                                            "uses the robot's reachable points (its workspaces) in every task");
+    in.Note(root.Get("action_probability_L2"), "'action_probability_L2' is not needed: dexplan's contact sampler "
+                                               "uses the robot's reachable points (its workspaces) in every task");
   }
+}
 
-  // --- start, goal, search ---
-  auto pose = [&](const char* key) {
-    const Eigen::VectorXd v = root.Vector(key, 7);
-    if (v.tail<4>().norm() < 1e-9) throw ConfigError(root.Get(key).location(), std::string("'") + key + "' has a zero quaternion");
-    return Pose::FromVector(v);
-  };
-  t.start = pose("object_start_pose");
-  t.goal = pose("object_goal_pose");
-  const double seed = root.Number("random_seed", -1);
-  t.search.seed = seed >= 0 ? static_cast<std::uint64_t>(seed) : 0;
-  if (seed < 0) note(root.Get("random_seed"), "'random_seed: -1' (time-seeded in the original): dexplan uses seed 0; pass --seed to vary it");
-
-  Reader rrt = root.Child("rrt_options");
-  RrtOptions& rs = t.search.rrt;
+// rrt_options: Level 1's RRT; translations weigh `characteristic_length` times setup.yaml's translation weight.
+void ReadRrtOptions(Reader rrt, double characteristic_length, RrtOptions& rs) {
   rs.max_samples = static_cast<int>(rrt.Number("max_samples"));
   rs.goal_bias = rrt.Number("goal_biased_prob");
   rs.goal_threshold = rrt.Number("goal_thr");
@@ -352,17 +368,13 @@ ImportedTask ImportOriginalTaskFolder(const std::string& folder) {
   }
   rs.feasibility = rrt.Bool("search_with_manipulator_config", false) ? ContactFeasibility::kKeepContacts
                                                                      : ContactFeasibility::kAnyContacts;
-  if (root.Has("refine_object_trajectory")) {
-    Reader refine = root.Child("refine_object_trajectory");
-    t.search.level1.refine_distance = refine.Bool("enabled", false) ? refine.Number("distance", 0.0) : 0.0;
-  }
-  if (root.Has("transition_pruning") && root.Bool("transition_pruning", false)) {
-    note(root.Get("transition_pruning"), "'transition_pruning: true' is not used: dexplan checks every relocation in Level 2");
-  }
-  Reader mcts = root.Child("mcts_options");
-  Level1Options& m = t.search.level1;
+}
+
+// mcts_options: the time budget and the Level-1 and Level-2 iteration counts (non-positive ones keep the defaults).
+void ReadMctsOptions(Reader mcts, SearchOptions& search) {
+  Level1Options& m = search.level1;
   const double max_time = mcts.Number("max_time", 5.0);
-  t.search.time_budget_s = max_time > 0 ? max_time : 5.0;
+  search.time_budget_s = max_time > 0 ? max_time : 5.0;
   auto iterations = [&](const char* key, int fallback) {
     const double v = mcts.Number(key, fallback);
     return v > 0 ? static_cast<int>(v) : fallback;
@@ -373,9 +385,68 @@ ImportedTask ImportOriginalTaskFolder(const std::string& folder) {
   m.level2_iterations = iterations("l2_max_iterations", m.level2_iterations);
   m.final_level2_first_iterations = iterations("final_l2_1st_max_iterations", m.final_level2_first_iterations);
   m.final_level2_iterations = iterations("final_l2_max_iterations", m.final_level2_iterations);
+}
+
+// Start, goal and search: the two poses, the seed, rrt_options, refine_object_trajectory, transition_pruning and
+// mcts_options.
+void ReadStartGoalAndSearch(Reader& root, double characteristic_length, Import& in) {
+  TaskSpec& t = in.out.task;
+  auto pose = [&](const char* key) {
+    const Eigen::VectorXd v = root.Vector(key, 7);
+    if (v.tail<4>().norm() < 1e-9) {
+      throw ConfigError(root.Get(key).location(), std::string("'") + key + "' has a zero quaternion");
+    }
+    return Pose::FromVector(v);
+  };
+  t.start = pose("object_start_pose");
+  t.goal = pose("object_goal_pose");
+  const double seed = root.Number("random_seed", -1);
+  t.search.seed = seed >= 0 ? static_cast<std::uint64_t>(seed) : 0;
+  if (seed < 0) {
+    in.Note(root.Get("random_seed"),
+            "'random_seed: -1' (time-seeded in the original): dexplan uses seed 0; pass --seed to vary it");
+  }
+
+  ReadRrtOptions(root.Child("rrt_options"), characteristic_length, t.search.rrt);
+  if (root.Has("refine_object_trajectory")) {
+    Reader refine = root.Child("refine_object_trajectory");
+    t.search.level1.refine_distance = refine.Bool("enabled", false) ? refine.Number("distance", 0.0) : 0.0;
+  }
+  if (root.Has("transition_pruning") && root.Bool("transition_pruning", false)) {
+    in.Note(root.Get("transition_pruning"),
+            "'transition_pruning: true' is not used: dexplan checks every relocation in Level 2");
+  }
+  ReadMctsOptions(root.Child("mcts_options"), t.search);
+}
+
+}  // namespace
+
+bool IsOriginalTaskFolder(const std::string& path) {
+  std::error_code ec;
+  return fs::is_directory(path, ec) && fs::is_regular_file(fs::path(path) / "setup.yaml", ec);
+}
+
+ImportedTask ImportOriginalTaskFolder(const std::string& folder) {
+  const fs::path setup = fs::path(folder) / "setup.yaml";
+  std::error_code ec;
+  if (!fs::is_regular_file(setup, ec)) throw InputError(folder + " has no setup.yaml");
+  const Config root_config = LoadYamlFile(setup.string());
+  Reader root(root_config, "");
+  ImportedTask out;
+  out.task.file = fs::weakly_canonical(setup, ec).string();
+  Import in{folder, out};
+  // Section by section, in this order, so that the notes come in the order of the sections.
+  ReadObject(root, in);
+  ReadEnvironment(root, in);
+  const double characteristic_length = ReadPhysics(root, out.task);
+  ReadRobot(root, in);
+  ReadTaskDesign(root, in);
+  ReadStartGoalAndSearch(root, characteristic_length, in);
+  // What is left at the top level: read (so not reported), or not used.
   if (root.Has("visualize_option")) (void)root.Get("visualize_option");
   for (const char* k : {"level_1_reward", "characteristic_length"}) (void)root.Has(k);
-  for (const auto& k : root.Unread()) note(root.node().At(k), "'" + k + "' is not used");
+  for (const auto& k : root.Unread()) in.Note(root.node().At(k), "'" + k + "' is not used");
+  ApplyContactThreshold(out.task);
   return out;
 }
 

@@ -180,6 +180,12 @@ PhysicsDescription ReadPhysics(const Config& node) {
   }
   if (r.Has("weight")) p.weight = r.RequiredVector("weight", 6);
   p.contact_threshold = r.Number("contact_threshold", p.contact_threshold, 0.0, kInf);
+  if (!(p.contact_threshold > 0.0)) {
+    throw ConfigError(r.Required("contact_threshold").location(),
+                      "'physics.contact_threshold' must be > 0: it is the task's length resolution (environment "
+                      "contacts are the samples within it, and every length tolerance of the search and the verifier "
+                      "is a multiple of it); the default is " + NumberText(kDefaultContactThreshold));
+  }
   return p;
 }
 
@@ -221,9 +227,9 @@ void ReadSearchSection(const Config& node, const std::string& section, SearchOpt
   }
 }
 
-SearchOptions ReadSearch(const Config& node, const Pose& start, const Pose& goal) {
+SearchOptions ReadSearch(const Config& node, const Pose& start, const Pose& goal, double length_unit) {
   SearchOptions s;
-  SetDefaultBounds(s.rrt, start, goal);
+  SetDefaultBounds(s.rrt, start, goal, length_unit);
   ReadSearchSection(node, "", s);
   const MapReader r(node, "search", {"seed", "time_budget_s", "rrt", "mcts"});
   if (const Config* rrt = r.Optional("rrt")) {
@@ -268,8 +274,14 @@ TaskSpec ReadTaskSpec(const Config& root, const std::string& file) {
   if (r.Has("optimizer")) t.optimizer = ReadPlugin(r.Required("optimizer"), "optimizer");
   t.start = ReadPose(r, "start");
   t.goal = ReadPose(r, "goal");
-  t.search = ReadSearch(r.Optional("search") ? r.Required("search") : Config(), t.start, t.goal);
+  t.search = ReadSearch(r.Optional("search") ? r.Required("search") : Config(), t.start, t.goal,
+                        t.world.physics.contact_threshold / kDefaultContactThreshold);
+  ApplyContactThreshold(t);
   return t;
+}
+
+void ApplyContactThreshold(TaskSpec& task) {
+  task.search.rrt.motion.SetContactThreshold(task.world.physics.contact_threshold);
 }
 
 TaskSpec LoadTaskFile(const std::string& path) {

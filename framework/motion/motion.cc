@@ -14,6 +14,14 @@
 
 namespace dexplan {
 
+void MotionOptions::SetContactThreshold(double threshold) {
+  const MotionOptions defaults;
+  const double unit = threshold / kDefaultContactThreshold;
+  projection_tolerance = defaults.projection_tolerance * unit;
+  penetration_limit = defaults.penetration_limit * unit;
+  track_distance = defaults.track_distance * unit;
+}
+
 namespace {
 
 double Size(const Twist& t, const MotionOptions& o) {

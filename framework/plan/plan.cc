@@ -38,7 +38,7 @@ ExecutionTrajectory ExportExecution(const Robot& robot, const Plan& plan) {
       const std::vector<int> order =
           path.order.empty() ? RelocationOrder({step.object_pose, before, step.robot_contacts}) : path.order;
       std::vector<bool> moved(before.size(), false);
-      for (std::size_t k = 0; path.found && k < order.size(); ++k) {
+      for (std::size_t k = 0; path.found() && k < order.size(); ++k) {
         const auto f = static_cast<std::size_t>(order[k]);
         if (f >= path.fingertip_waypoints.size()) continue;
         for (const Vector3& tip : path.fingertip_waypoints[f]) {

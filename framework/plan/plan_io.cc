@@ -139,9 +139,9 @@ json RelocationPathToJson(const RelocationPath& path) {
   }
   json joints = json::array();
   for (const auto& q : path.joint_waypoints) joints.push_back(Vec(q));
-  json j = {{"found", path.found}, {"fingertips", tips}, {"joints", joints}};
+  json j = {{"found", path.found()}, {"fingertips", tips}, {"joints", joints}};
   if (!path.order.empty()) j["order"] = path.order;
-  if (!path.found) j["failure"] = path.failure;
+  if (!path.found()) j["failure"] = path.failure;
   return j;
 }
 
@@ -154,7 +154,7 @@ VectorX DynamicVec(const json& j, const std::string& what) {
 
 RelocationPath RelocationPathFrom(const json& j, const std::string& what) {
   RelocationPath path;
-  path.found = Field(j, "found", what).get<bool>();
+  path.status = Field(j, "found", what).get<bool>() ? RelocationStatus::kFound : RelocationStatus::kNoPath;
   path.failure = j.value("failure", "");
   for (const auto& finger : Field(j, "fingertips", what)) {
     std::vector<Vector3> w;

@@ -9,6 +9,16 @@
 
 namespace dexplan {
 
+VerifyOptions VerifyOptions::ForTask(double contact_threshold, double motion_step, double penetration_limit) {
+  VerifyOptions o;
+  const double unit = contact_threshold / kDefaultContactThreshold;
+  o.penetration_limit = penetration_limit;
+  o.max_step = 2.5 * motion_step;
+  o.contact_gap_limit *= unit;
+  o.surface_tolerance *= std::max(1.0, unit);
+  return o;
+}
+
 std::string VerifyReport::Summary(std::size_t max_issues) const {
   if (ok) return "ok: " + std::to_string(steps_checked) + " steps verified";
   std::string s = std::to_string(issues.size()) + " problem" + (issues.size() == 1 ? "" : "s") + " in " +
@@ -116,8 +126,8 @@ VerifyReport VerifyPlan(const Plan& plan, const WorldView& world, const ObjectPr
         request.from = before;
         request.to = step.robot_contacts;
         const RelocationPath path = robot.PlanRelocation(request, world, Deadline::Never());
-        if (!path.found) fail(si, "the robot finds no relocation path: " + path.failure);
-        if (path.found && !path.order.empty() && LiftsBeforePlacing(request, path.order)) {
+        if (!path.found()) fail(si, "the robot finds no relocation path: " + path.failure);
+        if (path.found() && !path.order.empty() && LiftsBeforePlacing(request, path.order)) {
           // Fingers are lifted before the new ones are down: those that stay hold the object alone.
           MechanicsQuery alone = query;
           alone.robot_contacts.clear();
@@ -128,7 +138,7 @@ VerifyReport VerifyPlan(const Plan& plan, const WorldView& world, const ObjectPr
         }
         const auto recorded = std::find_if(plan.relocation_motions.begin(), plan.relocation_motions.end(),
                                            [&](const RelocationMotion& m) { return m.step == si; });
-        if (recorded == plan.relocation_motions.end() || !recorded->path.found) {
+        if (recorded == plan.relocation_motions.end() || !recorded->path.found()) {
           fail(si, "the plan carries no relocation path for this step");
         }
       }

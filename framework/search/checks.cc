@@ -103,7 +103,7 @@ bool FeasibilityChecker::RelocationFeasible(const Pose& pose, const std::vector<
     request.from = ToRobotContacts(before);
     request.to = ToRobotContacts(after);
     const RelocationPath path = robot_.PlanRelocation(request, world_, Deadline::Never());
-    if (!path.found) return false;
+    if (!path.found()) return false;
     // Fingers lifted before new ones are placed: those that stay hold the object alone meanwhile.
     if (relocates && !path.order.empty() && LiftsBeforePlacing(request, path.order) &&
         !HeldStill(pose, environment, staying)) {

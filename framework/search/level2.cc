@@ -134,8 +134,10 @@ bool Level2Search::AddCandidatePath(const std::vector<TimedPlacement>& path) {
     const Node node = nodes_[static_cast<std::size_t>(index)];
     if (step.placement == node.placement) continue;
     const int t = step.timestep;
-    // The current placement must hold up to t (the root may be replaced at once), and the new one start there.
-    if (t < node.timestep || (node.parent >= 0 && node.t_max < t - 1) || t >= trajectory_->size()) return false;
+    // The current placement must hold up to t, and the new one start there; only the root may be replaced at once,
+    // at its own timestep, without holding a step (as Expand does).
+    const bool replaced_at_once = node.parent < 0 && t == node.timestep;
+    if (t < node.timestep || (!replaced_at_once && node.t_max < t - 1) || t >= trajectory_->size()) return false;
     int child_index = -1;
     for (int c : node.children) {
       const Node& child = nodes_[static_cast<std::size_t>(c)];

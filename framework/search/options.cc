@@ -108,7 +108,9 @@ std::vector<SearchOption> BuildTable() {
                             "sampling box for positions");
     o.fields.AddVector("lower", Eigen::VectorXd::Zero(3), "the box's lowest corner").Size(3).Required();
     o.fields.AddVector("upper", Eigen::VectorXd::Zero(3), "the box's highest corner").Size(3).Required();
-    o.default_doc = "the box spanned by start and goal, grown by max(1, half their distance) on every side";
+    o.default_doc =
+        "the box spanned by start and goal, grown on every side by half their distance, at least 50 contact "
+        "thresholds (1 at the default threshold)";
     o.set = [](const Config& v, SearchOptions& s) {
       const Vector3 lower = Vec3(v.At("lower"));
       const Vector3 upper = Vec3(v.At("upper"));
@@ -214,10 +216,10 @@ const std::vector<SearchOption>& SearchOptionTable() {
   return table;
 }
 
-void SetDefaultBounds(RrtOptions& rrt, const Pose& start, const Pose& goal) {
+void SetDefaultBounds(RrtOptions& rrt, const Pose& start, const Pose& goal, double length_unit) {
   const Vector3 lo = start.position.cwiseMin(goal.position);
   const Vector3 hi = start.position.cwiseMax(goal.position);
-  const double margin = std::max(1.0, 0.5 * (hi - lo).norm());
+  const double margin = std::max(length_unit, 0.5 * (hi - lo).norm());
   rrt.bounds_lower = lo - Vector3::Constant(margin);
   rrt.bounds_upper = hi + Vector3::Constant(margin);
 }

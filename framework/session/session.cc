@@ -19,6 +19,9 @@ PlanningSetup PlanningSetup::Build(const TaskSpec& task, const TaskPlugins& plug
   setup.checker_ = std::make_unique<FeasibilityChecker>(*setup.world_, setup.world_->object().properties(),
                                                         *plugins.robot, *plugins.mechanics, *plugins.task,
                                                         task.search.sampling);
+  const MotionOptions& motion = task.search.rrt.motion;
+  setup.verify_options_ =
+      VerifyOptions::ForTask(task.world.physics.contact_threshold, motion.step, motion.penetration_limit);
   return setup;
 }
 
@@ -75,7 +78,7 @@ Plan PlanningSetup::MakePlan(const TaskSpec& task, const ProgressCallback& progr
 }
 
 VerifyReport PlanningSetup::Verify(const Plan& plan) const {
-  return VerifyPlan(plan, *world_, checker_->object(), *plugins_->robot, *plugins_->mechanics);
+  return VerifyPlan(plan, *world_, checker_->object(), *plugins_->robot, *plugins_->mechanics, verify_options_);
 }
 
 PlanningSetup::Written PlanningSetup::VerifyAndWrite(const Plan& plan, const std::string& folder) const {

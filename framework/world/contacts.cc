@@ -367,6 +367,15 @@ void AppendEnvironmentEdgeContacts(const ObjectModel& object, const Environment&
 
 }  // namespace
 
+ContactDetectionOptions ContactDetectionOptions::ForThreshold(double threshold) {
+  ContactDetectionOptions options;
+  const double unit = threshold / kDefaultContactThreshold;
+  options.threshold = threshold;
+  options.merge_distance *= unit;
+  options.covered_probe *= unit;
+  return options;
+}
+
 std::vector<ContactPoint> DetectEnvironmentContacts(const ObjectModel& object, const Environment& environment,
                                                     const Pose& object_pose, const ContactDetectionOptions& options) {
   std::vector<ContactPoint> out;

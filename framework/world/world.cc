@@ -21,9 +21,8 @@ World::World(ObjectModel object, Environment environment, ContactDetectionOption
 std::unique_ptr<World> World::Build(const WorldDescription& description, Rng& rng) {
   ObjectModel object = ObjectModel::Build(description.object, description.physics, rng);
   Environment environment(description.environment);
-  ContactDetectionOptions options;
-  options.threshold = description.physics.contact_threshold;
-  return std::make_unique<World>(std::move(object), std::move(environment), options);
+  return std::make_unique<World>(std::move(object), std::move(environment),
+                                 ContactDetectionOptions::ForThreshold(description.physics.contact_threshold));
 }
 
 bool World::ShapeCollidesWithEnvironment(const Shape& shape, const Pose& shape_pose) const {

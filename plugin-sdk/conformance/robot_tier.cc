@@ -236,7 +236,7 @@ bool SameVectors(const std::optional<VectorX>& a, const std::optional<VectorX>& 
 }
 
 bool SamePaths(const RelocationPath& a, const RelocationPath& b) {
-  if (a.found != b.found || a.failure != b.failure || a.fingertip_waypoints != b.fingertip_waypoints) return false;
+  if (a.status != b.status || a.failure != b.failure || a.fingertip_waypoints != b.fingertip_waypoints) return false;
   if (a.joint_waypoints.size() != b.joint_waypoints.size()) return false;
   for (std::size_t i = 0; i < a.joint_waypoints.size(); ++i) {
     if (a.joint_waypoints[i].size() != b.joint_waypoints[i].size() || a.joint_waypoints[i] != b.joint_waypoints[i]) {
@@ -671,8 +671,8 @@ void SameInputsSameResults(const TierData& data, const Reach& reach, const Robot
           }
         }
         if (finished && !SamePaths(paths[0], paths[1])) {
-          planner.Add(call + ": asked twice, it gave two different paths (found " + (paths[0].found ? "yes" : "no") +
-                      " then " + (paths[1].found ? "yes" : "no") + ", " +
+          planner.Add(call + ": asked twice, it gave two different paths (" + std::string(RelocationStatusName(paths[0].status)) +
+                      " then " + RelocationStatusName(paths[1].status) + ", " +
                       std::to_string(paths[0].joint_waypoints.size()) + " then " +
                       std::to_string(paths[1].joint_waypoints.size()) + " joint waypoints)");
         }

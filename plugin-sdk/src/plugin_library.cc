@@ -10,6 +10,7 @@
 #include <boost/dll/shared_library.hpp>
 #include <boost/filesystem.hpp>
 
+#include "dexplan/sdk/layout.h"
 #include "dexplan/sdk/mechanics.h"
 #include "dexplan/sdk/optimizer.h"
 #include "dexplan/sdk/robot.h"
@@ -117,6 +118,36 @@ const char* kRebuildFix =
                     "plugin library " + path + " has a broken manifest: " + problem +
                         "\n  Fix: export plugins only with DEXPLAN_EXPORT_PLUGIN and build the library with "
                         "dexplan_add_plugin(), which generate the manifests.");
+}
+
+// The layouts of the types that cross the boundary, as the library was compiled, against the host's: a type that
+// changed (a member added, removed, reordered or of another type) without an SDK version bump is refused here,
+// named, before any of the library's code runs.
+void CheckLayouts(const std::string& path, const DexplanLibraryManifest& manifest) {
+  if (manifest.layouts == nullptr || manifest.layout_count == 0) {
+    ThrowBroken(path, "its manifest lists no layouts of the types it shares with dexplan");
+  }
+  std::vector<std::string> differ;
+  for (const DexplanStructLayout& mine : kBoundaryLayouts) {
+    const DexplanStructLayout* theirs = nullptr;
+    for (std::uint32_t i = 0; i < manifest.layout_count; ++i) {
+      const DexplanStructLayout& l = manifest.layouts[i];
+      if (l.name != nullptr && std::strcmp(l.name, mine.name) == 0) theirs = &l;
+    }
+    if (theirs == nullptr) {
+      differ.push_back(std::string(mine.name) + " (not in the library's table)");
+    } else if (theirs->hash != mine.hash) {
+      differ.push_back(mine.name);
+    }
+  }
+  if (differ.empty()) return;
+  throw PluginError(ErrorKind::kAbiMismatch,
+                    "cannot use plugin library " + path + ": it was compiled with another layout of " +
+                        JoinNames(differ) + " than this dexplan (a type passed between dexplan and its plugins; "
+                        "its members, their types or their order differ). The library was built against other "
+                        "dexplan SDK headers than this dexplan's, though it claims SDK API " +
+                        std::to_string(manifest.sdk_version_major) + "." +
+                        std::to_string(manifest.sdk_version_minor) + ".\n  " + kRebuildFix);
 }
 
 std::string DlopenHint(const std::string& message) {
@@ -300,6 +331,8 @@ std::shared_ptr<const PluginLibrary> PluginLibrary::Load(const std::string& path
     info.manifest = m;
     result->plugins_.push_back(std::move(info));
   }
+  // 4. The layouts of the shared types (after the fingerprints, which name the compiler flag where one differs).
+  CheckLayouts(path, *lib_manifest);
   result->handle_ = std::make_unique<Handle>();
   registry.loaded.emplace(path, result);
   return result;

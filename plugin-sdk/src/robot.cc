@@ -14,6 +14,97 @@ const char* ContactModelName(ContactModel model) {
   return "?";
 }
 
+const char* RelocationStatusName(RelocationStatus status) {
+  switch (status) {
+    case RelocationStatus::kNoPath: return "no path";
+    case RelocationStatus::kFound: return "found";
+    case RelocationStatus::kDeadline: return "deadline";
+  }
+  return "?";
+}
+
+RelocationPath RelocationPath::NoPath(std::string why) {
+  RelocationPath path;
+  path.status = RelocationStatus::kNoPath;
+  path.failure = std::move(why);
+  return path;
+}
+
+RelocationPath RelocationPath::DeadlinePassed() {
+  RelocationPath path;
+  path.status = RelocationStatus::kDeadline;
+  return path;
+}
+
+bool ContactChanged(const std::optional<ContactPoint>& before, const std::optional<ContactPoint>& after) {
+  if (before.has_value() != after.has_value()) return true;
+  if (!before) return false;
+  const double scale = std::max({1.0, before->position.norm(), after->position.norm()});
+  return (before->position - after->position).norm() > kSameContactTolerance * scale ||
+         (before->normal - after->normal).norm() > kSameContactTolerance;
+}
+
+FingertipTarget ExecutionTarget(const ExecutionStep& step, std::size_t finger, double contact_offset) {
+  FingertipTarget target;
+  if (!step.free_fingertips.empty() && step.free_fingertips[finger]) {
+    target.kind = FingertipTarget::Kind::kFree;
+    target.aim = *step.free_fingertips[finger];
+  } else if (const auto& contact = step.contacts.fingers[finger]) {
+    target.kind = FingertipTarget::Kind::kContact;
+    target.surface = step.object_pose.TransformPoint(contact->position);
+    target.aim = step.object_pose.TransformPoint(contact->position + contact_offset * contact->normal);
+  }
+  return target;
+}
+
+JointTrajectory ExportFingerJoints(const Plugin& robot, const std::vector<ExecutionStep>& steps,
+                                   std::vector<std::string> joint_names, double contact_offset,
+                                   const std::function<std::optional<VectorX>(int, const Vector3&)>& solve,
+                                   const std::function<VectorX(int)>& rest) {
+  JointTrajectory trajectory;
+  trajectory.joint_names = std::move(joint_names);
+  trajectory.positions.reserve(steps.size());
+  auto text = [](const Vector3& p) {
+    return "(" + NumberText(p.x()) + ", " + NumberText(p.y()) + ", " + NumberText(p.z()) + ")";
+  };
+  for (std::size_t s = 0; s < steps.size(); ++s) {
+    const ExecutionStep& step = steps[s];
+    std::vector<VectorX> fingers;
+    Eigen::Index size = 0;
+    for (std::size_t f = 0; f < step.contacts.size(); ++f) {
+      const int finger = static_cast<int>(f);
+      const FingertipTarget target = ExecutionTarget(step, f, contact_offset);
+      std::optional<VectorX> joints;
+      switch (target.kind) {
+        case FingertipTarget::Kind::kRest: joints = rest(finger); break;
+        case FingertipTarget::Kind::kFree: joints = solve(finger, target.aim); break;
+        case FingertipTarget::Kind::kContact:
+          joints = solve(finger, target.aim);
+          if (!joints) joints = solve(finger, target.surface);
+          break;
+      }
+      if (!joints) {
+        throw ContractError(robot.Describe() + ".ExportJointTrajectory: step " + std::to_string(s) + ", finger " +
+                            std::to_string(f) + ": " +
+                            (target.kind == FingertipTarget::Kind::kFree ? "its free fingertip position "
+                                                                         : "its contact ") +
+                            text(target.kind == FingertipTarget::Kind::kFree ? target.aim : target.surface) +
+                            " is out of reach");
+      }
+      size += joints->size();
+      fingers.push_back(std::move(*joints));
+    }
+    VectorX row(size);
+    Eigen::Index at = 0;
+    for (const VectorX& j : fingers) {
+      row.segment(at, j.size()) = j;
+      at += j.size();
+    }
+    trajectory.positions.push_back(std::move(row));
+  }
+  return trajectory;
+}
+
 namespace {
 std::string PoseText(const Pose& p) {
   const Vector7 v = p.ToVector();
@@ -181,15 +272,11 @@ bool LiftsBeforePlacing(const RelocationRequest& request, const std::vector<int>
   bool lifted = false;
   for (const int i : order) {
     const auto f = static_cast<std::size_t>(i);
-    const bool had = f < request.from.size() && request.from.fingers[f].has_value();
-    const bool has = f < request.to.size() && request.to.fingers[f].has_value();
-    bool changes = had != has;
-    if (had && has) {
-      changes = (request.from.fingers[f]->position - request.to.fingers[f]->position).norm() > 1e-9 ||
-                (request.from.fingers[f]->normal - request.to.fingers[f]->normal).norm() > 1e-9;
-    }
-    if (!had && has && lifted) return true;
-    if (had && changes) lifted = true;
+    const std::optional<ContactPoint> none;
+    const auto& before = f < request.from.size() ? request.from.fingers[f] : none;
+    const auto& after = f < request.to.size() ? request.to.fingers[f] : none;
+    if (!before && after && lifted) return true;
+    if (before && ContactChanged(before, after)) lifted = true;
   }
   return false;
 }
@@ -200,11 +287,11 @@ RelocationPath Robot::PlanRelocation(const RelocationRequest& request, const Wor
   CheckContacts("PlanRelocation", request.to);
   if (!GetCapabilities().relocation_planner) ContractViolation("PlanRelocation", "this robot has no relocation planner");
   auto path = Guarded("DoPlanRelocation", [&] { return DoPlanRelocation(request, world, deadline); });
-  if (path.found && path.fingertip_waypoints.size() != static_cast<std::size_t>(NumFingers())) {
+  if (path.found() && path.fingertip_waypoints.size() != static_cast<std::size_t>(NumFingers())) {
     ContractViolation("PlanRelocation", "DoPlanRelocation returned waypoints for " +
                                             std::to_string(path.fingertip_waypoints.size()) + " fingers");
   }
-  if (path.found && !path.order.empty()) {
+  if (path.found() && !path.order.empty()) {
     std::vector<int> sorted = path.order;
     std::sort(sorted.begin(), sorted.end());
     for (std::size_t k = 0; k < sorted.size(); ++k) {
@@ -213,7 +300,7 @@ RelocationPath Robot::PlanRelocation(const RelocationRequest& request, const Wor
       }
     }
   }
-  if (!path.found && path.failure.empty()) {
+  if (path.status == RelocationStatus::kNoPath && path.failure.empty()) {
     ContractViolation("PlanRelocation", "DoPlanRelocation found no path but gave no reason");
   }
   return path;

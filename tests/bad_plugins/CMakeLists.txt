@@ -29,9 +29,27 @@ bad_plugin_by_hand(unresolved_symbol robot unresolved unresolved_symbol.cc unres
 bad_plugin(throws_foreign throws_foreign robot throws_foreign throws_foreign.cc)
 bad_plugin(wrong_slot wrong_slot mechanics a_mechanics_plugin wrong_slot.cc)
 
+# A robot compiled against a copy of the SDK headers in which RelocationPath has one more member: the host must
+# refuse it from its manifest's layout table, naming dexplan::RelocationPath.
+set(changed_sdk ${CMAKE_CURRENT_BINARY_DIR}/changed_sdk/include)
+file(GLOB sdk_headers RELATIVE ${PROJECT_SOURCE_DIR}/plugin-sdk/include CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/plugin-sdk/include/dexplan/sdk/*.h)
+foreach(header IN LISTS sdk_headers)
+  configure_file(${PROJECT_SOURCE_DIR}/plugin-sdk/include/${header} ${changed_sdk}/${header} COPYONLY)
+endforeach()
+file(READ ${PROJECT_SOURCE_DIR}/plugin-sdk/include/dexplan/sdk/robot.h robot_header)
+string(REPLACE "  std::vector<int> order;\n" "  std::vector<int> order;\n  int added_without_a_version_bump = 0;\n"
+       changed_robot_header "${robot_header}")
+if(changed_robot_header STREQUAL robot_header)
+  message(FATAL_ERROR "tests/bad_plugins: cannot find RelocationPath::order in robot.h to change its layout")
+endif()
+file(WRITE ${changed_sdk}/dexplan/sdk/robot.h "${changed_robot_header}")
+bad_plugin(changed_layout changed_layout robot changed_layout changed_layout.cc)
+target_include_directories(bad_changed_layout BEFORE PRIVATE ${changed_sdk})
+
 add_custom_target(dexplan_bad_plugins DEPENDS
   bad_wrong_sdk_major bad_misaligned bad_no_entry_point bad_twin_a bad_twin_b bad_null_factory bad_returns_null
-  bad_throwing_constructor bad_unresolved_symbol bad_throws_foreign bad_wrong_slot)
+  bad_throwing_constructor bad_unresolved_symbol bad_throws_foreign bad_wrong_slot bad_changed_layout)
 
 # A mechanics plugin that finds every step feasible while claiming to check forces (for the conformance checker's
 # mechanics tier).

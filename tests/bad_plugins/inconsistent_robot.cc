@@ -111,7 +111,7 @@ class PlanarArm : public dexplan::Robot {
       path.failure = "a contact is out of reach";
       return path;
     }
-    path.found = true;
+    path.status = dexplan::RelocationStatus::kFound;
     path.fingertip_waypoints.resize(1);
     for (int k = 0; k <= 8; ++k) {
       const dexplan::VectorX q = *from + (k / 8.0) * (*to - *from);

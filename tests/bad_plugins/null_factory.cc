@@ -1,4 +1,5 @@
 // A library whose plugin manifest has no create function.
+#include <dexplan/sdk/layout.h>
 #include <dexplan/sdk/robot.h>
 
 extern "C" {
@@ -11,7 +12,8 @@ static const DexplanPluginManifest* const kPlugins[] = {&kManifest};
 DEXPLAN_SDK_API const DexplanLibraryManifest* dexplan_plugin_library(void) {
   static const DexplanLibraryManifest library = {DEXPLAN_LIBRARY_MAGIC, sizeof(DexplanLibraryManifest),
                                                  DEXPLAN_SDK_VERSION_MAJOR, DEXPLAN_SDK_VERSION_MINOR, 1, kPlugins,
-                                                 "robot"};
+                                                 "robot",
+                                                 ::dexplan::kBoundaryLayoutCount, ::dexplan::kBoundaryLayouts};
   return &library;
 }
 }

@@ -1,4 +1,5 @@
 // A library whose factory returns null instead of an object.
+#include <dexplan/sdk/layout.h>
 #include <dexplan/sdk/robot.h>
 
 namespace {
@@ -16,7 +17,8 @@ static const DexplanPluginManifest* const kPlugins[] = {&kManifest};
 DEXPLAN_SDK_API const DexplanLibraryManifest* dexplan_plugin_library(void) {
   static const DexplanLibraryManifest library = {DEXPLAN_LIBRARY_MAGIC, sizeof(DexplanLibraryManifest),
                                                  DEXPLAN_SDK_VERSION_MAJOR, DEXPLAN_SDK_VERSION_MINOR, 1, kPlugins,
-                                                 "robot"};
+                                                 "robot",
+                                                 ::dexplan::kBoundaryLayoutCount, ::dexplan::kBoundaryLayouts};
   return &library;
 }
 }

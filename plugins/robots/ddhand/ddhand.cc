@@ -362,10 +362,7 @@ class DdHand : public dexplan::Robot {
                                            const dexplan::Deadline& deadline) const override {
     dexplan::RelocationPath result;
     result.fingertip_waypoints.assign(kFingers, {});
-    if (deadline.Expired()) {
-      result.failure = "deadline";
-      return result;
-    }
+    if (deadline.Expired()) return dexplan::RelocationPath::DeadlinePassed();
     const Pose& pose = request.object_pose;
     const HandPoints from = ContactHandPoints(request.from, pose);
     const HandPoints to = ContactHandPoints(request.to, pose);
@@ -380,9 +377,7 @@ class DdHand : public dexplan::Robot {
       const auto fi = static_cast<std::size_t>(f);
       const auto& before = request.from.fingers[fi];
       const auto& after = request.to.fingers[fi];
-      const bool moves = before.has_value() != after.has_value() ||
-                         (before && after && (before->position - after->position).norm() > 1e-9 * scale_);
-      if (!moves) {
+      if (!dexplan::ContactChanged(before, after)) {
         moved[fi] = true;
         continue;
       }
@@ -410,14 +405,10 @@ class DdHand : public dexplan::Robot {
         if (first || attempt.deadline || attempt.failure.empty()) path = std::move(attempt);
         if (path.deadline || path.failure.empty()) break;
       }
-      if (path.deadline) {
-        result.failure = "deadline";
-        return result;
-      }
+      if (path.deadline) return dexplan::RelocationPath::DeadlinePassed();
       if (!path.failure.empty()) {
-        result.failure = "finger " + std::to_string(f) + ": " + path.failure +
-                         (Offsets().size() > 1 ? " (and at half the relocation distance)" : "");
-        return result;
+        return dexplan::RelocationPath::NoPath("finger " + std::to_string(f) + ": " + path.failure +
+                                               (Offsets().size() > 1 ? " (and at half the relocation distance)" : ""));
       }
       const std::optional<Vector3> other_contact = moved[other] ? to[other] : from[other];
       for (std::size_t k = 0; k < path.tips.size(); ++k) {
@@ -426,45 +417,28 @@ class DdHand : public dexplan::Robot {
         at[other] = other_contact;
         const auto angles = SolveHand(at);
         if (!angles) {
-          result.failure = "finger " + std::to_string(f) + ": waypoint " + std::to_string(k + 1) + " is out of reach";
-          return result;
+          return dexplan::RelocationPath::NoPath("finger " + std::to_string(f) + ": waypoint " + std::to_string(k + 1) +
+                                                 " is out of reach");
         }
         result.fingertip_waypoints[fi].push_back(path.tips[k].world);
         result.joint_waypoints.push_back(ToJoints(*angles));
       }
       moved[fi] = true;
     }
-    result.found = true;
+    result.status = dexplan::RelocationStatus::kFound;
     return result;
   }
 
   dexplan::JointTrajectory DoExportJointTrajectory(const std::vector<dexplan::ExecutionStep>& steps) const override {
-    dexplan::JointTrajectory trajectory;
-    trajectory.joint_names = DoJointNames();
-    trajectory.positions.reserve(steps.size());
-    // A finger whose target has no IK solution holds its last commanded angles (its rest posture at first).
-    HandAngles held = rest_angles_;
-    for (const auto& step : steps) {
-      dexplan::VectorX row(2 * kFingers);
-      for (int f = 0; f < kFingers; ++f) {
-        const auto fi = static_cast<std::size_t>(f);
-        std::optional<Vector2> angles;
-        if (!step.free_fingertips.empty() && step.free_fingertips[fi]) {
-          angles = FingerAngles(f, HandOfWorld(*step.free_fingertips[fi]));
-        } else if (const auto& contact = step.contacts.fingers[fi]) {
-          // Equation 7: aim force/stiffness inside the object, so that position control presses with that force.
-          const Vector3 pressed = contact->position + contact_offset_ * contact->normal;
-          angles = FingerAngles(f, HandOfWorld(step.object_pose.TransformPoint(pressed)));
-          if (!angles) angles = FingerAngles(f, HandOfWorld(step.object_pose.TransformPoint(contact->position)));
-        } else {
-          angles = rest_angles_[fi];
-        }
-        if (angles) held[fi] = *angles;
-        row.segment<2>(2 * f) = Calibrated(held[fi]);
-      }
-      trajectory.positions.push_back(row);
-    }
-    return trajectory;
+    // Each finger's calibrated link angles at its target (equation 7's pushed-in contact, a waypoint, or rest).
+    return dexplan::ExportFingerJoints(
+        *this, steps, DoJointNames(), contact_offset_,
+        [&](int f, const Vector3& world) -> std::optional<dexplan::VectorX> {
+          const auto angles = FingerAngles(f, HandOfWorld(world));
+          if (!angles) return std::nullopt;
+          return dexplan::VectorX(Calibrated(*angles));
+        },
+        [&](int f) { return dexplan::VectorX(Calibrated(rest_angles_[static_cast<std::size_t>(f)])); });
   }
 
  private:

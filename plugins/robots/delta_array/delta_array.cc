@@ -61,8 +61,6 @@ using dexplan::VectorX;
 constexpr double kPi = 3.14159265358979323846;
 /// Slack on the workspace and spacing bounds, against rounding in the object-to-world transform.
 constexpr double kTolerance = 1e-9;
-/// A contact that moves less than this (position and normal) stays where it is during a relocation.
-constexpr double kUnchanged = 1e-9;
 
 std::string Text(double value) {
   char buffer[32];
@@ -310,11 +308,11 @@ class DeltaArray : public dexplan::Robot {
     // Robots gaining a contact first; where that has no path (one coming in too close to one still holding),
     // those leaving first.
     dexplan::RelocationPath path = PlanInOrder(request, world, deadline, dexplan::RelocationOrder(request, true));
-    if (path.found || path.failure == "deadline") return path;
+    if (path.status != dexplan::RelocationStatus::kNoPath) return path;
     const std::vector<int> lift_first = dexplan::RelocationOrder(request, false);
     if (!dexplan::LiftsBeforePlacing(request, lift_first)) return path;
     dexplan::RelocationPath other = PlanInOrder(request, world, deadline, lift_first);
-    if (other.found || other.failure == "deadline") return other;
+    if (other.status != dexplan::RelocationStatus::kNoPath) return other;
     path.failure += "; leaving first: " + other.failure;
     return path;
   }
@@ -338,14 +336,14 @@ class DeltaArray : public dexplan::Robot {
     std::vector<int> moved;
     for (const int i : order) {
       const auto f = static_cast<std::size_t>(i);
-      if (!Changes(request.from.fingers[f], request.to.fingers[f])) {
+      if (!dexplan::ContactChanged(request.from.fingers[f], request.to.fingers[f])) {
         if (from[f] && !TipReachable(i, from[f]->position)) {
-          return Failure("robot " + std::to_string(i) + " holds a contact it cannot reach, at " +
+          return dexplan::RelocationPath::NoPath("robot " + std::to_string(i) + " holds a contact it cannot reach, at " +
                          Text(from[f]->position));
         }
         continue;
       }
-      if (deadline.Expired()) return Failure("deadline");
+      if (deadline.Expired()) return dexplan::RelocationPath::DeadlinePassed();
       std::vector<Route> routes = Routes(i, from[f], to[f]);
       std::stable_sort(routes.begin(), routes.end(),
                        [](const Route& a, const Route& b) { return a.Length() < b.Length(); });
@@ -354,14 +352,14 @@ class DeltaArray : public dexplan::Robot {
       for (const Route& route : routes) {
         bool expired = false;
         const std::string problem = RouteProblem(i, route, current, request.object_pose, world, deadline, expired);
-        if (expired) return Failure("deadline");
+        if (expired) return dexplan::RelocationPath::DeadlinePassed();
         if (problem.empty()) {
           chosen = &route;
           break;
         }
         problems += (problems.empty() ? "" : "; ") + route.name + ": the fingertip " + problem;
       }
-      if (!chosen) return Failure("robot " + std::to_string(i) + " has no relocation path (" + problems + ")");
+      if (!chosen) return dexplan::RelocationPath::NoPath("robot " + std::to_string(i) + " has no relocation path (" + problems + ")");
       path.fingertip_waypoints[f] = chosen->waypoints;
       current[f] = to[f] ? std::optional<Vector3>(to[f]->position) : std::nullopt;
       moved.push_back(i);
@@ -380,41 +378,20 @@ class DeltaArray : public dexplan::Robot {
         path.joint_waypoints.push_back(joints);
       }
     }
-    path.found = true;
+    path.status = dexplan::RelocationStatus::kFound;
     return path;
   }
 
   dexplan::JointTrajectory DoExportJointTrajectory(const std::vector<dexplan::ExecutionStep>& steps) const override {
-    dexplan::JointTrajectory trajectory;
-    trajectory.joint_names = DoJointNames();
-    trajectory.positions.reserve(steps.size());
-    for (std::size_t s = 0; s < steps.size(); ++s) {
-      const auto& step = steps[s];
-      const Frame frame(step.object_pose);
-      VectorX row(3 * NumRobots());
-      for (int i = 0; i < NumRobots(); ++i) {
-        const auto f = static_cast<std::size_t>(i);
-        const std::string who = "step " + std::to_string(s) + ": robot " + std::to_string(i);
-        std::optional<Vector3> heights;
-        if (!step.free_fingertips.empty() && step.free_fingertips[f]) {
-          heights = Actuators(i, *step.free_fingertips[f]);
-          if (!heights) {
-            ContractViolation("ExportJointTrajectory",
-                              who + " cannot reach its free fingertip position " + Text(*step.free_fingertips[f]));
-          }
-        } else if (const auto& contact = step.contacts.fingers[f]) {
-          const Vector3 tip = frame.Point(contact->position);
-          heights = Actuators(i, tip + contact_offset_ * frame.Direction(contact->normal));  // equation 7
-          if (!heights) heights = Actuators(i, tip);
-          if (!heights) ContractViolation("ExportJointTrajectory", who + " cannot reach its contact at " + Text(tip));
-        } else {
-          heights = rest_heights_;
-        }
-        row.segment<3>(3 * i) = *heights;
-      }
-      trajectory.positions.push_back(row);
-    }
-    return trajectory;
+    // Each robot's actuator heights at its target (equation 7's pushed-in contact, a waypoint, or rest).
+    return dexplan::ExportFingerJoints(
+        *this, steps, DoJointNames(), contact_offset_,
+        [&](int i, const Vector3& world) -> std::optional<VectorX> {
+          const auto heights = Actuators(i, world);
+          if (!heights) return std::nullopt;
+          return VectorX(*heights);
+        },
+        [&](int) { return VectorX(rest_heights_); });
   }
 
  private:
@@ -471,16 +448,6 @@ class DeltaArray : public dexplan::Robot {
   static std::optional<Tip> WorldTip(const Frame& frame, const std::optional<ContactPoint>& contact) {
     if (!contact) return std::nullopt;
     return Tip{frame.Point(contact->position), frame.Direction(contact->normal)};
-  }
-  static bool Changes(const std::optional<ContactPoint>& a, const std::optional<ContactPoint>& b) {
-    if (a.has_value() != b.has_value()) return true;
-    if (!a) return false;
-    return (a->position - b->position).norm() > kUnchanged || (a->normal - b->normal).norm() > kUnchanged;
-  }
-  static dexplan::RelocationPath Failure(std::string why) {
-    dexplan::RelocationPath path;
-    path.failure = std::move(why);
-    return path;
   }
 
   /// How far p can move along the unit direction u and stay in the robot's workspace (p inside it).
@@ -647,7 +614,7 @@ class DeltaArray : public dexplan::Robot {
     for (const PathSample& s : samples) {
       if (deadline.Expired()) {
         expired = true;
-        return "deadline";
+        return "the deadline passed";
       }
       if (world.SphereCollidesWithEnvironment(s.point, finger_radius_)) {
         return "collides with the environment at " + Text(s.point);

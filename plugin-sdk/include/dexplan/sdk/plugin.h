@@ -10,7 +10,8 @@
 /// The id (`my_hand`, matching [a-z][a-z0-9_]*) is the name used in task files. The library is built with the CMake
 /// helper dexplan_add_plugin(...), which lists the ids and generates the library's entry point: the function
 /// `dexplan_plugin_library` returning a DexplanLibraryManifest. The host checks that manifest (magic, SDK version,
-/// build fingerprint) before it creates anything. No code runs when the library is loaded.
+/// the layout of every type that crosses the boundary, build fingerprint) before it creates anything. No code runs
+/// when the library is loaded.
 
 #include <cstdint>
 #include <memory>
@@ -75,6 +76,13 @@ typedef struct DexplanPluginManifest {
   void (*destroy)(::dexplan::Plugin*);
 } DexplanPluginManifest;
 
+/// The layout of one type that crosses the plugin boundary, as the library's code was compiled (dexplan/sdk/layout.h):
+/// its name and a hash of its size, alignment and member offsets.
+typedef struct DexplanStructLayout {
+  const char* name;  ///< e.g. "dexplan::RelocationPath"
+  std::uint64_t hash;
+} DexplanStructLayout;
+
 typedef struct DexplanLibraryManifest {
   // Frozen prefix: never changes across SDK versions.
   std::uint32_t magic;  ///< DEXPLAN_LIBRARY_MAGIC
@@ -85,6 +93,10 @@ typedef struct DexplanLibraryManifest {
   std::uint32_t plugin_count;
   const DexplanPluginManifest* const* plugins;
   const char* kind;  ///< "robot", "mechanics", "task" or "optimizer"
+  /// The layouts of the types that cross the boundary, as the library was compiled (the generated entry point
+  /// fills them in from dexplan/sdk/layout.h); the host refuses a library whose layouts differ from its own.
+  std::uint32_t layout_count;
+  const DexplanStructLayout* layouts;
 } DexplanLibraryManifest;
 
 typedef const DexplanLibraryManifest* (*DexplanEntryPoint)(void);
@@ -166,7 +178,8 @@ class DEXPLAN_SDK_API Plugin {
   const ParameterSchema& Schema() const;
 
   /// Checks `config` (a map, or null for all defaults) against Schema(), fills in defaults and calls DoConfigure.
-  /// Must be called once before any other method. `context` prefixes messages, e.g. the task file's block name.
+  /// Must be called once before any other method. Messages name the plugin's block, e.g. "robot 'free_spheres'
+  /// config", and the value's position in the task file.
   /// @throws ConfigError for an unknown key, wrong type or value out of range (with the value's file:line:column).
   void Configure(const Config& config);
   bool IsConfigured() const { return configured_; }

@@ -8,6 +8,7 @@
 /// those contacts (inverse kinematics or a workspace test), whether it collides with the world there, and which
 /// point contacts model the force each fingertip can apply (point, patch or line).
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,20 +36,44 @@ struct DEXPLAN_SDK_API RelocationRequest {
   RobotContacts to;
 };
 
+/// What a relocation planner decided.
+enum class RelocationStatus : std::uint8_t {
+  kNoPath,    ///< there is no path; RelocationPath::failure says why
+  kFound,     ///< the path is in the RelocationPath
+  kDeadline,  ///< the deadline passed before the planner decided
+};
+/// "no path", "found", "deadline".
+DEXPLAN_SDK_API const char* RelocationStatusName(RelocationStatus status);
+
 /// A relocation path: for each finger, its fingertip positions (world frame) from the old contact to the new one
 /// (empty for fingers that do not move), and the joint values along it where the robot has joints. The fingers
 /// move one after another in `order` (joint_waypoints follow it): each finger's waypoints, with the fingers before
 /// it on their new contacts and those after it on their old ones.
 struct DEXPLAN_SDK_API RelocationPath {
-  bool found = false;
-  std::string failure;  ///< why no path was found
+  RelocationStatus status = RelocationStatus::kNoPath;
+  std::string failure;  ///< why there is no path (kNoPath); empty otherwise
   std::vector<std::vector<Vector3>> fingertip_waypoints;
   std::vector<VectorX> joint_waypoints;
   /// The order the fingers move in, every finger index once; empty for RelocationOrder(request). A planner may
   /// lift fingers before placing new ones (RelocationOrder(request, false)) where placing first has no path; the
   /// search then checks that the fingers that stay hold the object alone.
   std::vector<int> order;
+
+  bool found() const { return status == RelocationStatus::kFound; }
+  /// No path, because of `why` (what blocks which finger).
+  static RelocationPath NoPath(std::string why);
+  /// The deadline passed before the planner decided.
+  static RelocationPath DeadlinePassed();
 };
+
+/// Positions and normals that differ by at most this are the same contact (object frame; positions relative to
+/// their distance from the origin, where that exceeds 1).
+constexpr double kSameContactTolerance = 1e-9;
+
+/// Whether a finger's contact changes from `before` to `after`: it is placed or lifted, or its point moves or its
+/// normal turns by more than kSameContactTolerance. The one test of "does this finger move" for relocation
+/// planners, the relocation order and the verifier.
+DEXPLAN_SDK_API bool ContactChanged(const std::optional<ContactPoint>& before, const std::optional<ContactPoint>& after);
 
 /// One step of a plan, as the joint-trajectory export sees it: the object's pose, the fingers in contact, and
 /// the fingers travelling between contacts (relocation waypoints), which touch nothing.
@@ -70,10 +95,40 @@ DEXPLAN_SDK_API std::vector<int> RelocationOrder(const RelocationRequest& reques
 /// that stay must then hold the object without the placed ones.
 DEXPLAN_SDK_API bool LiftsBeforePlacing(const RelocationRequest& request, const std::vector<int>& order);
 
+/// Where position control should command one finger at one step of a joint export (appendix equation 7).
+struct DEXPLAN_SDK_API FingertipTarget {
+  enum class Kind : std::uint8_t {
+    kRest,     ///< the finger touches nothing and travels nowhere: its rest posture
+    kFree,     ///< a relocation waypoint: `aim` is the fingertip's world position, with no force offset
+    kContact,  ///< on a contact: `aim` is pushed into the object, `surface` is the contact point itself
+  };
+  Kind kind = Kind::kRest;
+  /// World frame. For a contact, the contact point moved `contact_offset` (desired force / contact stiffness)
+  /// along its normal into the object, so that position control presses with the desired force.
+  Vector3 aim = Vector3::Zero();
+  /// World frame, kContact only: the contact point, which a finger that cannot reach `aim` is commanded to.
+  Vector3 surface = Vector3::Zero();
+};
+
+/// The target of `finger` at `step` (equation 7 with this offset). @pre finger < step.contacts.size().
+DEXPLAN_SDK_API FingertipTarget ExecutionTarget(const ExecutionStep& step, std::size_t finger, double contact_offset);
+
+/// The joint export of a robot whose fingers each have their own joints: for every step, each finger's joint values
+/// at its ExecutionTarget, one finger after another in the row. `solve(finger, world_point)` gives a finger's joint
+/// values with its fingertip at a world point, or nothing where it cannot reach; a contact is tried at its aim, then
+/// at the contact point itself. `rest(finger)` gives the values of a finger at rest.
+/// @throws ContractError naming the robot, the step, the finger and the point when a target is out of reach even at
+///         the contact point: the steps of a plan that the robot's own reachability checks accepted never have one.
+DEXPLAN_SDK_API JointTrajectory ExportFingerJoints(
+    const Plugin& robot, const std::vector<ExecutionStep>& steps, std::vector<std::string> joint_names,
+    double contact_offset, const std::function<std::optional<VectorX>(int finger, const Vector3& world_point)>& solve,
+    const std::function<VectorX(int finger)>& rest);
+
 class DEXPLAN_SDK_API Robot : public Plugin {
  public:
   static constexpr const char* kInterfaceName = "dexplan::Robot";
-  static constexpr std::uint32_t kInterfaceVersion = 2;  // 2: ExecutionStep::free_fingertips
+  /// 2: ExecutionStep::free_fingertips; 3: RelocationPath::order and RelocationPath::status.
+  static constexpr std::uint32_t kInterfaceVersion = 3;
 
   /// Which optional parts a robot provides.
   struct Capabilities {
@@ -122,7 +177,9 @@ class DEXPLAN_SDK_API Robot : public Plugin {
   std::optional<RobotContacts> SampleContacts(const Pose& object_pose, const std::vector<ContactPoint>& surface_points,
                                               const RobotContacts& current, Rng& rng) const;
   /// Optional (Capabilities::joint_export): the joint trajectory that executes these steps, including the
-  /// contact-force offset of appendix equation 7 (desired force / stiffness along the contact normal).
+  /// contact-force offset of appendix equation 7 (desired force / stiffness along the contact normal). A step whose
+  /// fingertip target the robot cannot reach is a ContractError naming the step and the finger (ExportFingerJoints
+  /// does this for robots whose fingers have their own joints), never a silently held or made-up posture.
   JointTrajectory ExportJointTrajectory(const std::vector<ExecutionStep>& steps) const;
 
  protected:

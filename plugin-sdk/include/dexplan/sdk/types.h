@@ -32,6 +32,11 @@ using Matrix6 = Eigen::Matrix<double, 6, 6>;
 using VectorX = Eigen::VectorXd;
 using MatrixX = Eigen::MatrixXd;
 
+/// The environment-contact threshold (in the task's length unit) that dexplan's default length tolerances are tuned
+/// for. A task's contact threshold is its length resolution: the search's and the verifier's length tolerances are
+/// their defaults times threshold / kDefaultContactThreshold, so that a task scaled as a whole plans the same, scaled.
+constexpr double kDefaultContactThreshold = 0.02;
+
 /// A body twist (v, w), linear part first.
 using Twist = Vector6;
 /// A wrench (f, tau), linear part first.

@@ -351,7 +351,7 @@ TEST_F(BoxRelocation, ActiveToActiveFollowsTheSurfaceOverTheTop) {
   ASSERT_FALSE(robot_->InCollision(from, kBoxPose, world_));
   ASSERT_FALSE(robot_->InCollision(to, kBoxPose, world_));
   const auto path = Plan(from, to);
-  ASSERT_TRUE(path.found) << path.failure;
+  ASSERT_TRUE(path.found()) << path.failure;
   ASSERT_EQ(path.fingertip_waypoints.size(), 2u);
   EXPECT_TRUE(path.fingertip_waypoints[1].empty());
   const auto& tips = path.fingertip_waypoints[0];
@@ -370,7 +370,7 @@ TEST_F(BoxRelocation, ActiveToActiveFollowsTheSurfaceOverTheTop) {
 TEST_F(BoxRelocation, FailsWithAReasonWhenTheWayIsBlocked) {
   world_.ceiling = 1.5;  // above the box's top face, lower than a way over it
   const auto path = Plan(Contacts(Left(0.05), Right(0.05)), Contacts(Top(-0.51), Right(0.05)));
-  EXPECT_FALSE(path.found);
+  EXPECT_FALSE(path.found());
   EXPECT_NE(path.failure.find("finger 0"), std::string::npos) << path.failure;
   EXPECT_NE(path.failure.find("counter-clockwise"), std::string::npos) << path.failure;
   EXPECT_NE(path.failure.find("environment"), std::string::npos) << path.failure;
@@ -384,7 +384,7 @@ TEST_F(BoxRelocation, ANarrowWayIsFollowedAtHalfTheDistance) {
   const auto from = Contacts(Left(0.05), Right(0.05));
   const auto to = Contacts(Top(-0.51), Right(0.05));
   const auto path = Plan(from, to);
-  ASSERT_TRUE(path.found) << path.failure;
+  ASSERT_TRUE(path.found()) << path.failure;
   const auto& tips = path.fingertip_waypoints[0];
   ASSERT_GE(tips.size(), 3u);
   EXPECT_LT((tips.front() - Vector3(-2.1, 0, 0.55)).norm(), 1e-9);
@@ -402,7 +402,7 @@ TEST_F(BoxRelocation, FingerOneMovesWithFingerZeroOnItsNewContact) {
   const auto to = Contacts(Left(-0.15), Top(0.85));
   ASSERT_TRUE(robot_->IsReachable(to, kBoxPose));
   const auto path = Plan(from, to);
-  ASSERT_TRUE(path.found) << path.failure;
+  ASSERT_TRUE(path.found()) << path.failure;
   const auto& f0 = path.fingertip_waypoints[0];
   const auto& f1 = path.fingertip_waypoints[1];
   ASSERT_FALSE(f0.empty());
@@ -422,7 +422,7 @@ TEST_F(BoxRelocation, FingerOneMovesWithFingerZeroOnItsNewContact) {
 TEST_F(BoxRelocation, ReleasingBacksOffAlongTheNormalThenRests) {
   const auto from = Contacts(Left(0.05), Right(0.05));
   const auto path = Plan(from, Contacts({}, Right(0.05)));
-  ASSERT_TRUE(path.found) << path.failure;
+  ASSERT_TRUE(path.found()) << path.failure;
   const auto& tips = path.fingertip_waypoints[0];
   ASSERT_EQ(tips.size(), 11u);
   for (int k = 0; k < 10; ++k) {
@@ -436,7 +436,7 @@ TEST_F(BoxRelocation, ReleasingBacksOffAlongTheNormalThenRests) {
   // corner: the finger goes around it.
   robot_ = Make(FlipPinch({{"rest_positions", Config::List({Vec({-0.04, -0.05}), Vec({0.04, -0.05})})}}));
   const auto top = Plan(Contacts(Top(-0.51), Right(0.05)), Contacts({}, Right(0.05)));
-  ASSERT_TRUE(top.found) << top.failure;
+  ASSERT_TRUE(top.found()) << top.failure;
   const auto& around = top.fingertip_waypoints[0];
   ASSERT_GT(around.size(), 11u);
   EXPECT_LT((around[9] - Vector3(-0.51, 0, 1.8)).norm(), 1e-9);
@@ -452,7 +452,7 @@ TEST_F(BoxRelocation, ReleasingBacksOffAlongTheNormalThenRests) {
 
 TEST_F(BoxRelocation, PlacingStartsFromRest) {
   const auto path = Plan(Contacts({}, Right(0.05)), Contacts(Top(-0.85), Right(0.05)));
-  ASSERT_TRUE(path.found) << path.failure;
+  ASSERT_TRUE(path.found()) << path.failure;
   const auto& tips = path.fingertip_waypoints[0];
   ASSERT_GE(tips.size(), 3u);
   // The first waypoint is off the surface point nearest to rest (0.8 out along its normal), the last is the
@@ -469,7 +469,7 @@ TEST_F(BoxRelocation, PlacingStartsFromRest) {
 
   // Both fingers from rest: finger 1 comes in with finger 0 already on its contact.
   const auto both = Plan(Contacts({}, {}), Contacts(Left(0.05), Right(0.05)));
-  ASSERT_TRUE(both.found) << both.failure;
+  ASSERT_TRUE(both.found()) << both.failure;
   EXPECT_FALSE(both.fingertip_waypoints[0].empty());
   EXPECT_FALSE(both.fingertip_waypoints[1].empty());
 }
@@ -484,7 +484,7 @@ TEST_F(BoxRelocation, PlacingFindsAnotherWayWhenTheNearestEntryIsBlocked) {
   ASSERT_TRUE(robot_->IsReachable(to, kBoxPose));
   ASSERT_FALSE(robot_->InCollision(to, kBoxPose, world_));
   const auto path = Plan(Contacts({}, Right(0.05)), to);
-  ASSERT_TRUE(path.found) << path.failure;
+  ASSERT_TRUE(path.found()) << path.failure;
   const auto& tips = path.fingertip_waypoints[0];
   ASSERT_GE(tips.size(), 2u);
   EXPECT_LT((tips.back() - Vector3(0.51, 0, 1.0)).norm(), 1e-12);
@@ -500,7 +500,7 @@ TEST_F(BoxRelocation, PlacingFindsAnotherWayWhenTheNearestEntryIsBlocked) {
 TEST_F(BoxRelocation, ARestInsideTheEnvironmentIsReported) {
   world_.blocks.push_back({RestOf(0).x() - 0.1, RestOf(0).x() + 0.1, RestOf(0).z() - 0.1, RestOf(0).z() + 0.1});
   const auto path = Plan(Contacts({}, Right(0.05)), Contacts(Top(-0.85), Right(0.05)));
-  EXPECT_FALSE(path.found);
+  EXPECT_FALSE(path.found());
   EXPECT_NE(path.failure.find("finger 0: its rest posture (rest_positions) collides with the environment"),
             std::string::npos)
       << path.failure;
@@ -527,7 +527,7 @@ TEST_F(BoxRelocation, FingersPlacedFromRestMoveFirst) {
   request.to = to;
   ASSERT_EQ(RelocationOrder(request), (std::vector<int>{1, 0}));
   const auto path = Plan(from, to);
-  ASSERT_TRUE(path.found) << path.failure;
+  ASSERT_TRUE(path.found()) << path.failure;
   const auto& f0 = path.fingertip_waypoints[0];
   const auto& f1 = path.fingertip_waypoints[1];
   ASSERT_FALSE(f0.empty());
@@ -550,13 +550,13 @@ TEST_F(BoxRelocation, IsDeterministicAndStopsAtTheDeadline) {
   const auto to = Contacts(Top(-0.51), Right(-0.15));
   const auto a = Plan(from, to);
   const auto b = Plan(from, to);
-  ASSERT_TRUE(a.found) << a.failure;
+  ASSERT_TRUE(a.found()) << a.failure;
   EXPECT_EQ(a.fingertip_waypoints, b.fingertip_waypoints);
   ASSERT_EQ(a.joint_waypoints.size(), b.joint_waypoints.size());
   for (std::size_t k = 0; k < a.joint_waypoints.size(); ++k) EXPECT_EQ(a.joint_waypoints[k], b.joint_waypoints[k]);
   // Unchanged contacts need no path.
   const auto still = Plan(from, from);
-  EXPECT_TRUE(still.found);
+  EXPECT_TRUE(still.found());
   EXPECT_TRUE(still.fingertip_waypoints[0].empty() && still.fingertip_waypoints[1].empty());
 
   RelocationRequest request;
@@ -566,8 +566,8 @@ TEST_F(BoxRelocation, IsDeterministicAndStopsAtTheDeadline) {
   const Deadline cancelled = Deadline::Never();
   cancelled.Cancel();
   const auto late = robot_->PlanRelocation(request, world_, cancelled);
-  EXPECT_FALSE(late.found);
-  EXPECT_EQ(late.failure, "deadline");
+  EXPECT_FALSE(late.found());
+  EXPECT_EQ(late.status, dexplan::RelocationStatus::kDeadline);
 }
 
 // --- joint export ---

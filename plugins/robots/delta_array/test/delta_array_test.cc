@@ -368,7 +368,7 @@ TEST(DeltaArray, RelocationGoesOutAroundTheEdgeAndIn) {
   ASSERT_FALSE(robot->InCollision(request.to, scene.pose, scene.world));
 
   const RelocationPath path = robot->PlanRelocation(request, scene.world, Deadline::Never());
-  ASSERT_TRUE(path.found) << path.failure;
+  ASSERT_TRUE(path.found()) << path.failure;
   ASSERT_EQ(path.fingertip_waypoints.size(), 5u);
   for (int f : {1, 2, 3, 4}) EXPECT_TRUE(path.fingertip_waypoints[static_cast<std::size_t>(f)].empty());
   const auto& tip = path.fingertip_waypoints[0];
@@ -414,7 +414,7 @@ TEST(DeltaArray, RelocationTakesTheLongWayRoundWhenTheObjectBlocksTheShortOne) {
   request.to.fingers[0] = ContactPoint(Vector3(-0.3, 1, 0), -Vector3::UnitY());
   ASSERT_TRUE(robot->IsReachable(request.to, pose));
   const RelocationPath path = robot->PlanRelocation(request, world, Deadline::Never());
-  ASSERT_TRUE(path.found) << path.failure;
+  ASSERT_TRUE(path.found()) << path.failure;
   const auto& tip = path.fingertip_waypoints[0];
   ExpectClearPath(tip, Vector3::Zero(), world, pose, {}, true, true);
   double westmost = 0.0;
@@ -430,7 +430,7 @@ TEST(DeltaArray, RelocationMovesSeveralRobotsInOrderAndKeepsSpacing) {
   request.to.fingers[3] = ContactAt(scene.pose, Vector3(kEastFace, -7.2, 1.5), -Vector3::UnitX());
   ASSERT_TRUE(robot->IsReachable(request.to, scene.pose));
   const RelocationPath path = robot->PlanRelocation(request, scene.world, Deadline::Never());
-  ASSERT_TRUE(path.found) << path.failure;
+  ASSERT_TRUE(path.found()) << path.failure;
   const auto& first = path.fingertip_waypoints[0];
   const auto& second = path.fingertip_waypoints[3];
   ASSERT_FALSE(first.empty());
@@ -458,7 +458,7 @@ TEST(DeltaArray, RelocationFailsWithAReasonWhenBlocked) {
   ASSERT_FALSE(robot->InCollision(request.from, scene.pose, scene.world));
   ASSERT_FALSE(robot->InCollision(request.to, scene.pose, scene.world));
   const RelocationPath path = robot->PlanRelocation(request, scene.world, Deadline::Never());
-  EXPECT_FALSE(path.found);
+  EXPECT_FALSE(path.found());
   EXPECT_NE(path.failure.find("robot 0"), std::string::npos) << path.failure;
   EXPECT_NE(path.failure.find("environment"), std::string::npos) << path.failure;
 
@@ -466,7 +466,7 @@ TEST(DeltaArray, RelocationFailsWithAReasonWhenBlocked) {
   RelocationRequest crowded{scene.pose, scene.from, scene.from};
   crowded.to.fingers[0] = ContactAt(scene.pose, Vector3(kWestFace, -5.8, 1.3), Vector3::UnitX());
   const RelocationPath refused = robot->PlanRelocation(crowded, PlanarScene().world, Deadline::Never());
-  EXPECT_FALSE(refused.found);
+  EXPECT_FALSE(refused.found());
   EXPECT_NE(refused.failure.find("min_spacing"), std::string::npos) << refused.failure;
 
   // No time left.
@@ -475,8 +475,8 @@ TEST(DeltaArray, RelocationFailsWithAReasonWhenBlocked) {
   Deadline expired = Deadline::Never();
   expired.Cancel();
   const RelocationPath late = robot->PlanRelocation(request, PlanarScene().world, expired);
-  EXPECT_FALSE(late.found);
-  EXPECT_EQ(late.failure, "deadline");
+  EXPECT_FALSE(late.found());
+  EXPECT_EQ(late.status, dexplan::RelocationStatus::kDeadline);
 }
 
 TEST(DeltaArray, RelocationPlacesAndReleasesFingers) {
@@ -490,7 +490,7 @@ TEST(DeltaArray, RelocationPlacesAndReleasesFingers) {
   place.to.fingers[2] = ContactAt(scene.pose, Vector3(kWestFace, -11.0, 1.3), Vector3::UnitX());
   ASSERT_TRUE(robot->IsReachable(place.to, scene.pose));
   const RelocationPath placed = robot->PlanRelocation(place, scene.world, Deadline::Never());
-  ASSERT_TRUE(placed.found) << placed.failure;
+  ASSERT_TRUE(placed.found()) << placed.failure;
   const auto& down = placed.fingertip_waypoints[2];
   ASSERT_GE(down.size(), 3u);
   EXPECT_LE((down.front() - rest2).norm(), 1e-9);
@@ -505,7 +505,7 @@ TEST(DeltaArray, RelocationPlacesAndReleasesFingers) {
   RelocationRequest release{scene.pose, scene.from, scene.from};
   release.to.fingers[0].reset();
   const RelocationPath released = robot->PlanRelocation(release, scene.world, Deadline::Never());
-  ASSERT_TRUE(released.found) << released.failure;
+  ASSERT_TRUE(released.found()) << released.failure;
   const auto& up = released.fingertip_waypoints[0];
   ASSERT_GE(up.size(), 3u);
   EXPECT_LE((up.front() - scene.Tip(scene.from, 0)).norm(), 1e-9);
@@ -517,7 +517,7 @@ TEST(DeltaArray, RelocationPlacesAndReleasesFingers) {
   // Nothing changes: nothing moves.
   const RelocationPath still =
       robot->PlanRelocation({scene.pose, scene.from, scene.from}, scene.world, Deadline::Never());
-  EXPECT_TRUE(still.found);
+  EXPECT_TRUE(still.found());
   for (const auto& w : still.fingertip_waypoints) EXPECT_TRUE(w.empty());
   EXPECT_TRUE(still.joint_waypoints.empty());
 }
@@ -537,7 +537,7 @@ TEST(DeltaArray, AContactNearTheWorkspaceEdgeCanBeLeft) {
   ASSERT_TRUE(robot->IsReachable(release.from, box));
   ASSERT_FALSE(robot->InCollision(release.from, box, world));
   const RelocationPath path = robot->PlanRelocation(release, world, Deadline::Never());
-  ASSERT_TRUE(path.found) << path.failure;
+  ASSERT_TRUE(path.found()) << path.failure;
   const auto& up = path.fingertip_waypoints[0];
   ASSERT_GE(up.size(), 3u);
   const Vector3 contact = box.TransformPoint(release.from.fingers[0]->position);
@@ -564,10 +564,10 @@ TEST(DeltaArray, RelocationIsDeterministic) {
   request.to.fingers[2] = ContactAt(scene.pose, Vector3(kWestFace, -11.0, 1.3), Vector3::UnitX());
   request.to.fingers[1].reset();
   const RelocationPath first = a->PlanRelocation(request, scene.world, Deadline::Never());
-  ASSERT_TRUE(first.found) << first.failure;
+  ASSERT_TRUE(first.found()) << first.failure;
   for (const Robot* robot : {a.get(), a.get(), b.get()}) {
     const RelocationPath again = robot->PlanRelocation(request, scene.world, Deadline::Never());
-    ASSERT_TRUE(again.found);
+    ASSERT_TRUE(again.found());
     EXPECT_EQ(again.fingertip_waypoints, first.fingertip_waypoints);
     ASSERT_EQ(again.joint_waypoints.size(), first.joint_waypoints.size());
     for (std::size_t k = 0; k < first.joint_waypoints.size(); ++k) {

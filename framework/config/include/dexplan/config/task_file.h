@@ -54,6 +54,12 @@ struct TaskSpec {
   SearchOptions search;
 };
 
+/// Scales the search's length tolerances (search.rrt.motion) to the task's contact threshold, its length
+/// resolution: every length tolerance is its default times threshold / kDefaultContactThreshold (the world's
+/// contact detection and the verifier scale theirs the same way from the same threshold). The task-file reader and
+/// the original-folder importer call it; call it again after changing world.physics.contact_threshold.
+void ApplyContactThreshold(TaskSpec& task);
+
 /// Loads and checks a task file. Relative paths in it are resolved against its folder; referenced files must exist.
 /// @throws InputError (unreadable file), ConfigError (anything wrong in it, with file:line:column).
 TaskSpec LoadTaskFile(const std::string& path);

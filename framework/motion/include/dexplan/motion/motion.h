@@ -42,6 +42,11 @@ struct MotionOptions {
   /// The mode of the first step applies to the motion; later steps re-check feasibility no more often than every
   /// `check_interval` of travel (metric), and always on a mode change. 0 checks every step.
   double check_interval = 0.0;
+
+  /// Scales the length tolerances (projection_tolerance, penetration_limit, track_distance) to a task whose contact
+  /// threshold is `threshold`: the defaults are for the default threshold, 0.02, and a task scaled as a whole moves
+  /// the same, scaled.
+  void SetContactThreshold(double threshold);
 };
 
 /// Why an extension stopped.

@@ -59,8 +59,9 @@ const std::vector<SearchOption>& SearchOptionTable();
 std::string SearchOptionsMarkdown();
 
 /// The sampling box of the RRT when a task gives none: the box spanned by start and goal, grown on every side by
-/// max(1, half the distance between them).
-void SetDefaultBounds(RrtOptions& rrt, const Pose& start, const Pose& goal);
+/// max(length_unit, half the distance between them); the length unit is the task's contact threshold over
+/// kDefaultContactThreshold (1 for most tasks).
+void SetDefaultBounds(RrtOptions& rrt, const Pose& start, const Pose& goal, double length_unit = 1.0);
 
 /// The options as a `search:` map, as a task file would write them: {seed, time_budget_s, rrt: {...}, mcts: {...}}.
 Config SearchOptionsToConfig(const SearchOptions& options);

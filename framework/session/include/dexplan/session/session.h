@@ -32,7 +32,10 @@ class PlanningSetup {
   /// The plan's metadata (seed, budget, versions, the task file, the plugins with their configs) is filled in.
   Plan MakePlan(const TaskSpec& task, const ProgressCallback& progress = {}) const;
 
+  /// Checks a plan independently of the search, with tolerances from the task (VerifyOptions::ForTask: its contact
+  /// threshold and its motion's step and penetration limit).
   VerifyReport Verify(const Plan& plan) const;
+  const VerifyOptions& verify_options() const { return verify_options_; }
 
   /// What VerifyAndWrite did with a plan.
   struct Written {
@@ -51,6 +54,7 @@ class PlanningSetup {
   const TaskPlugins* plugins_ = nullptr;
   std::unique_ptr<World> world_;
   std::unique_ptr<FeasibilityChecker> checker_;
+  VerifyOptions verify_options_;  ///< the verifier's tolerances, from the task
 };
 
 /// What each plugin of a task is: kind, id, version and config (for plan.json and run records).

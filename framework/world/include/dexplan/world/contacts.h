@@ -24,7 +24,7 @@ namespace dexplan {
 
 struct ContactDetectionOptions {
   /// Samples whose gap is below this count as touching.
-  double threshold = 0.02;
+  double threshold = kDefaultContactThreshold;
   /// The most representatives kept per patch.
   int max_per_patch = 4;
   /// Samples on one body whose environment normals differ by less than this are one patch (degrees).
@@ -38,6 +38,11 @@ struct ContactDetectionOptions {
   /// Also find the edges of environment boxes that touch the inside of a face of a box object (two points per
   /// touching stretch of edge, with the face's normal).
   bool environment_edges = true;
+
+  /// The options of a task whose contact threshold is `threshold`: its length tolerances (merge_distance,
+  /// covered_probe) are the defaults' multiples of the default threshold, so that a task scaled as a whole detects
+  /// the same contacts, scaled.
+  static ContactDetectionOptions ForThreshold(double threshold);
 };
 
 /// The environment contacts of the object at `object_pose`, in a deterministic order (by body, then patch, then

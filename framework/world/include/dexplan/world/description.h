@@ -59,9 +59,10 @@ struct PhysicsDescription {
   double environment_friction = 0.3;
   /// External wrench on the object in the world frame, about the object origin (gravity).
   Wrench weight = (Wrench() << 0, 0, -1, 0, 0, 0).finished();
-  /// Environment contacts are the object surface samples whose gap is below this (object units, > 0). The search's
-  /// and the verifier's length tolerances are multiples of it (see Tolerances).
-  double contact_threshold = 0.02;
+  /// Environment contacts are the object surface samples whose gap is below this (object units, > 0): the task's
+  /// length resolution. The search's and the verifier's length tolerances are multiples of it (see
+  /// kDefaultContactThreshold).
+  double contact_threshold = kDefaultContactThreshold;
 };
 
 struct WorldDescription {

@@ -1,0 +1,200 @@
+// The search with the shipped plugins, loaded from the build tree's plugin folder through the plugin host: a unit box
+// on a table pushed along the table by one free spherical fingertip (free_spheres), quasi-static mechanics
+// (quasistatic) and the extrinsic-dexterity task, in a real world (framework/world). What the search returns is
+// checked again with the same plugins, step by step.
+#include <memory>
+
+#include <gtest/gtest.h>
+
+#include "dexplan/plugin_host/plugin_host.h"
+#include "dexplan/search/level1.h"
+#include "dexplan/search/options.h"
+#include "dexplan/search/planner.h"
+#include "dexplan/world/world.h"
+#include "search_test_support.h"
+
+namespace dexplan {
+namespace {
+
+using namespace dexplan::search_test;
+
+#ifdef DEXPLAN_BUILD_PLUGIN_DIR
+
+Config ConfigOf(std::initializer_list<std::pair<std::string, Config>> entries) {
+  Config c = Config::Map();
+  for (const auto& [key, value] : entries) c.Set(key, value);
+  return c;
+}
+
+WorldDescription BoxOnATable() {
+  WorldDescription w;
+  w.object.geometry.kind = Geometry::Kind::kBox;
+  w.object.geometry.size = Vector3::Ones();
+  w.object.surface_points = 60;
+  w.object.disabled_normal_directions = {Vector3(0, 0, -1), Vector3(0, 0, 1)};
+  EnvironmentBody table;
+  table.geometry.kind = Geometry::Kind::kBox;
+  table.geometry.size = Vector3(8, 8, 1);
+  table.pose = At(0, 0, -0.5);
+  w.environment = {table};
+  w.physics.robot_friction = 0.8;
+  w.physics.environment_friction = 0.3;
+  return w;
+}
+
+/// A host that looks in the build tree's plugin folder first.
+PluginHost Host() {
+  return PluginHost(std::vector<PluginSearchPath>{{std::string(DEXPLAN_BUILD_PLUGIN_DIR), "the build tree's plugin folder"}});
+}
+
+class ShippedPlugins : public testing::Test {
+ protected:
+  void SetUp() override {
+    PluginHost host = Host();
+    robot_ = host.Create<Robot>("free_spheres", ConfigOf({{"fingers", Config::Int(1)},
+                                                         {"radius", Config::Double(0.1)},
+                                                         {"contact", Config::String("patch")}}));
+    mechanics_ = host.Create<Mechanics>("quasistatic", Config());
+    task_ = host.Create<Task>("extrinsic_dexterity", Config());
+    Rng world_rng(1);
+    world_ = World::Build(BoxOnATable(), world_rng);
+    checker_ = std::make_unique<FeasibilityChecker>(*world_, world_->object().properties(), *robot_, *mechanics_, *task_);
+  }
+
+  static RrtOptions PushOptions() {
+    RrtOptions o;
+    o.goal_threshold = 0.1;
+    o.rotation_axis = Vector3::UnitZ();
+    o.bounds_lower = Vector3(-1, -1, 0.5);
+    o.bounds_upper = Vector3(2.5, 1.5, 0.5);
+    return o;
+  }
+
+  PluginPtr<Robot> robot_;
+  PluginPtr<Mechanics> mechanics_;
+  PluginPtr<Task> task_;
+  std::unique_ptr<World> world_;
+  std::unique_ptr<FeasibilityChecker> checker_;
+};
+
+// Explore in the sliding mode reaches the goal; the tree is well formed and every step of it is feasible with the
+// robot and the mechanics as Level 2 checks it. The finger held the box from behind: on a face it can push +x
+// from (a normal into the box with a positive x part).
+TEST_F(ShippedPlugins, RrtPushesTheBoxToTheGoal) {
+  const Pose start = At(0, 0, 0.5);
+  const Pose goal = At(1.5, 0, 0.5);
+  ContactRrt rrt(*checker_, start, goal, PushOptions());
+  ASSERT_EQ(rrt.node(0).contacts.size(), 4u);
+  Rng rng(1);
+  const std::vector<int> path = rrt.Explore(0, 0, rng, Deadline::Never());
+  ASSERT_GE(path.size(), 3u);  // 1.5 in extensions of at most 1
+  EXPECT_EQ(path.front(), 0);
+  EXPECT_LE(rrt.Distance(rrt.node(path.back()).pose, goal), 0.1);
+  for (std::size_t k = 1; k < path.size(); ++k) EXPECT_EQ(rrt.node(path[k]).parent, path[k - 1]);
+  ExpectTreeWellFormed(rrt, *checker_);
+  const auto& points = checker_->surface_points();
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    const RrtNode& n = rrt.node(path[k]);
+    ASSERT_FALSE(checker_->IsEmpty(n.placement)) << "the box moved without a finger";
+    for (std::size_t j = 0; j + 1 < n.edge_path.size(); ++j) {
+      const int p = n.edge_placements[j][0];
+      ASSERT_GE(p, 0);
+      const Vector3 motion = n.edge_path[j + 1].position - n.edge_path[j].position;
+      // In the world frame: the finger's push has a component along the motion.
+      EXPECT_GT((n.edge_path[j].orientation * points[static_cast<std::size_t>(p)].normal).dot(motion), 0.0)
+          << "node " << path[k] << " step " << j;
+    }
+  }
+  // A finger whose workspace is far from the box cannot push it: the same search fails and adds nothing.
+  PluginHost host = Host();
+  const Eigen::VectorXd far_box = (Eigen::VectorXd(6) << 5, 6, 5, 6, 5, 6).finished();
+  auto far = host.Create<Robot>("free_spheres",
+                                ConfigOf({{"fingers", Config::Int(1)}, {"workspaces", Config::VectorList({far_box})}}));
+  FeasibilityChecker unreachable(*world_, world_->object().properties(), *far, *mechanics_, *task_);
+  ContactRrt stuck(unreachable, start, goal, PushOptions());
+  Rng rng2(1);
+  EXPECT_TRUE(stuck.Explore(0, 0, rng2, Deadline::Never()).empty());
+  EXPECT_EQ(stuck.size(), 1);
+}
+
+// The whole search, pushing the box 1.7 and turning it by 0.8 rad, with Level 2 relocating inside edges too: it
+// finds a plan whose reward is the task's reward of its features, whose trajectory runs from the start to the
+// goal, and whose robot plan holds every step of it (each placement from its timestep to the next, the last one at
+// rest at the goal, every relocation valid), as a fresh Level-2 search over the same trajectory checks; the same
+// seed gives the same plan.
+TEST_F(ShippedPlugins, PlannerFindsAPlanThatHoldsUnderTheSamePlugins) {
+  SearchOptions options;
+  options.seed = 4;
+  options.rrt = PushOptions();
+  options.level1.refine_distance = 0.3;  // Level 2 may relocate every 0.3 inside edges
+  options.level1.first_iterations = 3;
+  options.level1.iterations = 2;
+  options.level1.level2_first_iterations = 10;
+  options.level1.level2_iterations = 3;
+  options.level1.final_level2_first_iterations = 10;
+  options.level1.final_level2_iterations = 3;
+  options.level1.level2.candidates = 50;
+  const Pose start = At(0, 0, 0.5);
+  const Pose goal(Vector3(1.6, 0.6, 0.5), Eigen::Quaterniond(Eigen::AngleAxisd(0.8, Vector3::UnitZ())));
+  // A safety net only: the search ends long before it, and a search stopped by it fails the test.
+  const Deadline budget = Deadline::After(20);
+  const SearchOutcome outcome = RunPlanner(*checker_, start, goal, options, budget);
+  ASSERT_TRUE(outcome.found);
+  ASSERT_FALSE(outcome.stats.stopped_by_budget);
+  EXPECT_DOUBLE_EQ(outcome.reward, task_->Level1Reward(outcome.level1_features));
+  EXPECT_GT(outcome.reward, 0.0);
+  ASSERT_EQ(outcome.stats.reward_history.size(), static_cast<std::size_t>(outcome.stats.level1_iterations));
+  EXPECT_DOUBLE_EQ(outcome.stats.reward_history.back().best_reward, outcome.reward);
+
+  ASSERT_NE(outcome.trajectory, nullptr);
+  const ObjectTrajectory& traj = *outcome.trajectory;
+  ASSERT_GE(traj.size(), 2);
+  EXPECT_TRUE(SamePose(traj.poses.front(), start));
+  EXPECT_LE(PoseDistance(traj.poses.back(), goal, 1.0, 1.0), options.rrt.goal_threshold);
+  EXPECT_EQ(outcome.level1_states.size(), static_cast<std::size_t>(traj.level1_state.back()) + 1);
+
+  const RobotPlan& plan = outcome.robot_plan;
+  ASSERT_TRUE(plan.found);
+
+  // No finger at the start, then one put down, and (turning the box on the way) at least one relocation.
+  ASSERT_GE(plan.placements.size(), 3u);
+  EXPECT_EQ(plan.placements.front().timestep, 0);
+  EXPECT_TRUE(checker_->IsEmpty(plan.placements.front().placement));
+  Level2Search check(*checker_, outcome.trajectory, Level2Options{}, plan.placements.front().placement);
+  for (std::size_t i = 0; i < plan.placements.size(); ++i) {
+    const TimedPlacement& p = plan.placements[i];
+    const int end = i + 1 < plan.placements.size() ? plan.placements[i + 1].timestep : traj.size();
+    ASSERT_LE(p.timestep, end) << "placement " << i;
+    for (int t = p.timestep; t < end; ++t) {
+      EXPECT_TRUE(check.StepValid(p.placement, t)) << PlacementKey(p.placement) << " at step " << t;
+    }
+    if (i + 1 < plan.placements.size()) {
+      const auto e = static_cast<std::size_t>(end);
+      EXPECT_TRUE(checker_->RelocationFeasible(traj.poses[e], traj.contacts[e], p.placement,
+                                               plan.placements[i + 1].placement))
+          << "relocation at " << end;
+    }
+  }
+  EXPECT_EQ(check.LastFeasibleTimestep(plan.placements.back().placement, plan.placements.back().timestep),
+            traj.size() - 1);
+
+  const SearchOutcome again = RunPlanner(*checker_, start, goal, options, budget);
+  ASSERT_TRUE(again.found);
+  EXPECT_EQ(again.level1_states.size(), outcome.level1_states.size());
+  EXPECT_EQ(again.reward, outcome.reward);
+  EXPECT_EQ(again.stats.level1_iterations, outcome.stats.level1_iterations);
+  ASSERT_EQ(again.robot_plan.placements.size(), plan.placements.size());
+  for (std::size_t i = 0; i < plan.placements.size(); ++i) {
+    EXPECT_EQ(again.robot_plan.placements[i].timestep, plan.placements[i].timestep);
+    EXPECT_EQ(again.robot_plan.placements[i].placement, plan.placements[i].placement);
+  }
+}
+
+#else
+
+TEST(ShippedPlugins, NotBuilt) { GTEST_SKIP() << "the plugins are not built (DEXPLAN_BUILD_PLUGINS=OFF)"; }
+
+#endif
+
+}  // namespace
+}  // namespace dexplan
