@@ -49,6 +49,19 @@ endfunction()
 if(DEXPLAN_BUILD_TESTS)
   enable_testing()
   include(GoogleTest)
+  # Every test has a ctest label: unit (fast, no planning: modules, the SDK, plugins, conformance checks), e2e
+  # (plans, or runs the dexplan binary), browser (the viewer in chromium), slow (installs and builds out of tree).
+  # `ctest -L unit` (the quick preset) runs the unit tests; .ci/run runs them all.
+  # dexplan_label_directory_tests(<label>) labels the tests add_test() made in the calling folder that have none.
+  function(dexplan_label_directory_tests label)
+    get_property(tests DIRECTORY PROPERTY TESTS)
+    foreach(t IN LISTS tests)
+      get_test_property(${t} LABELS labels)
+      if(NOT labels)
+        set_tests_properties(${t} PROPERTIES LABELS ${label})
+      endif()
+    endforeach()
+  endfunction()
   # Tests that read ../shared (the original planner's task folders and reference data) skip when it is absent.
   get_filename_component(DEXPLAN_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
 endif()

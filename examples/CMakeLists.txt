@@ -15,3 +15,6 @@ if(DEXPLAN_BUILD_TESTS AND DEXPLAN_BUILD_PLUGINS)
     ENVIRONMENT "DEXPLAN=$<TARGET_FILE:dexplan>"
     PASS_REGULAR_EXPRESSION "\\| all \\| 4 \\| 100\\.0 % \\(4/4\\)" TIMEOUT 300)
 endif()
+if(DEXPLAN_BUILD_TESTS)
+  dexplan_label_directory_tests(e2e)
+endif()

@@ -46,14 +46,15 @@ target_compile_definitions(dexplan_cross_tests PRIVATE
   DEXPLAN_EXE="$<TARGET_FILE:dexplan>")
 add_dependencies(dexplan_cross_tests dexplan dexplan_bad_plugins ${good_targets})
 dexplan_warnings(dexplan_cross_tests)
-gtest_discover_tests(dexplan_cross_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(dexplan_cross_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e)
 
 # The SDK installed into a temporary prefix; every template instantiated out of tree, built against it, checked
 # with the installed dexplan-plugin-check, and loaded by name from a task file by the installed dexplan.
 add_test(NAME sdk_export.templates_build_and_load_out_of_tree
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sdk_export/run.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sdk_export
                  "${CMAKE_CXX_FLAGS}" "${CMAKE_MODULE_LINKER_FLAGS}")
-set_tests_properties(sdk_export.templates_build_and_load_out_of_tree PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+set_tests_properties(sdk_export.templates_build_and_load_out_of_tree PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE
+                     LABELS "e2e;slow")
 
 # The mechanics tier fails a mechanics plugin that finds everything feasible while claiming to check forces, and
 # names the case and the reason.
@@ -106,7 +107,7 @@ if(DEXPLAN_BUILD_PLUGINS)
   add_dependencies(dexplan_plan_verify_tests robot_free_spheres mechanics_quasidynamic mechanics_quasistatic task_extrinsic_dexterity
                    task_inhand)
   dexplan_warnings(dexplan_plan_verify_tests)
-  gtest_discover_tests(dexplan_plan_verify_tests DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(dexplan_plan_verify_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e)
 
   add_executable(dexplan_end_to_end_tests end_to_end_test.cc)
   target_link_libraries(dexplan_end_to_end_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
@@ -117,7 +118,7 @@ if(DEXPLAN_BUILD_PLUGINS)
   add_dependencies(dexplan_end_to_end_tests dexplan robot_free_spheres mechanics_quasistatic mechanics_quasidynamic
                    mechanics_force_closure task_extrinsic_dexterity task_inhand)
   dexplan_warnings(dexplan_end_to_end_tests)
-  gtest_discover_tests(dexplan_end_to_end_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS end_to_end TIMEOUT 120)
+  gtest_discover_tests(dexplan_end_to_end_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS e2e TIMEOUT 120)
 
   # dexplan bench and batch through the binary: worker isolation (a crash, a hang), resuming, and a manifest spread
   # over GNU parallel merging into the same results as one process.
@@ -130,7 +131,7 @@ if(DEXPLAN_BUILD_PLUGINS)
   add_dependencies(dexplan_batch_tests dexplan dexplan_bad_plugins robot_free_spheres mechanics_quasistatic
                    mechanics_quasidynamic task_extrinsic_dexterity task_inhand)
   dexplan_warnings(dexplan_batch_tests)
-  gtest_discover_tests(dexplan_batch_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS end_to_end TIMEOUT 300)
+  gtest_discover_tests(dexplan_batch_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e TIMEOUT 300)
 
   # The plan viewer in Debian's chromium, headless (skipped, saying why, without chromium). Its screenshot of the
   # last step is the one in the README (docs/images/viewer.png).
@@ -139,6 +140,9 @@ if(DEXPLAN_BUILD_PLUGINS)
            COMMAND ${DEXPLAN_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/browser_test.mjs $<TARGET_FILE:dexplan>
                    ${PROJECT_SOURCE_DIR}/configs/pick_card.yaml ${CMAKE_CURRENT_BINARY_DIR}/viewer-test
                    ${CMAKE_CURRENT_BINARY_DIR}/viewer-test.png)
-  set_tests_properties(viewer.browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS end_to_end)
+  set_tests_properties(viewer.browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS "e2e;browser")
   endif()
 endif()
+
+# The conformance checker's own tests above (conformance.*) are unit tests; the others have their labels.
+dexplan_label_directory_tests(unit)

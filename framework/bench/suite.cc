@@ -47,7 +47,7 @@ std::string Relative(const std::string& path, const std::string& folder) {
 }
 
 std::string Absolute(const std::string& path, const std::string& folder) {
-  fs::path p(path);
+  fs::path p(ExpandHome(path));
   if (p.is_relative()) p = fs::path(folder) / p;
   return p.lexically_normal().string();
 }

@@ -1,10 +1,18 @@
 #include "dexplan/config/config_reader.h"
 
 #include <algorithm>
+#include <cstdlib>
 
 #include "dexplan/sdk/errors.h"
 
 namespace dexplan {
+
+std::string ExpandHome(const std::string& path) {
+  if (path.empty() || path[0] != '~' || (path.size() > 1 && path[1] != '/')) return path;
+  const char* home = std::getenv("HOME");
+  if (home == nullptr || *home == '\0') return path;
+  return std::string(home) + path.substr(1);
+}
 
 MapReader::MapReader(const Config& node, std::string context, std::vector<std::string> keys)
     : node_(node), context_(std::move(context)), keys_(std::move(keys)) {

@@ -402,7 +402,7 @@ void ReadStartGoalAndSearch(Reader& root, double characteristic_length, Import& 
   t.goal = pose("object_goal_pose");
   const double seed = root.Number("random_seed", -1);
   t.search.seed = seed >= 0 ? static_cast<std::uint64_t>(seed) : 0;
-  if (seed < 0) {
+  if (seed < 0 && root.Has("random_seed")) {
     in.Note(root.Get("random_seed"),
             "'random_seed: -1' (time-seeded in the original): dexplan uses seed 0; pass --seed to vary it");
   }

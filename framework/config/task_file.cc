@@ -25,16 +25,19 @@ std::string ResolveFile(const MapReader& r, const std::string& key, const std::s
   const std::string written = r.RequiredString(key);
   const std::string& source = r.Required(key).location().file;
   const std::string base = source.empty() ? task_file : source;
-  fs::path p(written);
-  if (p.is_relative()) p = fs::path(base).parent_path() / p;
+  fs::path p(ExpandHome(written));
+  const bool relative = p.is_relative();
+  if (relative) p = fs::path(base).parent_path() / p;
   std::error_code ec;
   const bool ok = directory ? fs::is_directory(p, ec) : fs::is_regular_file(p, ec);
   if (!ok) {
-    throw ConfigError(r.Required(key).location(),
-                      std::string(directory ? "folder" : "file") + " '" + written + "' (" + r.context() + "." + key +
-                          ") does not exist" + (fs::path(written).is_relative() ? " (relative to " + (source.empty() || source == task_file ? std::string("the task file") : base) + ", so " +
-                                                                                       p.lexically_normal().string() + ")"
-                                                                                 : ""));
+    std::string where;
+    if (relative) {
+      const std::string against = source.empty() || source == task_file ? std::string("the task file") : base;
+      where = " (relative to " + against + ", so " + p.lexically_normal().string() + ")";
+    }
+    throw ConfigError(r.Required(key).location(), std::string(directory ? "folder" : "file") + " '" + written +
+                                                      "' (" + r.context() + "." + key + ") does not exist" + where);
   }
   return fs::weakly_canonical(p, ec).string();
 }
@@ -255,7 +258,7 @@ TaskSpec ReadTaskSpec(const Config& root, const std::string& file) {
     if (!paths->IsList()) throw ConfigError(paths->location(), "'plugin_paths' must be a list of folders or .so files");
     for (const auto& p : paths->AsList()) {
       if (!p.IsString()) throw ConfigError(p.location(), "'plugin_paths' entries must be paths (strings)");
-      fs::path path(p.AsString());
+      fs::path path(ExpandHome(p.AsString()));
       if (path.is_relative()) path = fs::path(file).parent_path() / path;
       std::error_code ec;
       if (!fs::exists(path, ec)) {

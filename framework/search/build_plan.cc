@@ -56,8 +56,15 @@ Plan BuildPlan(const FeasibilityChecker& checker, const SearchOutcome& outcome, 
     const auto ts = static_cast<std::size_t>(t);
     while (k + 1 < placements.size() && placements[k + 1].timestep == t) {
       ++k;
+      // A finger relocation lifts or moves a finger that holds the object; putting fingers down from rest (the
+      // first placement, or one more finger) is a relocation step, but not a regrasp.
+      for (std::size_t f = 0; f < current.size(); ++f) {
+        if (current[f] >= 0 && placements[k].placement[f] != current[f]) {
+          ++plan.relocations;
+          break;
+        }
+      }
       current = placements[k].placement;
-      ++plan.relocations;
       emit(MakeStep(checker, traj.poses[ts], Twist::Zero(), traj.contacts[ts],
                     ContactMode::AllSticking(traj.contacts[ts].size()), current, true),
            t);

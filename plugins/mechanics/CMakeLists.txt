@@ -18,6 +18,7 @@ if(DEXPLAN_BUILD_TESTS)
   foreach(id IN LISTS DEXPLAN_MECHANICS_PLUGINS)
     add_test(NAME conformance.mechanics_${id}
              COMMAND dexplan_plugin_check $<TARGET_FILE:mechanics_${id}> --kind mechanics)
+    set_tests_properties(conformance.mechanics_${id} PROPERTIES LABELS unit)
   endforeach()
   add_subdirectory(test)
 endif()

@@ -1,20 +1,38 @@
 #!/usr/bin/env bash
-# The SDK as a plugin author gets it: install dexplan into a temporary prefix, make one plugin of every kind from
-# the templates outside the source tree (with `dexplan new-plugin` and with new_plugin.cmake), build each against
-# the installed SDK with find_package(dexplan_sdk), run the installed dexplan-plugin-check on it, and load all four
-# by name from a task file with the installed dexplan.
+# The SDK and the framework as a user gets them:
+# - from the build tree, as a new user would: `dexplan new-plugin` makes a plugin and prints the commands that build
+#   and check it against the build tree (no install); they are run exactly as printed;
+# - from an install: install dexplan into a temporary prefix, make one plugin of every kind from the templates
+#   outside the source tree (with `dexplan new-plugin` and with new_plugin.cmake), build each against the installed
+#   SDK with find_package(dexplan_sdk), run the installed dexplan-plugin-check on it, and load all four by name from
+#   a task file with the installed dexplan; build examples/cpp_api out of tree against the installed framework
+#   (find_package(dexplan)) and plan a task with it.
 #   run.sh <dexplan build dir> <scratch dir> [<CXX flags> <module linker flags>]
 # The flags are the dexplan build's own: a plugin must be built like the host (a sanitizer build changes Eigen's
-# allocator, which the host's fingerprint check refuses).
+# allocator, which the host's fingerprint check refuses). They reach the printed commands through CXXFLAGS and
+# LDFLAGS, which CMake reads when it configures a new build folder.
 set -euo pipefail
 build=$1
 work=$2
 cxx_flags=${3:-}
 link_flags=${4:-}
+source_dir=$(cd "$(dirname "$0")/../.." && pwd)
 rm -rf "$work"
 mkdir -p "$work"
 prefix=$work/prefix
 plugins=$work/plugins
+export CXXFLAGS="$cxx_flags" LDFLAGS="$link_flags"
+
+echo "== a plugin against the build tree, with the commands dexplan new-plugin prints"
+"$build/bin/dexplan" new-plugin robot tree_hand --dest "$work/tree" > "$work/tree.log" 2>&1 || { cat "$work/tree.log"; exit 1; }
+printed=$(grep -A1 "Build and check it:" "$work/tree.log" | tail -1 | sed 's/^ *//')
+echo "printed: $printed"
+case "$printed" in
+  "cmake -S $work/tree/tree_hand -B $work/tree/tree_hand/build -DCMAKE_PREFIX_PATH="*) ;;
+  *) echo "dexplan new-plugin printed no build command with the prefix of this build tree" >&2; exit 1 ;;
+esac
+bash -c "$printed" > "$work/tree.build.log" 2>&1 || { cat "$work/tree.build.log"; exit 1; }
+grep -q "100% tests passed" "$work/tree.build.log" || { cat "$work/tree.build.log"; exit 1; }
 
 echo "== install into $prefix"
 cmake --install "$build" --prefix "$prefix" > "$work/install.log"
@@ -35,7 +53,6 @@ paths=()
 for name in my_hand my_mechanics my_task my_optimizer; do
   echo "== build $name against the installed SDK"
   cmake -S "$plugins/$name" -B "$plugins/$name/build" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release \
-    -DCMAKE_CXX_FLAGS="$cxx_flags" -DCMAKE_MODULE_LINKER_FLAGS="$link_flags" \
     > "$work/$name.configure.log"
   cmake --build "$plugins/$name/build" -j 2 > "$work/$name.build.log"
   echo "== check $name"
@@ -63,6 +80,14 @@ YAML
 grep -q "robot        my_hand  {fingers: 2" "$work/plan.log"
 grep -q "optimizer    my_optimizer  {max_speed: 0.5" "$work/plan.log"
 grep -q "The task and its plugins are valid." "$work/plan.log"
+
+echo "== examples/cpp_api built against the installed framework"
+cmake -S "$source_dir/examples/cpp_api" -B "$work/cpp_api" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release \
+  > "$work/cpp_api.configure.log" || { cat "$work/cpp_api.configure.log"; exit 1; }
+cmake --build "$work/cpp_api" -j 2 > "$work/cpp_api.build.log" || { cat "$work/cpp_api.build.log"; exit 1; }
+"$work/cpp_api/plan_a_task" "$source_dir/configs/pushing.yaml" "$work/cpp_api/plan" | tee "$work/cpp_api.log"
+grep -q "ok: [0-9]* steps verified" "$work/cpp_api.log"
+test -f "$work/cpp_api/plan/plan.json"
 
 echo "== the installed dexplan lists them"
 DEXPLAN_PLUGIN_PATH="$(IFS=:; echo "${paths[*]}")" "$prefix/bin/dexplan" plugins | tee "$work/plugins.log"

@@ -177,6 +177,23 @@ TEST_F(OriginalFolder, AMissingContactFileIsNamed) {
   }
 }
 
+// random_seed may be left out: seed 0, with no note (the note is for the original's time-seeded -1).
+TEST_F(OriginalFolder, ARandomSeedLeftOutIsSeedZero) {
+  std::string setup = Setup(Box(), Spheres());
+  const std::string seed_line = "random_seed: 7\n";
+  setup.erase(setup.find(seed_line), seed_line.size());
+  Write(setup);
+  const ImportedTask imported = ImportOriginalTaskFolder(dir_.string());
+  EXPECT_EQ(imported.task.search.seed, 0u);
+  for (const auto& n : imported.notes) EXPECT_EQ(n.find("random_seed"), std::string::npos) << n;
+  Write(setup + "random_seed: -1\n");
+  const ImportedTask time_seeded = ImportOriginalTaskFolder(dir_.string());
+  EXPECT_EQ(time_seeded.task.search.seed, 0u);
+  bool noted = false;
+  for (const auto& n : time_seeded.notes) noted = noted || n.find("'random_seed: -1'") != std::string::npos;
+  EXPECT_TRUE(noted);
+}
+
 TEST_F(OriginalFolder, AFolderWithoutSetupYamlIsNotOne) {
   EXPECT_FALSE(IsOriginalTaskFolder(dir_.string()));
   EXPECT_THROW(ImportOriginalTaskFolder(dir_.string()), InputError);

@@ -1,10 +1,12 @@
 #include "dexplan/config/task_file.h"
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
 #include <gtest/gtest.h>
 
+#include "dexplan/config/config_reader.h"
 #include "dexplan/config/yaml_config.h"
 #include "dexplan/world/world.h"
 
@@ -160,6 +162,33 @@ TEST(TaskFile, DescribesTheWorldItBuilds) {
   EXPECT_EQ(world->EnvironmentContacts(Pose(Vector3(0, 0, 1.04), identity)).size(), 4u);
   EXPECT_TRUE(world->EnvironmentContacts(Pose(Vector3(0, 0, 1.06), identity)).empty());
   fs::remove_all(dir);
+}
+
+// "~/" in paths is the home folder, as in a shell (the README's own plugin_paths example uses it).
+TEST(TaskFile, AHomeFolderTildeIsExpanded) {
+  const fs::path home = fs::temp_directory_path() / "dexplan_task_file_home";
+  fs::remove_all(home);
+  fs::create_directories(home / "plugins");
+  std::ofstream(home / "points.csv") << "0.5,0,0,-1,0,0\n";
+  const char* old_home = std::getenv("HOME");
+  const std::string saved = old_home != nullptr ? old_home : "";
+  setenv("HOME", home.c_str(), 1);
+  const std::string text = Replace(kTask, "object: {box: {size: [1, 4, 4]}, surface_points: 80,",
+                                   "plugin_paths: [~/plugins]\nobject: {box: {size: [1, 4, 4]}, surface_points: 80, "
+                                   "surface_points_file: ~/points.csv,");
+  const TaskSpec t = ReadTaskSpec(ParseYaml(text, (home / "task.yaml").string()), (home / "task.yaml").string());
+  ASSERT_EQ(t.plugin_paths.size(), 1u);
+  EXPECT_EQ(t.plugin_paths[0], fs::weakly_canonical(home / "plugins").string());
+  EXPECT_EQ(t.world.object.surface_points_file, fs::weakly_canonical(home / "points.csv").string());
+  EXPECT_EQ(ExpandHome("~"), home.string());
+  EXPECT_EQ(ExpandHome("~user/x"), "~user/x");
+  EXPECT_EQ(ExpandHome("a/~/b"), "a/~/b");
+  if (old_home != nullptr) {
+    setenv("HOME", saved.c_str(), 1);
+  } else {
+    unsetenv("HOME");
+  }
+  fs::remove_all(home);
 }
 
 }  // namespace

@@ -13,7 +13,7 @@ target_link_libraries(dexplan_mechanics_tests PRIVATE dexplan::sdk dexplan_mecha
 target_compile_definitions(dexplan_mechanics_tests PRIVATE ${mechanics_libraries})
 add_dependencies(dexplan_mechanics_tests ${mechanics_targets})
 dexplan_warnings(dexplan_mechanics_tests)
-gtest_discover_tests(dexplan_mechanics_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(dexplan_mechanics_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 find_package(benchmark QUIET)
 if(benchmark_FOUND)

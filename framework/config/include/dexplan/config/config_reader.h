@@ -15,6 +15,10 @@
 
 namespace dexplan {
 
+/// A path as a shell would read it: a leading "~" or "~/" is the home folder ($HOME); anything else is returned as
+/// it is (relative paths stay relative). "~user/..." is not expanded.
+std::string ExpandHome(const std::string& path);
+
 class MapReader {
  public:
   static constexpr double kInf = std::numeric_limits<double>::infinity();

@@ -95,6 +95,8 @@ struct Plan {
   Features level2_features;
   double level1_reward = 0.0;
   double level2_reward = 0.0;
+  /// Relocation steps that lift or move a finger holding the object (regrasps); putting fingers down from rest
+  /// is not counted.
   int relocations = 0;
   int environment_contact_changes = 0;
 
