@@ -114,7 +114,8 @@ if(DEXPLAN_BUILD_PLUGINS)
   target_compile_definitions(dexplan_end_to_end_tests PRIVATE
     DEXPLAN_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs"
     DEXPLAN_SHARED_DIR="${DEXPLAN_SHARED_DIR}"
-    DEXPLAN_EXE="$<TARGET_FILE:dexplan>")
+    DEXPLAN_EXE="$<TARGET_FILE:dexplan>"
+    DEXPLAN_HAVE_VIEWER=$<BOOL:${DEXPLAN_BUILD_VIEWER}>)
   add_dependencies(dexplan_end_to_end_tests dexplan robot_free_spheres mechanics_quasistatic mechanics_quasidynamic
                    mechanics_force_closure task_extrinsic_dexterity task_inhand)
   dexplan_warnings(dexplan_end_to_end_tests)

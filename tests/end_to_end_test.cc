@@ -181,6 +181,34 @@ TEST(Determinism, TheSameSeedGivesTheSamePlan) {
   EXPECT_EQ(plans[0], plans[1]) << "the plans differ: " << nlohmann::json::diff(plans[0], plans[1]).dump(1);
 }
 
+// A plan that only puts its finger down reports no finger relocation (putting fingers down from rest is no
+// regrasp), and `dexplan view --open` with no display says that nothing opened.
+TEST(PlanSummary, PuttingAFingerDownIsNoRelocationAndViewSaysWhenNothingOpened) {
+  TempDir dir("dexplan_e2e_");
+  const fs::path out = dir.path() / "plan";
+  const CommandResult r = Dexplan("plan " + Quote(fs::path(kConfigs) / "pushing.yaml") + " --seed 1 -q --out " +
+                                  Quote(out));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const nlohmann::json json = ReadJson(out / "plan.json");
+  int relocation_steps = 0;
+  for (const auto& step : json.at("steps")) relocation_steps += step.at("relocation").get<bool>() ? 1 : 0;
+  EXPECT_GE(relocation_steps, 1) << "the finger is put down at a relocation step";
+  EXPECT_EQ(json.at("summary").at("relocations"), 0);
+  EXPECT_NE(r.output.find(" 0 finger relocations,"), std::string::npos) << r.output;
+
+  const CommandResult view =
+      RunShell("env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(DEXPLAN_EXE) + " view " + Quote(out / "plan.json") +
+               " --open --out " + Quote(dir.path() / "page.html"));
+#if DEXPLAN_HAVE_VIEWER
+  EXPECT_EQ(view.status, 0) << view.output;
+  EXPECT_NE(view.output.find("not opened   there is no display"), std::string::npos) << view.output;
+  EXPECT_TRUE(fs::is_regular_file(dir.path() / "page.html"));
+#else
+  EXPECT_EQ(view.status, 2) << view.output;
+  EXPECT_NE(view.output.find("built without the viewer"), std::string::npos) << view.output;
+#endif
+}
+
 // The original planner's task folders under ../shared (skipped when it is absent): every folder with a free-sphere
 // robot is read as it is, and a few plan and verify; the others say which robot is not supported.
 const fs::path kHidexTasks = fs::path(DEXPLAN_SHARED_DIR) / "hidex-tasks";

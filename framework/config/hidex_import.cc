@@ -230,7 +230,7 @@ void NoteInitialContactLocations(Reader& r, Import& in) {
   if (r.Has("initial_contact_locations")) {
     in.Note(r.Get("initial_contact_locations"),
             "'initial_contact_locations' is not used: the search places the first fingers itself (the original "
-            "ignored them too, algorithm.md 9.4)");
+            "ignored them too)");
   }
 }
 
@@ -258,7 +258,7 @@ PluginSpec ReadFreeSphereRobot(Reader r, Import& in) {
   return PluginChoice("free_spheres", config, r.node().location());
 }
 
-// fixed_ddhand: the two-finger direct-drive hand (algorithm.md 8.3), the ddhand plugin.
+// fixed_ddhand: the two-finger direct-drive hand (appendix II-C), the ddhand plugin.
 PluginSpec ReadDdhand(Reader r, Import& in) {
   Config config = Config::Map();
   config.Set("hand_pose", Config::Vector(r.Vector("hand_pose", 7), r.Get("hand_pose").location()));
@@ -279,7 +279,7 @@ PluginSpec ReadDdhand(Reader r, Import& in) {
   return PluginChoice("ddhand", config, r.node().location());
 }
 
-// delta_array: an array of delta robots (algorithm.md 8.2), one finger per robot, the delta_array plugin.
+// delta_array: an array of delta robots (appendix II-D), one finger per robot, the delta_array plugin.
 PluginSpec ReadDeltaArray(Reader r, Import& in) {
   Config config = Config::Map();
   Reader locations = r.Child("locations");

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "dexplan/sdk/contact.h"
+#include "tier_support.h"
 
 namespace dexplan::conformance {
 
@@ -60,12 +61,6 @@ MechanicsCase Case(std::string name, std::string description, MechanicsCase::Cal
 
 using Call = MechanicsCase::Call;
 using Verdict = MechanicsCase::Verdict;
-
-std::string Vec(const Vector3& v) {
-  std::ostringstream s;
-  s << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
-  return s.str();
-}
 
 }  // namespace
 
@@ -303,7 +298,7 @@ std::vector<std::string> CheckMechanicsResult(const MechanicsCase& c, const Mech
   const double tol = 1e-6 * std::max(largest, 1e-300);
   Wrench total = external;
   auto check = [&](const char* kind, std::size_t i, const ContactPoint& p, const Vector3& f, double mu) {
-    const std::string name = std::string(kind) + " force " + std::to_string(i) + " " + Vec(f);
+    const std::string name = std::string(kind) + " force " + std::to_string(i) + " " + Fmt(f, 6);
     if (!f.allFinite()) {
       problem(name + " is not finite");
       return;
@@ -321,7 +316,8 @@ std::vector<std::string> CheckMechanicsResult(const MechanicsCase& c, const Mech
   for (std::size_t i = 0; i < ne; ++i) {
     const Vector3& f = r.environment_forces[i];
     if (c.call == MechanicsCase::Call::kStep && !c.query.environment_mode.IsContacting(i) && f.norm() > tol) {
-      problem("environment force " + std::to_string(i) + " " + Vec(f) + " acts on a separating contact (must be zero)");
+      problem("environment force " + std::to_string(i) + " " + Fmt(f, 6) +
+              " acts on a separating contact (must be zero)");
     }
     check("environment", i, c.query.environment_contacts[i], f, c.object.environment_friction);
   }

@@ -1,15 +1,14 @@
-// The robot tier of dexplan-plugin-check (conformance.h, docs/plugin-sdk.md): kinematics, reachability, point
-// contacts, determinism and contract errors of a robot plugin configured with its defaults, probed with a fixed
-// cloud of candidate contacts.
+// The robot tier of dexplan-plugin-check (conformance.h, docs/plugin-sdk.md): the checks of kinematics,
+// reachability, point contacts, determinism and contract errors of a robot plugin configured with its defaults,
+// probed with the fixed cloud of candidate contacts of robot_probes.h.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -18,182 +17,18 @@
 #include "dexplan/sdk/random.h"
 #include "dexplan/sdk/robot.h"
 #include "dexplan/sdk/termination.h"
-#include "dexplan/sdk/world.h"
+#include "robot_probes.h"
 #include "tier_support.h"
 
 namespace dexplan::conformance {
 
 namespace {
 
-// --- the candidate contacts ---------------------------------------------------------------------------------------
-
-constexpr std::uint64_t kCloudSeed = 0x5eed0b0d1e5ULL;
-constexpr double kScales[] = {0.05, 0.5, 5.0, 50.0};  // half-sizes of the cubes the points are drawn from
-constexpr int kPointsPerScale = 250;
-constexpr double kLargestScale = 50.0;
 constexpr double kFar = 1e7;                 // a point this far from the origin is out of every workspace
 constexpr double kRelativeTolerance = 1e-6;  // FK(IK(p)) = p within this times max(1, |p|)
-constexpr int kMaxReported = 5;              // failures reported one by one per check; the rest are counted
 constexpr double kPlannerSeconds = 10.0;     // the deadline of each PlanRelocation call
 
-// One object pose and the candidate contacts at it: the same world points and normals for every pose, expressed in
-// the object frame, so that a robot which ignores the object pose somewhere disagrees with itself.
-struct Pass {
-  std::string name;  // for messages: "at the identity object pose" or "at object pose [...]"
-  Pose pose;
-  std::vector<ContactPoint> points;  // object frame
-  std::vector<Vector3> world;        // the same points, world frame
-  std::vector<int> near_origin;      // the points within 0.05 of the origin on every axis
-};
-
-std::string Fmt(double v) {
-  std::ostringstream s;
-  s << std::setprecision(9) << v;
-  return s.str();
-}
-
-std::string Fmt(const Eigen::VectorXd& v) {
-  std::ostringstream s;
-  s << std::setprecision(17) << "[";
-  for (Eigen::Index i = 0; i < v.size(); ++i) s << (i ? ", " : "") << v[i];
-  return s.str() + "]";
-}
-
-std::string Fmt(const Vector3& v) {
-  std::ostringstream s;
-  s << std::setprecision(9) << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
-  return s.str();
-}
-
-Vector3 RandomUnit(Rng& rng) {
-  for (;;) {
-    const Vector3 v(rng.Normal(), rng.Normal(), rng.Normal());
-    if (v.norm() > 1e-3) return v.normalized();
-  }
-}
-
-// The world-frame cloud: uniform points in cubes of several half-sizes around the origin, each with a random unit
-// normal, then every one of them projected onto the planes x = 0, y = 0 and z = 0 (its normal projected onto the
-// plane too), for planar robots that move in a coordinate plane.
-std::vector<ContactPoint> WorldCloud() {
-  Rng rng(kCloudSeed);
-  std::vector<ContactPoint> base;
-  for (const double s : kScales) {
-    for (int k = 0; k < kPointsPerScale; ++k) {
-      const double x = rng.Uniform(-s, s), y = rng.Uniform(-s, s), z = rng.Uniform(-s, s);
-      base.emplace_back(Vector3(x, y, z), RandomUnit(rng));
-    }
-  }
-  std::vector<ContactPoint> cloud = base;
-  for (int axis = 0; axis < 3; ++axis) {
-    for (const ContactPoint& c : base) {
-      ContactPoint p = c;
-      p.position[axis] = 0.0;
-      p.normal[axis] = 0.0;
-      if (p.normal.norm() < 1e-3) p.normal = Vector3::Unit((axis + 1) % 3);
-      p.normal.normalize();
-      cloud.push_back(p);
-    }
-  }
-  return cloud;
-}
-
-std::string PoseText(const Pose& pose) {
-  const Vector7 v = pose.ToVector();
-  std::ostringstream s;
-  s << std::setprecision(9) << "[";
-  for (int i = 0; i < 7; ++i) s << (i ? ", " : "") << v[i];
-  return s.str() + "]";
-}
-
-Pass MakePass(const std::vector<ContactPoint>& world_cloud, const Pose& pose, std::string name) {
-  Pass pass;
-  pass.name = std::move(name);
-  pass.pose = pose;
-  const Pose inverse = pose.Inverse();
-  for (std::size_t i = 0; i < world_cloud.size(); ++i) {
-    const ContactPoint& w = world_cloud[i];
-    pass.world.push_back(w.position);
-    pass.points.emplace_back(inverse.TransformPoint(w.position), inverse.RotateVector(w.normal).normalized());
-    if (w.position.cwiseAbs().maxCoeff() <= kScales[0]) pass.near_origin.push_back(static_cast<int>(i));
-  }
-  return pass;
-}
-
-// The two poses of the tier: identity, and a turned and shifted object.
-std::vector<Pass> MakePasses() {
-  const std::vector<ContactPoint> cloud = WorldCloud();
-  const Pose turned(Vector3(0.3, -0.2, 0.1), Eigen::Quaterniond(Eigen::AngleAxisd(0.9, Vector3(1, 2, 3).normalized())));
-  return {MakePass(cloud, Pose(), "at the identity object pose"),
-          MakePass(cloud, turned, "at object pose " + PoseText(turned))};
-}
-
 // --- small helpers --------------------------------------------------------------------------------------------
-
-// An empty world around the candidate cloud: nothing collides, everything is far from the environment, the object's
-// surface is the candidates near the origin and its centre the world origin.
-class EmptyWorld final : public WorldView {
- public:
-  explicit EmptyWorld(const Pass& pass) : center_(pass.pose.Inverse().TransformPoint(Vector3::Zero())) {
-    for (int i : pass.near_origin) surface_.push_back(pass.points[static_cast<std::size_t>(i)]);
-  }
-  bool ShapeCollidesWithEnvironment(const Shape&, const Pose&) const override { return false; }
-  bool ShapeCollidesWithObject(const Shape&, const Pose&, const Pose&) const override { return false; }
-  double DistanceToEnvironment(const Shape&, const Pose&) const override { return 1e6; }
-  std::vector<ContactPoint> EnvironmentContacts(const Pose&) const override { return {}; }
-  const std::vector<ContactPoint>& ObjectSurfacePoints() const override { return surface_; }
-  Vector3 ObjectCenter() const override { return center_; }
-
- private:
-  std::vector<ContactPoint> surface_;
-  Vector3 center_;
-};
-
-// Reports the first few failures of one check one by one and counts the rest.
-class Failures {
- public:
-  explicit Failures(std::string check) : check_(std::move(check)) {}
-  Failures(const Failures&) = delete;
-  Failures& operator=(const Failures&) = delete;
-  ~Failures() {
-    if (count_ > kMaxReported) {
-      ADD_FAILURE() << check_ << ": " << (count_ - kMaxReported) << " more failures like the above (" << count_
-                    << " in all)";
-    }
-  }
-  void Add(const std::string& message) {
-    if (++count_ <= kMaxReported) ADD_FAILURE() << check_ << ": " << message;
-  }
-  int count() const { return count_; }
-
- private:
-  std::string check_;
-  int count_ = 0;
-};
-
-// Runs f; a thrown error is added to `failures` with `what` (and false returned).
-template <class F>
-bool Try(Failures& failures, const std::string& what, F&& f) {
-  try {
-    f();
-    return true;
-  } catch (const Error& e) {
-    failures.Add(what + " threw a " + std::string(ErrorKindName(e.kind())) + ": " + e.what());
-  } catch (const std::exception& e) {
-    failures.Add(what + ": a non-dexplan exception escaped: " + e.what());
-  } catch (...) {
-    failures.Add(what + ": a non-standard exception escaped");
-  }
-  return false;
-}
-
-// At most `cap` of `items`, evenly spread and in order.
-std::vector<int> Spread(const std::vector<int>& items, std::size_t cap) {
-  if (items.size() <= cap) return items;
-  std::vector<int> out;
-  for (std::size_t k = 0; k < cap; ++k) out.push_back(items[k * items.size() / cap]);
-  return out;
-}
 
 // How many candidates of each finger the per-point checks try: 200, fewer for hands of more than 8 fingers.
 std::size_t PerFingerCap(int fingers) {
@@ -211,10 +46,6 @@ RobotContacts Single(int fingers, int finger, const ContactPoint& contact) {
   RobotContacts c(static_cast<std::size_t>(fingers));
   c.fingers[static_cast<std::size_t>(finger)] = contact;
   return c;
-}
-
-std::string Candidate(const Pass& pass, int i) {
-  return "candidate " + std::to_string(i) + " (world " + Fmt(pass.world[static_cast<std::size_t>(i)]) + ")";
 }
 
 bool SameContacts(const RobotContacts& a, const RobotContacts& b) {
@@ -253,113 +84,6 @@ std::string ContactsText(const RobotContacts& c) {
     s += c.fingers[i] ? Fmt(c.fingers[i]->position) + " n " + Fmt(c.fingers[i]->normal) : "-";
   }
   return s + "]";
-}
-
-// --- the robot and what it reaches ---------------------------------------------------------------------------------
-
-// The robot `id`, created and configured with every default; nullptr (after a reported failure) when that fails.
-PluginPtr<Robot> ConfiguredRobot(const std::shared_ptr<const PluginLibrary>& library, const std::string& id) {
-  PluginPtr<Robot> robot;
-  bool ok = false;
-  ExpectNoError(
-      [&] {
-        robot = library->CreateAs<Robot>(id);
-        robot->Configure(Config());
-        ok = true;
-      },
-      "creating '" + id + "' and configuring it with defaults");
-  if (!ok) robot.reset();
-  return robot;
-}
-
-// What a configured robot reaches: per pass, per finger, the candidates ReachableSurfacePoints lists.
-struct Reach {
-  int fingers = 0;
-  int joints = 0;
-  Robot::Capabilities capabilities;
-  std::vector<std::vector<std::vector<int>>> reachable;  // [pass][finger] -> candidate indices
-  std::vector<std::vector<std::vector<char>>> listed;    // [pass][finger][candidate] -> listed or not
-
-  bool Listed(std::size_t pass, int finger, int i) const {
-    return listed[pass][static_cast<std::size_t>(finger)][static_cast<std::size_t>(i)] != 0;
-  }
-  // The candidates `finger` does not reach.
-  std::vector<int> Unreached(std::size_t pass, int finger) const {
-    std::vector<int> out;
-    const auto& mask = listed[pass][static_cast<std::size_t>(finger)];
-    for (std::size_t i = 0; i < mask.size(); ++i) {
-      if (!mask[i]) out.push_back(static_cast<int>(i));
-    }
-    return out;
-  }
-  // At most `cap` of `indices` (candidates of `finger` at `pass`), evenly spread, but first those whose listing
-  // differs at another pass: the same world point, so where a robot's handling of the object pose shows.
-  std::vector<int> Pick(std::size_t pass, int finger, const std::vector<int>& indices, std::size_t cap) const {
-    std::vector<int> suspicious, others;
-    for (int i : indices) {
-      bool differs = false;
-      for (std::size_t q = 0; q < listed.size() && !differs; ++q) {
-        differs = Listed(q, finger, i) != Listed(pass, finger, i);
-      }
-      (differs ? suspicious : others).push_back(i);
-    }
-    std::vector<int> out = Spread(suspicious, cap);
-    for (int i : Spread(others, cap - out.size())) out.push_back(i);
-    return out;
-  }
-};
-
-// The tests' shared state: the passes (fixed) and the reach of a first configured robot, computed on first use so
-// that every test, run alone or with the others, sees the same.
-struct TierData {
-  std::vector<Pass> passes = MakePasses();
-  bool computed = false;
-  std::optional<Reach> reach;
-  std::string error;
-};
-
-const Reach* GetReach(TierData& data, const std::shared_ptr<const PluginLibrary>& library, const std::string& id) {
-  if (!data.computed) {
-    data.computed = true;
-    try {
-      auto robot = library->CreateAs<Robot>(id);
-      robot->Configure(Config());
-      Reach reach;
-      reach.fingers = robot->NumFingers();
-      reach.joints = robot->NumJoints();
-      reach.capabilities = robot->GetCapabilities();
-      for (const Pass& pass : data.passes) {
-        reach.reachable.emplace_back();
-        reach.listed.emplace_back();
-        for (int f = 0; f < reach.fingers; ++f) {
-          std::vector<int> indices;
-          try {
-            indices = robot->ReachableSurfacePoints(f, pass.pose, pass.points);
-          } catch (const Error& e) {
-            throw Error(e.kind(), "ReachableSurfacePoints(finger " + std::to_string(f) + ") of " +
-                                      std::to_string(pass.points.size()) + " candidates " + pass.name + ": " +
-                                      e.what());
-          }
-          std::vector<char> mask(pass.points.size(), 0);
-          for (int i : indices) mask[static_cast<std::size_t>(i)] = 1;
-          reach.reachable.back().push_back(std::move(indices));
-          reach.listed.back().push_back(std::move(mask));
-        }
-      }
-      data.reach = std::move(reach);
-    } catch (const Error& e) {
-      data.error = std::string(ErrorKindName(e.kind())) + ": " + e.what();
-    } catch (const std::exception& e) {
-      data.error = std::string("a non-dexplan exception escaped: ") + e.what();
-    } catch (...) {
-      data.error = "a non-standard exception escaped";
-    }
-  }
-  if (!data.reach) {
-    ADD_FAILURE() << "probing what '" << id << "' reaches (configured with defaults) failed: " << data.error;
-    return nullptr;
-  }
-  return &*data.reach;
 }
 
 // --- the tests ------------------------------------------------------------------------------------------------
@@ -834,7 +558,7 @@ void RegisterRobotTier(const std::shared_ptr<const PluginLibrary>& library, cons
       if (test == "ExportsJointTrajectories" && !reach->capabilities.joint_export) {
         GTEST_SKIP() << "'" << id << "' has no joint export";
       }
-      const auto robot = ConfiguredRobot(library, id);
+      const auto robot = Configured<Robot>(library, id);
       if (!robot) return;
       body(*data, *reach, *robot);
     });

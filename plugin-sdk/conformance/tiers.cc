@@ -1,8 +1,9 @@
-#include <functional>
-#include <initializer_list>
+#include <cmath>
 #include <limits>
 #include <memory>
+#include <string>
 #include <typeinfo>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -15,72 +16,6 @@
 #include "dexplan/sdk/task.h"
 
 namespace dexplan::conformance {
-
-namespace {
-
-class FunctionTest : public testing::Test {
- public:
-  explicit FunctionTest(std::function<void()> body) : body_(std::move(body)) {}
-  void TestBody() override { body_(); }
-
- private:
-  std::function<void()> body_;
-};
-
-std::string KindList(std::initializer_list<ErrorKind> kinds) {
-  std::string s;
-  for (ErrorKind k : kinds) s += (s.empty() ? "" : " or ") + std::string(ErrorKindName(k));
-  return s;
-}
-
-}  // namespace
-
-void Register(const std::string& suite, const std::string& name, std::function<void()> body) {
-  testing::RegisterTest(suite.c_str(), name.c_str(), nullptr, nullptr, __FILE__, __LINE__,
-                        [body]() -> testing::Test* { return new FunctionTest(body); });
-}
-
-// f must throw a dexplan error of one of `kinds`; a foreign exception, another kind or no exception fails.
-void ExpectError(const std::function<void()>& f, std::initializer_list<ErrorKind> kinds, const std::string& what) {
-  try {
-    f();
-  } catch (const Error& e) {
-    if (e.kind() == ErrorKind::kPluginFailure) {
-      ADD_FAILURE() << what << ": a non-dexplan exception escaped the plugin: " << e.what();
-      return;
-    }
-    for (ErrorKind k : kinds) {
-      if (e.kind() == k) return;
-    }
-    ADD_FAILURE() << what << ": expected a " << KindList(kinds) << ", got a " << ErrorKindName(e.kind()) << ": "
-                  << e.what();
-    return;
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << what << ": a non-dexplan exception escaped: " << typeid(e).name() << ": " << e.what();
-    return;
-  } catch (...) {
-    ADD_FAILURE() << what << ": a non-standard exception escaped";
-    return;
-  }
-  ADD_FAILURE() << what << ": expected a " << KindList(kinds) << ", but nothing was thrown";
-}
-
-// f must not throw; a dexplan error is reported with its message, anything else as an escape.
-void ExpectNoError(const std::function<void()>& f, const std::string& what) {
-  try {
-    f();
-  } catch (const Error& e) {
-    if (e.kind() == ErrorKind::kPluginFailure) {
-      ADD_FAILURE() << what << ": a non-dexplan exception escaped the plugin: " << e.what();
-      return;
-    }
-    ADD_FAILURE() << what << " failed: " << ErrorKindName(e.kind()) << ": " << e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << what << ": a non-dexplan exception escaped: " << typeid(e).name() << ": " << e.what();
-  } catch (...) {
-    ADD_FAILURE() << what << ": a non-standard exception escaped";
-  }
-}
 
 namespace {
 
@@ -132,22 +67,6 @@ void CallBeforeConfigure(Plugin& plugin) {
   } else if (auto* optimizer = dynamic_cast<Optimizer*>(&plugin)) {
     optimizer->Optimize(OptimizationProblem{}, Deadline::Never());
   }
-}
-
-// The mechanics plugin `id`, created and configured with every default; nullptr (after a reported failure) when
-// that fails.
-PluginPtr<Mechanics> ConfiguredMechanics(const std::shared_ptr<const PluginLibrary>& library, const std::string& id) {
-  PluginPtr<Mechanics> mechanics;
-  bool ok = false;
-  ExpectNoError(
-      [&] {
-        mechanics = library->CreateAs<Mechanics>(id);
-        mechanics->Configure(Config());
-        ok = true;
-      },
-      "creating '" + id + "' and configuring it with defaults");
-  if (!ok) mechanics.reset();
-  return mechanics;
 }
 
 bool ChecksForces(const Mechanics& mechanics) {
@@ -301,7 +220,7 @@ void RegisterMechanicsTier(const std::shared_ptr<const PluginLibrary>& library, 
   for (std::size_t k = 0; k < cases->size(); ++k) {
     Register(suite, "Case_" + (*cases)[k].name, [library, id, cases, k] {
       const MechanicsCase& c = (*cases)[k];
-      const auto mechanics = ConfiguredMechanics(library, id);
+      const auto mechanics = Configured<Mechanics>(library, id);
       if (!mechanics) return;
       const bool checks_forces = ChecksForces(*mechanics);
       MechanicsResult first, second;
@@ -316,8 +235,8 @@ void RegisterMechanicsTier(const std::shared_ptr<const PluginLibrary>& library, 
 
   // Results depend on the query only: not on the calls before it, nor on the object answering.
   Register(suite, "ResultsDependOnTheQueryOnly", [library, id, cases, unusual] {
-    const auto a = ConfiguredMechanics(library, id);
-    const auto b = ConfiguredMechanics(library, id);
+    const auto a = Configured<Mechanics>(library, id);
+    const auto b = Configured<Mechanics>(library, id);
     if (!a || !b) return;
     std::vector<MechanicsCase> all = *cases;
     for (const auto& c : *unusual) all.push_back(c);
@@ -347,7 +266,7 @@ void RegisterMechanicsTier(const std::shared_ptr<const PluginLibrary>& library, 
 
   // Bad inputs are contract errors, from both methods.
   Register(suite, "RejectsBadInputs", [library, id] {
-    const auto mechanics = ConfiguredMechanics(library, id);
+    const auto mechanics = Configured<Mechanics>(library, id);
     if (!mechanics) return;
     MechanicsQuery good;
     for (const double x : {0.5, -0.5}) good.environment_contacts.emplace_back(Vector3(x, 0.5, -0.5), Vector3::UnitZ());
@@ -383,28 +302,18 @@ void RegisterMechanicsTier(const std::shared_ptr<const PluginLibrary>& library, 
   // Valid but unusual queries: a sound result or a dexplan error, never a foreign exception or a contract
   // violation.
   Register(suite, "UnusualQueriesGiveSoundResultsOrDexplanErrors", [library, id, unusual] {
-    const auto mechanics = ConfiguredMechanics(library, id);
+    const auto mechanics = Configured<Mechanics>(library, id);
     if (!mechanics) return;
     const bool checks_forces = ChecksForces(*mechanics);
     for (const MechanicsCase& c : *unusual) {
       const std::string what = "case '" + c.name + "' (" + c.description + "), " + c.CallName();
       MechanicsResult result;
-      try {
-        result = RunCase(*mechanics, c);
-      } catch (const Error& e) {
-        if (e.kind() == ErrorKind::kPluginFailure) {
-          ADD_FAILURE() << what << ": a non-dexplan exception escaped the plugin: " << e.what();
-        } else if (e.kind() == ErrorKind::kContract) {
+      const bool answered = RunGuarded([&] { result = RunCase(*mechanics, c); }, what, [&](const Error& e) {
+        if (e.kind() == ErrorKind::kContract) {
           ADD_FAILURE() << what << ": a valid query ended in a contract violation: " << e.what();
         }
-        continue;
-      } catch (const std::exception& e) {
-        ADD_FAILURE() << what << ": a non-dexplan exception escaped: " << typeid(e).name() << ": " << e.what();
-        continue;
-      } catch (...) {
-        ADD_FAILURE() << what << ": a non-standard exception escaped";
-        continue;
-      }
+      });
+      if (!answered) continue;
       for (const std::string& problem : CheckMechanicsResult(c, result, checks_forces, false)) ADD_FAILURE() << problem;
     }
   });

@@ -1,4 +1,4 @@
-// ddhand: the Dexterous DDHand, a two-finger direct-drive hand (algorithm.md 8.3, appendix II-C).
+// ddhand: the Dexterous DDHand, a two-finger direct-drive hand (appendix II-C).
 //
 // The hand is fixed at `hand_pose`. Each of its two fingers is a planar two-link arm moving in the hand's xz plane,
 // so a finger reaches only contacts in that plane (within `plane_tolerance`). A hand-frame contact q (task units)
@@ -15,116 +15,40 @@
 // 3-point patch and whose shapes are the ball and the rod just outside the contact. Only the fingertips of the
 // fingers in contact are tested against the environment.
 //
-// Relocation (the original's output-stage planner of algorithm.md 10.1, used here during planning): a finger that
-// changes contact follows the object's surface at `relocation_distance` outside it (at half that where the full
-// distance is out of reach or blocked), stepping greedily from surface point to surface point around the object's
-// centre, once clockwise and once counter-clockwise, and keeps the shorter walk whose waypoints and the segments
-// between them are reachable and collision-free. A finger that
-// lets go backs off along the normal and goes to its rest posture; one that comes into contact starts from rest
-// (which must be clear of the scene): it enters the walk at the surface point nearest to rest as the original
-// did, or, when that way is blocked, goes straight to the contact or enters at the next nearest surface point it
-// can reach. The fingers move one after another in the SDK's RelocationOrder.
+// Relocation (relocation.h): a finger that changes contact follows the object's outline in the hand plane at
+// `relocation_distance` outside it, or backs off to rest, or comes from rest. The fingers move one after another in
+// the SDK's RelocationOrder.
 //
 // The joint export puts each finger in contact force/stiffness (appendix equation 7) inside the object along the
 // contact normal, so that position control presses with about that force, and applies the motor calibration.
-#include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 #include <optional>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include <dexplan/sdk/contact.h>
 #include <dexplan/sdk/robot.h>
 
 #include "kinematics.h"
+#include "relocation.h"
 
 namespace {
 
 using ddhand::HandKinematics;
+using ddhand::kFingers;
+using ddhand::TipGeometry;
 using ddhand::Vector2;
 using dexplan::Pose;
 using dexplan::Vector3;
 
-constexpr int kFingers = 2;
 constexpr double kDegree = M_PI / 180.0;
-// Path segments are checked at about the fingertip radius, but at no more than this many points each.
-constexpr double kMaxSegmentPieces = 10000.0;
 
 // Hand-frame points of the two fingers' contacts; nothing for a finger that is not in contact.
 using HandPoints = std::array<std::optional<Vector3>, kFingers>;
 using HandAngles = std::array<Vector2, kFingers>;
 
-// A fingertip position on a relocation path.
-struct Tip {
-  Vector3 world = Vector3::Zero();
-  // The normal (world frame, into the object) of the surface the tip is at or next to; zero when there is none.
-  // The vertical fingertip's shapes sit outside the contact along it.
-  Vector3 normal = Vector3::Zero();
-  // True when the tip must not touch the object (every waypoint but the contacts and the first steps off one).
-  bool clear = false;
-};
-
-// A surface point near the hand plane, as the surface walk sees it: hand-frame (x, z) and in-plane normal.
-struct Site {
-  Vector2 xz;
-  Vector2 normal;  // unit, into the object
-};
-
-// One finger's relocation: who moves, where the other finger is, and what the world looks like.
-struct Move {
-  const dexplan::WorldView& world;
-  const Pose& object_pose;
-  const dexplan::Deadline& deadline;
-  int finger;
-  std::optional<Vector3> other;  // the other finger's contact (hand frame); nothing when it rests
-  const std::vector<Site>& sites;
-  Vector2 centre;                // the object's centre in the hand plane
-  double offset;                 // how far outside the surface the finger travels
-};
-
-enum class Verdict { kOk, kUnreachable, kEnvironment, kObject, kDeadline };
-
-// The result of planning one finger's path: the tips, or why there is none, or that time ran out.
-struct FingerPath {
-  std::vector<Tip> tips;
-  std::string failure;
-  bool deadline = false;
-};
-
-// A fingertip's collision shapes at one position.
-struct TipGeometry {
-  int count = 0;
-  std::array<dexplan::Shape, 2> shapes;
-  std::array<Pose, 2> poses;
-};
-
-const char* VerdictText(Verdict v) {
-  switch (v) {
-    case Verdict::kOk: return "is fine";
-    case Verdict::kUnreachable: return "is out of reach";
-    case Verdict::kEnvironment: return "collides with the environment";
-    case Verdict::kObject: return "touches the object";
-    case Verdict::kDeadline: return "was not checked before the deadline";
-  }
-  return "?";
-}
-
-Vector2 PlaneOf(const Vector3& hand_point) { return Vector2(hand_point.x(), hand_point.z()); }
-
-// The y component of a x b, for (x, z) vectors of the hand plane: positive when b is clockwise of a as seen with
-// the hand's x axis to the right and z up.
-double CrossY(const Vector2& a, const Vector2& b) { return a.y() * b.x() - a.x() * b.y(); }
-
-std::string JoinReasons(const std::vector<std::string>& reasons) {
-  std::string out;
-  for (const auto& r : reasons) out += (out.empty() ? "" : "; ") + r;
-  return out;
-}
-
-class DdHand : public dexplan::Robot {
+class DdHand final : public dexplan::Robot, private ddhand::FingerChecks {
  protected:
   void DoDeclareParameters(dexplan::ParameterSchema& schema) const override {
     schema.AddVector("hand_pose", (Eigen::VectorXd(7) << 0, 0, 0, 0, 0, 0, 1).finished(),
@@ -245,13 +169,20 @@ class DdHand : public dexplan::Robot {
     rod_length_ = scale_ * config.GetDouble("rod_length");
     min_separation_ = scale_ * config.GetDouble("min_contact_separation");
     plane_tolerance_ = config.GetDouble("plane_tolerance");
-    relocation_distance_ = config.GetDouble("relocation_distance");
-    max_waypoints_ = static_cast<std::size_t>(config.GetInt("relocation_max_waypoints"));
     contact_offset_ = scale_ * config.GetDouble("contact_force") / config.GetDouble("contact_stiffness");
     const Eigen::VectorXd calibration = config.GetVector("calibration_offsets_deg");
     calibration_ = Vector2(calibration[0] * kDegree, calibration[1] * kDegree);
     negate_proximal_ = config.GetBool("calibration_negate_proximal");
 
+    // The relocation planner's view of the hand, and the fingers' rest positions, world frame.
+    ddhand::RelocationSettings relocation;
+    relocation.hand = hand_;
+    relocation.hand_inverse = hand_inverse_;
+    relocation.scale = scale_;
+    relocation.radius = radius_;
+    relocation.plane_tolerance = plane_tolerance_;
+    relocation.relocation_distance = config.GetDouble("relocation_distance");
+    relocation.max_waypoints = static_cast<std::size_t>(config.GetInt("relocation_max_waypoints"));
     const auto rest = config.GetVectorList("rest_positions");
     if (rest.size() != kFingers) {
       throw dexplan::ConfigError(config.At("rest_positions").location(),
@@ -267,8 +198,10 @@ class DdHand : public dexplan::Robot {
                                        "reaches, e.g. the default (" + (f == 0 ? "-" : "") + "0.04, -0.03)");
       }
       rest_angles_[static_cast<std::size_t>(f)] = *angles;
-      rest_world_[static_cast<std::size_t>(f)] = WorldOfHand(kinematics_.HandPoint(f, kinematics_.Reach(f, *angles)));
+      relocation.rest[static_cast<std::size_t>(f)] =
+          WorldOfHand(kinematics_.HandPoint(f, kinematics_.Reach(f, *angles)));
     }
+    planner_ = ddhand::RelocationPlanner(relocation);
   }
 
   int DoNumFingers() const override { return kFingers; }
@@ -366,9 +299,7 @@ class DdHand : public dexplan::Robot {
     const Pose& pose = request.object_pose;
     const HandPoints from = ContactHandPoints(request.from, pose);
     const HandPoints to = ContactHandPoints(request.to, pose);
-    std::vector<Site> sites;
-    Vector2 centre = Vector2::Zero();
-    bool sites_ready = false;
+    std::optional<ddhand::Outline> outline;  // found when a first finger moves
     // The fingers move in the SDK's RelocationOrder (fingers placed from rest first, so that nothing is lifted
     // before they hold): those already moved are on their new contacts, the others on their old ones.
     std::array<bool, kFingers> moved = {false, false};
@@ -381,36 +312,15 @@ class DdHand : public dexplan::Robot {
         moved[fi] = true;
         continue;
       }
-      if (!sites_ready) {
-        sites = Sites(world, pose);
-        centre = PlaneOf(HandOfWorld(pose.TransformPoint(world.ObjectCenter())));
-        sites_ready = true;
-      }
+      if (!outline) outline = planner_.OutlineOf(world, pose);
       const std::size_t other = 1 - fi;
-      // At relocation_distance outside the surface, as the original; where that is out of reach or blocked (a
-      // finger backing off from a contact near the edge of its workspace, a way between the object and a wall),
-      // at half that distance, while the rod still clears the surface by half its radius.
-      FingerPath path;
-      for (const double offset : Offsets()) {
-        const Move move{world, pose, deadline, f, moved[other] ? to[other] : from[other], sites, centre, offset};
-        FingerPath attempt;
-        if (before && after) {
-          attempt = Reposition(move, *before, *after);
-        } else if (before) {
-          attempt = Release(move, *before);
-        } else {
-          attempt = Place(move, *after);
-        }
-        const bool first = path.tips.empty() && path.failure.empty() && !path.deadline;
-        if (first || attempt.deadline || attempt.failure.empty()) path = std::move(attempt);
-        if (path.deadline || path.failure.empty()) break;
-      }
+      const std::optional<Vector3> other_contact = moved[other] ? to[other] : from[other];
+      const ddhand::FingerPath path = planner_.PlanFinger(*this, {world, pose, deadline, *outline, f, other_contact,
+                                                                  before, after});
       if (path.deadline) return dexplan::RelocationPath::DeadlinePassed();
       if (!path.failure.empty()) {
-        return dexplan::RelocationPath::NoPath("finger " + std::to_string(f) + ": " + path.failure +
-                                               (Offsets().size() > 1 ? " (and at half the relocation distance)" : ""));
+        return dexplan::RelocationPath::NoPath("finger " + std::to_string(f) + ": " + path.failure);
       }
-      const std::optional<Vector3> other_contact = moved[other] ? to[other] : from[other];
       for (std::size_t k = 0; k < path.tips.size(); ++k) {
         HandPoints at;
         at[fi] = HandOfWorld(path.tips[k].world);
@@ -497,7 +407,7 @@ class DdHand : public dexplan::Robot {
 
   // The fingertip's shapes for a tip at `point` next to a surface of normal `normal` (world frame, into the
   // object; zero for none).
-  TipGeometry Geometry(const Vector3& point, const Vector3& normal) const {
+  TipGeometry Geometry(const Vector3& point, const Vector3& normal) const override {
     TipGeometry g;
     if (horizontal_) {
       g.count = 1;
@@ -515,390 +425,11 @@ class DdHand : public dexplan::Robot {
     return g;
   }
 
-  bool TouchesObject(const Move& move, const Tip& tip) const {
-    const TipGeometry g = Geometry(tip.world, tip.normal);
-    for (int k = 0; k < g.count; ++k) {
-      const auto i = static_cast<std::size_t>(k);
-      if (move.world.ShapeCollidesWithObject(g.shapes[i], g.poses[i], move.object_pose)) return true;
-    }
-    return false;
-  }
+  // --- what the relocation planner asks ---
 
-  // Whether the moving finger can be at `tip`: reachable with the other finger where it is, clear of the
-  // environment, and (when tip.clear) clear of the object.
-  Verdict CheckTip(const Move& move, const Tip& tip) const {
-    if (move.deadline.Expired()) return Verdict::kDeadline;
-    const Vector3 h = HandOfWorld(tip.world);
-    if (!FingerAngles(move.finger, h)) return Verdict::kUnreachable;
-    if (move.other && !(move.finger == 0 ? PairAllowed(h, *move.other) : PairAllowed(*move.other, h))) {
-      return Verdict::kUnreachable;
-    }
-    const TipGeometry g = Geometry(tip.world, tip.normal);
-    for (int k = 0; k < g.count; ++k) {
-      const auto i = static_cast<std::size_t>(k);
-      if (move.world.ShapeCollidesWithEnvironment(g.shapes[i], g.poses[i])) return Verdict::kEnvironment;
-    }
-    if (tip.clear && TouchesObject(move, tip)) return Verdict::kObject;
-    return Verdict::kOk;
-  }
-
-  // Checks every waypoint and the straight segments between them (from `start`, which is not itself checked) at
-  // about the fingertip radius. Returns kOk, or the first problem and a description of where it is.
-  std::pair<Verdict, std::string> CheckPath(const Move& move, const Tip& start, const std::vector<Tip>& tips) const {
-    const Tip* previous = &start;
-    const std::string count = std::to_string(tips.size());
-    for (std::size_t k = 0; k < tips.size(); ++k) {
-      const Tip& tip = tips[k];
-      const Vector3 delta = tip.world - previous->world;
-      const int pieces = static_cast<int>(std::min(std::ceil(delta.norm() / radius_), kMaxSegmentPieces));
-      for (int i = 1; i < pieces; ++i) {
-        Tip mid;
-        mid.world = previous->world + (static_cast<double>(i) / pieces) * delta;
-        mid.normal = previous->normal.isZero() ? tip.normal : previous->normal;
-        mid.clear = previous->clear && tip.clear;
-        const Verdict v = CheckTip(move, mid);
-        if (v != Verdict::kOk) {
-          return {v, "the way to waypoint " + std::to_string(k + 1) + " of " + count + " " + VerdictText(v)};
-        }
-      }
-      const Verdict v = CheckTip(move, tip);
-      if (v != Verdict::kOk) return {v, "waypoint " + std::to_string(k + 1) + " of " + count + " " + VerdictText(v)};
-      previous = &tip;
-    }
-    return {Verdict::kOk, ""};
-  }
-
-  // --- the surface walk ---
-
-  // The object's surface points near the hand plane, projected onto it.
-  std::vector<Site> Sites(const dexplan::WorldView& world, const Pose& object_pose) const {
-    const Pose object_in_hand = hand_inverse_ * object_pose;
-    const double band = std::max(plane_tolerance_, radius_);
-    std::vector<Site> sites;
-    for (const auto& point : world.ObjectSurfacePoints()) {
-      const Vector3 h = object_in_hand.TransformPoint(point.position);
-      if (!(std::abs(h.y()) <= band)) continue;
-      const Vector3 n = object_in_hand.RotateVector(point.normal);
-      const Vector2 in_plane = PlaneOf(n);
-      if (in_plane.norm() < 0.5) continue;  // a normal mostly along the hand's y axis: no way to it in the plane
-      sites.push_back({PlaneOf(h), in_plane.normalized()});
-    }
-    return sites;
-  }
-
-  // The distances outside the surface relocation paths are tried at, in order: relocation_distance, then half of
-  // it when the rod (radius r) still clears the surface by r / 2 there.
-  std::vector<double> Offsets() const {
-    std::vector<double> offsets = {relocation_distance_};
-    if (0.5 * relocation_distance_ >= 1.5 * radius_) offsets.push_back(0.5 * relocation_distance_);
-    return offsets;
-  }
-
-  Tip OffsetTip(const Move& move, const Vector2& xz, const Vector2& normal) const {
-    const Vector2 out = xz - move.offset * normal;
-    Tip tip;
-    tip.world = WorldOfHand(Vector3(out.x(), 0.0, out.y()));
-    tip.normal = hand_.RotateVector(Vector3(normal.x(), 0.0, normal.y()));
-    tip.clear = true;
-    return tip;
-  }
-
-  // A contact (object frame) as the tip on it, and its hand-plane position and normal.
-  struct ContactInPlane {
-    Tip tip;
-    Vector2 xz;
-    Vector2 normal;
-  };
-  ContactInPlane InPlane(const Move& move, const dexplan::ContactPoint& contact) const {
-    ContactInPlane c;
-    c.tip.world = move.object_pose.TransformPoint(contact.position);
-    c.tip.normal = move.object_pose.RotateVector(contact.normal);
-    c.tip.clear = false;
-    c.xz = PlaneOf(HandOfWorld(c.tip.world));
-    const Vector2 n = PlaneOf(hand_inverse_.RotateVector(c.tip.normal));
-    // A normal along the hand's y axis has no in-plane direction; any outward direction serves then, and the
-    // checks decide.
-    c.normal = n.norm() > 1e-9 ? n.normalized() : Vector2(0.0, -1.0);
-    return c;
-  }
-
-  // The index of the site whose offset point is nearest to a hand-plane point, or -1 when there is none.
-  int NearestSite(const Move& move, const Vector2& xz) const {
-    int best = -1;
-    double best_distance = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < move.sites.size(); ++i) {
-      const Site& s = move.sites[i];
-      const double d = (s.xz - move.offset * s.normal - xz).norm();
-      if (d < best_distance) {
-        best_distance = d;
-        best = static_cast<int>(i);
-      }
-    }
-    return best;
-  }
-
-  // Greedy walk over the sites from `start` to `goal` in one direction around the object's centre (+1 clockwise,
-  // -1 counter-clockwise): each step goes to the nearest unvisited site on that side of the current point, until
-  // the goal is within the fingertip radius or nearer than every such site. Returns the visited sites in order,
-  // or nothing (with the reason) when the walk does not get there within relocation_max_waypoints steps.
-  std::optional<std::vector<int>> Walk(const Move& move, const Vector2& start, const Vector2& goal, int direction,
-                                       std::string& why) const {
-    std::vector<char> visited(move.sites.size(), 0);
-    const double same = 1e-9 * scale_;
-    for (std::size_t i = 0; i < move.sites.size(); ++i) {
-      if ((move.sites[i].xz - start).norm() <= same) visited[i] = 1;
-    }
-    std::vector<int> walk;
-    Vector2 current = start;
-    while ((goal - current).norm() > radius_) {
-      int best = -1;
-      double best_distance = std::numeric_limits<double>::infinity();
-      const Vector2 from_centre = current - move.centre;
-      for (std::size_t i = 0; i < move.sites.size(); ++i) {
-        if (visited[i]) continue;
-        const Vector2& q = move.sites[i].xz;
-        if (direction * CrossY(from_centre, q - move.centre) <= 0.0) continue;
-        const double d = (q - current).norm();
-        if (d < best_distance) {
-          best_distance = d;
-          best = static_cast<int>(i);
-        }
-      }
-      if (best < 0 || (goal - current).norm() <= best_distance) break;
-      if (walk.size() >= max_waypoints_) {
-        why = "did not reach the target within " + std::to_string(max_waypoints_) + " surface points";
-        return std::nullopt;
-      }
-      visited[static_cast<std::size_t>(best)] = 1;
-      walk.push_back(best);
-      current = move.sites[static_cast<std::size_t>(best)].xz;
-    }
-    return walk;
-  }
-
-  static double PathLength(const Tip& start, const std::vector<Tip>& tips) {
-    double length = 0.0;
-    const Vector3* previous = &start.world;
-    for (const Tip& t : tips) {
-      length += (t.world - *previous).norm();
-      previous = &t.world;
-    }
-    return length;
-  }
-
-  // The shorter of the clockwise and counter-clockwise surface paths from `start` that pass every check: the tips
-  // `prefix`, the walk's offset points from `walk_start` to `goal`, then `suffix`.
-  FingerPath SurfacePath(const Move& move, const Tip& start, const Vector2& walk_start, const Vector2& goal,
-                         const std::vector<Tip>& prefix, const std::vector<Tip>& suffix) const {
-    struct Candidate {
-      const char* label;
-      std::vector<Tip> tips;
-      double length;
-    };
-    std::vector<Candidate> candidates;
-    std::vector<std::string> reasons;
-    for (const auto& [direction, label] : {std::pair<int, const char*>{1, "clockwise"}, {-1, "counter-clockwise"}}) {
-      std::string why;
-      const auto walk = Walk(move, walk_start, goal, direction, why);
-      if (!walk) {
-        reasons.push_back(std::string("the ") + label + " walk " + why);
-        continue;
-      }
-      std::vector<Tip> tips = prefix;
-      for (int i : *walk) {
-        const Site& s = move.sites[static_cast<std::size_t>(i)];
-        tips.push_back(OffsetTip(move, s.xz, s.normal));
-      }
-      tips.insert(tips.end(), suffix.begin(), suffix.end());
-      const bool duplicate = std::any_of(candidates.begin(), candidates.end(), [&](const Candidate& c) {
-        return c.tips.size() == tips.size() &&
-               std::equal(c.tips.begin(), c.tips.end(), tips.begin(),
-                          [](const Tip& a, const Tip& b) { return a.world == b.world; });
-      });
-      if (duplicate) continue;
-      const double length = PathLength(start, tips);
-      candidates.push_back({label, std::move(tips), length});
-    }
-    std::stable_sort(candidates.begin(), candidates.end(),
-                     [](const Candidate& a, const Candidate& b) { return a.length < b.length; });
-    FingerPath result;
-    for (auto& c : candidates) {
-      const auto [verdict, where] = CheckPath(move, start, c.tips);
-      if (verdict == Verdict::kOk) {
-        result.tips = std::move(c.tips);
-        return result;
-      }
-      if (verdict == Verdict::kDeadline) {
-        result.deadline = true;
-        return result;
-      }
-      reasons.push_back(std::string("on the ") + c.label + " path, " + where);
-    }
-    result.failure = "no way along the surface: " + JoinReasons(reasons);
-    return result;
-  }
-
-  // Active to active: off the old contact, along the surface, onto the new one.
-  FingerPath Reposition(const Move& move, const dexplan::ContactPoint& from, const dexplan::ContactPoint& to) const {
-    const ContactInPlane a = InPlane(move, from);
-    const ContactInPlane b = InPlane(move, to);
-    return SurfacePath(move, a.tip, a.xz, b.xz, {OffsetTip(move, a.xz, a.normal)},
-                       {OffsetTip(move, b.xz, b.normal), b.tip});
-  }
-
-  // The sites ordered by the distance of their offset points from a hand-plane point, nearest first (ties by
-  // index, so the order is deterministic).
-  std::vector<int> SitesByDistance(const Move& move, const Vector2& xz) const {
-    std::vector<std::pair<double, int>> order;
-    order.reserve(move.sites.size());
-    for (std::size_t i = 0; i < move.sites.size(); ++i) {
-      const Site& s = move.sites[i];
-      order.emplace_back((s.xz - move.offset * s.normal - xz).norm(), static_cast<int>(i));
-    }
-    std::sort(order.begin(), order.end());
-    std::vector<int> sites;
-    sites.reserve(order.size());
-    for (const auto& [distance, i] : order) sites.push_back(i);
-    return sites;
-  }
-
-  Tip RestTip(int finger) const {
-    Tip rest;
-    rest.world = rest_world_[static_cast<std::size_t>(finger)];
-    rest.clear = true;
-    return rest;
-  }
-
-  // Inactive to active: from rest onto the contact. As the original, the finger enters the surface walk at the
-  // surface point nearest to rest; when that way is blocked (rest can be beside an obstacle the nearest surface
-  // point is behind, such as the walls of a hole the object is in), it goes straight to the point off the
-  // contact, or enters the walk at the next nearest surface point it can reach straight from rest, and so on.
-  FingerPath Place(const Move& move, const dexplan::ContactPoint& to) const {
-    const ContactInPlane b = InPlane(move, to);
-    const Tip rest = RestTip(move.finger);
-    const std::vector<Tip> suffix = {OffsetTip(move, b.xz, b.normal), b.tip};
-    const Vector2 rest_xz = PlaneOf(HandOfWorld(rest.world));
-    FingerPath result;
-    const Verdict at_rest = CheckTip(move, rest);
-    if (at_rest == Verdict::kDeadline) {
-      result.deadline = true;
-      return result;
-    }
-    if (at_rest != Verdict::kOk) {
-      result.failure = std::string("its rest posture (rest_positions) ") + VerdictText(at_rest);
-      return result;
-    }
-    std::vector<std::string> reasons;
-    bool straight_tried = false;
-    auto straight = [&]() -> bool {
-      straight_tried = true;
-      const auto [verdict, where] = CheckPath(move, rest, suffix);
-      if (verdict == Verdict::kOk) {
-        result.tips = suffix;
-        return true;
-      }
-      if (verdict == Verdict::kDeadline) {
-        result.deadline = true;
-        return true;
-      }
-      reasons.push_back("straight from rest, " + where);
-      return false;
-    };
-    const std::vector<int> entries = SitesByDistance(move, rest_xz);
-    for (std::size_t k = 0; k < entries.size(); ++k) {
-      if (k == 1 && straight()) return result;
-      const Site& s = move.sites[static_cast<std::size_t>(entries[k])];
-      // An entry at the contact itself is the straight way.
-      if ((s.xz - b.xz).norm() <= radius_) {
-        if (!straight_tried && straight()) return result;
-        continue;
-      }
-      const Tip entry = OffsetTip(move, s.xz, s.normal);
-      const auto [verdict, where] = CheckPath(move, rest, {entry});
-      if (verdict == Verdict::kDeadline) {
-        result.deadline = true;
-        return result;
-      }
-      if (verdict != Verdict::kOk) {
-        if (k == 0) reasons.push_back("to the surface point nearest to rest, " + where);
-        continue;
-      }
-      FingerPath path = SurfacePath(move, rest, s.xz, b.xz, {entry}, suffix);
-      if (path.deadline || path.failure.empty()) return path;
-      if (reasons.size() < 3) reasons.push_back("entering at surface point " + std::to_string(entries[k]) + ": " + path.failure);
-    }
-    if (!straight_tried && straight()) return result;
-    result.failure = "no way from rest to the contact: " + JoinReasons(reasons);
-    return result;
-  }
-
-  // Active to inactive: back off along the normal (steps of a tenth of the relocation distance, while reachable,
-  // until clear of the object), then to rest, straight or along the surface, when one of those ways is free.
-  FingerPath Release(const Move& move, const dexplan::ContactPoint& from) const {
-    const ContactInPlane a = InPlane(move, from);
-    FingerPath result;
-    const double step = 0.1 * move.offset;
-    const double far_step = std::max(step, radius_);
-    constexpr int kSteps = 10;
-    constexpr int kExtraSteps = 20;  // beyond the relocation distance, while still touching the object
-    double distance = 0.0;
-    Verdict stop = Verdict::kOk;
-    for (int k = 1; k <= kSteps + kExtraSteps; ++k) {
-      if (k > kSteps && !result.tips.empty() && !TouchesObject(move, result.tips.back())) break;
-      distance += k <= kSteps ? step : far_step;
-      const Vector2 out = a.xz - distance * a.normal;
-      Tip tip;
-      tip.world = WorldOfHand(Vector3(out.x(), 0.0, out.y()));
-      tip.normal = a.tip.normal;
-      const Verdict v = CheckTip(move, tip);
-      if (v == Verdict::kDeadline) {
-        result.deadline = true;
-        return result;
-      }
-      if (v != Verdict::kOk) {
-        stop = v;
-        break;
-      }
-      result.tips.push_back(tip);
-    }
-    if (result.tips.empty()) {
-      result.failure = std::string("cannot leave its contact: the first step out along the normal ") + VerdictText(stop);
-      return result;
-    }
-    if (TouchesObject(move, result.tips.back())) {
-      result.failure = std::string("cannot get clear of the object: the way out along the normal ") +
-                       (stop == Verdict::kOk ? "is too short" : VerdictText(stop));
-      result.tips.clear();
-      return result;
-    }
-    result.tips.back().clear = true;
-    const Tip out = result.tips.back();
-
-    Tip rest;
-    rest.world = rest_world_[static_cast<std::size_t>(move.finger)];
-    rest.clear = true;
-    const Verdict straight = CheckPath(move, out, {rest}).first;
-    if (straight == Verdict::kDeadline) {
-      result.deadline = true;
-      return result;
-    }
-    if (straight == Verdict::kOk) {
-      result.tips.push_back(rest);
-      return result;
-    }
-    // The straight way to rest is blocked: follow the surface to the point nearest to rest, then go there.
-    const int exit_site = NearestSite(move, PlaneOf(HandOfWorld(rest.world)));
-    if (exit_site >= 0) {
-      const Site& s = move.sites[static_cast<std::size_t>(exit_site)];
-      FingerPath around = SurfacePath(move, out, a.xz, s.xz, {}, {OffsetTip(move, s.xz, s.normal), rest});
-      if (around.deadline) return around;
-      if (around.failure.empty()) {
-        result.tips.insert(result.tips.end(), around.tips.begin(), around.tips.end());
-        return result;
-      }
-    }
-    // No free way to rest: the finger stays clear of the object where it backed off to.
-    return result;
+  bool Reaches(int finger, const Vector3& hand_point, const std::optional<Vector3>& other) const override {
+    if (!FingerAngles(finger, hand_point)) return false;
+    return !other || (finger == 0 ? PairAllowed(hand_point, *other) : PairAllowed(*other, hand_point));
   }
 
   HandKinematics kinematics_;
@@ -912,13 +443,11 @@ class DdHand : public dexplan::Robot {
   double rod_length_ = 0.02;
   double min_separation_ = 0.005;
   double plane_tolerance_ = 1e-7;
-  double relocation_distance_ = 0.01;
-  std::size_t max_waypoints_ = 200;
   double contact_offset_ = 1e-3;
   Vector2 calibration_ = Vector2::Zero();
   bool negate_proximal_ = true;
   HandAngles rest_angles_ = {Vector2::Zero(), Vector2::Zero()};
-  std::array<Vector3, kFingers> rest_world_ = {Vector3::Zero(), Vector3::Zero()};
+  ddhand::RelocationPlanner planner_;
 };
 
 }  // namespace

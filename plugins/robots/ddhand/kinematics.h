@@ -1,5 +1,5 @@
 #pragma once
-// The planar kinematics of the DDHand (algorithm.md 8.3): two fingers, each a two-link arm in the hand's xz plane.
+// The planar kinematics of the DDHand (appendix II-C): two fingers, each a two-link arm in the hand's xz plane.
 //
 // Three frames meet here:
 // - the hand frame (task units): x to the right, z up, y normal to the plane the fingers move in;

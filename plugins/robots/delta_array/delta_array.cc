@@ -1,5 +1,4 @@
-// delta_array: an array of 3-DoF linear delta robots, one spherical fingertip each (appendix II-D, algorithm.md
-// section 8.2).
+// delta_array: an array of 3-DoF linear delta robots, one spherical fingertip each (appendix II-D).
 //
 // Each robot ("finger") stands at a base location (world frame): the centre of the bottom of its workspace, a
 // vertical cylinder of `workspace_radius` R and `workspace_height` H. Its fingertip is a sphere of `finger_radius`
@@ -20,16 +19,11 @@
 //
 // The relocation planner moves the robots whose contacts change one at a time, in the SDK's RelocationOrder
 // (robots that gain a contact first, so that the object is never held by fewer contacts than the framework's
-// relocation check assumes; then the others; each group in index order), with the object
-// still. A fingertip leaves its contact along the outward normal by `relocation_distance` (less where the workspace
-// ends first), goes out to the workspace's edge, along the edge circle to the angle of the new contact's lifted
-// point and back in, and comes to the new contact along its normal; or, if shorter, up to the workspace top,
-// across, and down. A fingertip that loses its contact goes from the lifted point to the rest point; one that gains
-// a contact comes from the rest point to the lifted point (straight, or across the top). Every point of the path,
-// sampled at half the finger radius, must be inside the workspace with inverse kinematics, clear of the
-// environment, clear of the object (the fingertip ball; within two finger radii of a contact, where the ball still
-// overlaps the object as it peels off or settles, the fingertip's point only), and min_spacing away
-// from the other robots' fingertips (at their old contacts until they have moved, then at their new ones).
+// relocation check assumes; then the others; each group in index order), with the object still, each along the
+// shortest of its routes (routes.h: out along the normal, around the workspace's edge or over its top, in along the
+// new normal; from or to the rest point) whose every point is inside the workspace with inverse kinematics, clear of
+// the environment and the object, and min_spacing away from the other robots' fingertips (at their old contacts
+// until they have moved, then at their new ones).
 //
 // The joint-trajectory export puts each fingertip at its free-space position when it has one, else at its contact
 // pushed into the object by contact_force / contact_stiffness along the normal (appendix equation 7), falling back
@@ -38,8 +32,6 @@
 // Lengths are in the task's length unit; the defaults are the original delta array's, in centimetres.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -49,26 +41,21 @@
 #include <dexplan/sdk/robot.h>
 
 #include "linear_delta.h"
+#include "routes.h"
 
 namespace {
 
+using delta_array::Route;
+using delta_array::Text;
+using delta_array::Tip;
 using dexplan::ContactPoint;
 using dexplan::Pose;
 using dexplan::RobotContacts;
 using dexplan::Vector3;
 using dexplan::VectorX;
 
-constexpr double kPi = 3.14159265358979323846;
 /// Slack on the workspace and spacing bounds, against rounding in the object-to-world transform.
 constexpr double kTolerance = 1e-9;
-
-std::string Text(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.4g", value);
-  return buffer;
-}
-
-std::string Text(const Vector3& p) { return "(" + Text(p.x()) + ", " + Text(p.y()) + ", " + Text(p.z()) + ")"; }
 
 /// An object pose as a rotation matrix and a translation, so that every world point is computed the same way.
 struct Frame {
@@ -79,39 +66,7 @@ struct Frame {
   Vector3 translation;
 };
 
-/// A fingertip on the object, world frame; the normal points into the object.
-struct Tip {
-  Vector3 position;
-  Vector3 normal;
-};
-
-/// A fingertip path: its waypoints, and for each segment whether the fingertip may touch the object there (only
-/// while it leaves or arrives at a contact).
-struct Route {
-  std::string name;
-  std::vector<Vector3> waypoints;
-  std::vector<bool> touches_object;
-
-  Route(std::string route_name, const Vector3& start) : name(std::move(route_name)), waypoints{start} {}
-  /// Goes on to p; a segment of no length is left out.
-  void To(const Vector3& p, bool touching = false) {
-    if ((p - waypoints.back()).norm() < 1e-12) return;
-    waypoints.push_back(p);
-    touches_object.push_back(touching);
-  }
-  double Length() const {
-    double length = 0.0;
-    for (std::size_t k = 1; k < waypoints.size(); ++k) length += (waypoints[k] - waypoints[k - 1]).norm();
-    return length;
-  }
-};
-
-struct PathSample {
-  Vector3 point;
-  bool check_object;
-};
-
-class DeltaArray : public dexplan::Robot {
+class DeltaArray final : public dexplan::Robot, private delta_array::RouteChecks {
  protected:
   void DoDeclareParameters(dexplan::ParameterSchema& schema) const override {
     schema
@@ -179,7 +134,14 @@ class DeltaArray : public dexplan::Robot {
     const double spacing = config.GetDouble("min_spacing");
     min_spacing_ = spacing < 0.0 ? 3.0 * finger_radius_ : spacing;
     const double distance = config.GetDouble("relocation_distance");
-    relocation_distance_ = distance < 0.0 ? 2.0 * finger_radius_ : distance;
+    delta_array::RouteSettings routes;
+    routes.bases = locations_;
+    routes.workspace_radius = workspace_radius_;
+    routes.workspace_height = workspace_height_;
+    routes.finger_radius = finger_radius_;
+    routes.relocation_distance = distance < 0.0 ? 2.0 * finger_radius_ : distance;
+    routes.min_spacing = min_spacing_;
+    routes_ = delta_array::RoutePlanner(std::move(routes));
     contact_offset_ = config.GetDouble("contact_force") / config.GetDouble("contact_stiffness");
 
     delta_array::LinearDeltaGeometry geometry;
@@ -344,14 +306,15 @@ class DeltaArray : public dexplan::Robot {
         continue;
       }
       if (deadline.Expired()) return dexplan::RelocationPath::DeadlinePassed();
-      std::vector<Route> routes = Routes(i, from[f], to[f]);
+      std::vector<Route> routes = routes_.Routes(i, from[f], to[f]);
       std::stable_sort(routes.begin(), routes.end(),
                        [](const Route& a, const Route& b) { return a.Length() < b.Length(); });
       std::string problems;
       const Route* chosen = nullptr;
       for (const Route& route : routes) {
         bool expired = false;
-        const std::string problem = RouteProblem(i, route, current, request.object_pose, world, deadline, expired);
+        const std::string problem =
+            routes_.RouteProblem(*this, i, route, current, request.object_pose, world, deadline, expired);
         if (expired) return dexplan::RelocationPath::DeadlinePassed();
         if (problem.empty()) {
           chosen = &route;
@@ -397,11 +360,9 @@ class DeltaArray : public dexplan::Robot {
  private:
   int NumRobots() const { return static_cast<int>(locations_.size()); }
   const Vector3& Base(int robot) const { return locations_[static_cast<std::size_t>(robot)]; }
-  double WorkspaceTop(int robot) const { return Base(robot).z() + workspace_height_; }
-  Vector3 RestPoint(int robot) const { return Base(robot) + Vector3(0.0, 0.0, workspace_height_); }
 
   /// Inside the robot's workspace cylinder (inclusive, up to rounding).
-  bool InWorkspace(int robot, const Vector3& p) const {
+  bool InWorkspace(int robot, const Vector3& p) const override {
     const Vector3& base = Base(robot);
     const double dx = p.x() - base.x();
     const double dy = p.y() - base.y();
@@ -413,9 +374,10 @@ class DeltaArray : public dexplan::Robot {
   std::optional<Vector3> Actuators(int robot, const Vector3& p) const {
     return delta_->InverseKinematics(p - Base(robot));
   }
+  bool HasInverseKinematics(int robot, const Vector3& p) const override { return Actuators(robot, p).has_value(); }
   bool TipReachable(int robot, const Vector3& p) const { return InWorkspace(robot, p) && Actuators(robot, p); }
   /// At least min_spacing apart horizontally (world xy).
-  bool Spaced(const Vector3& a, const Vector3& b) const {
+  bool Spaced(const Vector3& a, const Vector3& b) const override {
     if (min_spacing_ <= kTolerance) return true;
     const double least = min_spacing_ - kTolerance;
     return (a.head<2>() - b.head<2>()).squaredNorm() >= least * least;
@@ -450,195 +412,16 @@ class DeltaArray : public dexplan::Robot {
     return Tip{frame.Point(contact->position), frame.Direction(contact->normal)};
   }
 
-  /// How far p can move along the unit direction u and stay in the robot's workspace (p inside it).
-  double RoomAlong(int robot, const Vector3& p, const Vector3& u) const {
-    const Vector3& base = Base(robot);
-    double room = std::numeric_limits<double>::infinity();
-    if (u.z() > 0.0) room = (WorkspaceTop(robot) - p.z()) / u.z();
-    if (u.z() < 0.0) room = (base.z() - p.z()) / u.z();
-    const Eigen::Vector2d q = p.head<2>() - base.head<2>();
-    const Eigen::Vector2d v = u.head<2>();
-    const double a = v.squaredNorm();
-    if (a > 0.0) {
-      const double b = q.dot(v);
-      const double c = q.squaredNorm() - workspace_radius_ * workspace_radius_;
-      const double discriminant = b * b - a * c;
-      if (discriminant >= 0.0) room = std::min(room, (-b + std::sqrt(discriminant)) / a);
-    }
-    return std::max(0.0, room);
-  }
-  /// Where the fingertip backs off to from a contact: along the outward normal, relocation_distance or less.
-  Vector3 Lifted(int robot, const Tip& tip) const {
-    const Vector3 outward = -tip.normal.normalized();
-    return tip.position + std::min(relocation_distance_, RoomAlong(robot, tip.position, outward)) * outward;
-  }
-  Vector3 AtTop(int robot, const Vector3& p) const { return Vector3(p.x(), p.y(), WorkspaceTop(robot)); }
-
-  /// The candidate paths of one robot's fingertip.
-  std::vector<Route> Routes(int robot, const std::optional<Tip>& from, const std::optional<Tip>& to) const {
-    std::vector<Route> routes;
-    if (from && to) {
-      const Vector3 lift = Lifted(robot, *from);
-      const Vector3 land = Lifted(robot, *to);
-      for (const double sweep : ArcSweeps(robot, lift, land)) {
-        Route route(sweep >= 0.0 ? "around the workspace edge (counter-clockwise)"
-                                 : "around the workspace edge (clockwise)",
-                    from->position);
-        route.To(lift, true);
-        AddArc(robot, lift, land, sweep, route);
-        route.To(land);
-        route.To(to->position, true);
-        routes.push_back(std::move(route));
-      }
-      Route over("over the workspace top", from->position);
-      over.To(lift, true);
-      over.To(AtTop(robot, lift));
-      over.To(AtTop(robot, land));
-      over.To(land);
-      over.To(to->position, true);
-      routes.push_back(std::move(over));
-    } else if (to) {
-      const Vector3 land = Lifted(robot, *to);
-      Route straight("from the rest point", RestPoint(robot));
-      straight.To(land);
-      straight.To(to->position, true);
-      routes.push_back(std::move(straight));
-      Route across("from the rest point across the workspace top", RestPoint(robot));
-      across.To(AtTop(robot, land));
-      across.To(land);
-      across.To(to->position, true);
-      routes.push_back(std::move(across));
-    } else if (from) {
-      const Vector3 lift = Lifted(robot, *from);
-      Route straight("to the rest point", from->position);
-      straight.To(lift, true);
-      straight.To(RestPoint(robot));
-      routes.push_back(std::move(straight));
-      Route across("to the rest point across the workspace top", from->position);
-      across.To(lift, true);
-      across.To(AtTop(robot, lift));
-      across.To(RestPoint(robot));
-      routes.push_back(std::move(across));
-    }
-    return routes;
-  }
-
-  /// The horizontal directions from the robot's axis to a and b (either taken from the other on the axis).
-  std::pair<Eigen::Vector2d, Eigen::Vector2d> EdgeDirections(int robot, const Vector3& a, const Vector3& b) const {
-    const Eigen::Vector2d axis = Base(robot).head<2>();
-    const Eigen::Vector2d da = a.head<2>() - axis;
-    const Eigen::Vector2d db = b.head<2>() - axis;
-    const bool a_off = da.norm() > 1e-9;
-    const bool b_off = db.norm() > 1e-9;
-    Eigen::Vector2d ua(1.0, 0.0);
-    if (a_off) {
-      ua = da.normalized();
-    } else if (b_off) {
-      ua = db.normalized();
-    }
-    const Eigen::Vector2d ub = b_off ? Eigen::Vector2d(db.normalized()) : ua;
-    return {ua, ub};
-  }
-  /// The angles to sweep along the edge circle from a's direction to b's: the short way, then the long way.
-  std::vector<double> ArcSweeps(int robot, const Vector3& a, const Vector3& b) const {
-    const auto [ua, ub] = EdgeDirections(robot, a, b);
-    double sweep = std::atan2(ub.y(), ub.x()) - std::atan2(ua.y(), ua.x());
-    if (sweep > kPi) sweep -= 2.0 * kPi;
-    if (sweep <= -kPi) sweep += 2.0 * kPi;
-    if (std::abs(sweep) < 1e-9) return {0.0};
-    return {sweep, sweep > 0.0 ? sweep - 2.0 * kPi : sweep + 2.0 * kPi};
-  }
-  /// Out from a to the edge circle, along it by `sweep` (the height going linearly from a's to b's), ending at the
-  /// edge point in b's direction; waypoints about a finger radius apart along the arc.
-  void AddArc(int robot, const Vector3& a, const Vector3& b, double sweep, Route& route) const {
-    const Eigen::Vector2d axis = Base(robot).head<2>();
-    const auto [ua, ub] = EdgeDirections(robot, a, b);
-    const double start = std::atan2(ua.y(), ua.x());
-    const double radius = workspace_radius_;
-    route.To(Vector3(axis.x() + radius * ua.x(), axis.y() + radius * ua.y(), a.z()));
-    const int pieces = std::max(1, static_cast<int>(std::ceil(std::abs(sweep) * radius / finger_radius_)));
-    for (int k = 1; k <= pieces; ++k) {
-      const double s = static_cast<double>(k) / pieces;
-      const double angle = start + s * sweep;
-      route.To(Vector3(axis.x() + radius * std::cos(angle), axis.y() + radius * std::sin(angle),
-                       a.z() + s * (b.z() - a.z())));
-    }
-  }
-
-  /// The route's points at most half a finger radius apart, each marked with whether it must keep off the object
-  /// (points on segments that leave or arrive at a contact need not).
-  std::vector<PathSample> Samples(const Route& route) const {
-    const double step = 0.5 * finger_radius_;
-    const auto& w = route.waypoints;
-    const auto& touching = route.touches_object;
-    const std::size_t segments = touching.size();
-    std::vector<PathSample> samples;
-    samples.push_back({w[0], segments == 0 || !touching[0]});
-    for (std::size_t k = 0; k < segments; ++k) {
-      const Vector3 delta = w[k + 1] - w[k];
-      const int pieces = std::max(1, static_cast<int>(std::ceil(delta.norm() / step)));
-      for (int j = 1; j <= pieces; ++j) {
-        const bool end = j == pieces;
-        const bool check = !touching[k] || (end && k + 1 < segments && !touching[k + 1]);
-        samples.push_back({end ? w[k + 1] : Vector3(w[k] + (static_cast<double>(j) / pieces) * delta), check});
-      }
-    }
-    return samples;
-  }
-
-  /// Why the robot's fingertip cannot follow the route, or "" when it can. The cheap tests run on the whole route
-  /// before any collision query.
-  std::string RouteProblem(int robot, const Route& route, const std::vector<std::optional<Vector3>>& fingertips,
-                           const Pose& object_pose, const dexplan::WorldView& world, const dexplan::Deadline& deadline,
-                           bool& expired) const {
-    const std::vector<PathSample> samples = Samples(route);
-    for (const PathSample& s : samples) {
-      if (!InWorkspace(robot, s.point)) return "leaves the workspace at " + Text(s.point);
-      if (!Actuators(robot, s.point)) return "has no inverse kinematics at " + Text(s.point);
-      for (std::size_t j = 0; j < fingertips.size(); ++j) {
-        if (static_cast<int>(j) == robot || !fingertips[j]) continue;
-        if (!Spaced(s.point, *fingertips[j])) {
-          return "comes closer than min_spacing " + Text(min_spacing_) + " to robot " + std::to_string(j) +
-                 "'s fingertip at " + Text(*fingertips[j]) + " (at " + Text(s.point) + ")";
-        }
-      }
-    }
-    const dexplan::Shape ball = dexplan::Shape::Sphere(finger_radius_);
-    const dexplan::Shape point = dexplan::Shape::Sphere(1e-6);
-    // Near a contact the fingertip ball (centred at its contact point) still overlaps the object while it peels
-    // off or settles: within two radii of a contact the route's point itself must stay out of the object, so that
-    // a contact close to the workspace's edge, where the way out along the normal is short, can still be left.
-    const bool starts_on = !route.touches_object.empty() && route.touches_object.front();
-    const bool ends_on = !route.touches_object.empty() && route.touches_object.back();
-    const double near = 2.0 * finger_radius_;
-    for (const PathSample& s : samples) {
-      if (deadline.Expired()) {
-        expired = true;
-        return "the deadline passed";
-      }
-      if (world.SphereCollidesWithEnvironment(s.point, finger_radius_)) {
-        return "collides with the environment at " + Text(s.point);
-      }
-      const bool peeling = (starts_on && (s.point - route.waypoints.front()).norm() < near) ||
-                           (ends_on && (s.point - route.waypoints.back()).norm() < near);
-      if (!s.check_object) continue;  // the segments leaving and arriving at a contact, along its normal
-      const bool hits = world.ShapeCollidesWithObject(peeling ? point : ball,
-                                                      Pose(s.point, Eigen::Quaterniond::Identity()), object_pose);
-      if (hits) return "runs into the object at " + Text(s.point);
-    }
-    return "";
-  }
-
   std::vector<Vector3> locations_;
   double finger_radius_ = 0.75;
   double workspace_radius_ = 2.4;
   double workspace_height_ = 6.0;
   bool patch_ = true;
   double min_spacing_ = 2.25;
-  double relocation_distance_ = 1.5;
   double contact_offset_ = 0.01;
   std::optional<delta_array::LinearDelta> delta_;
   Vector3 rest_heights_ = Vector3::Zero();
+  delta_array::RoutePlanner routes_;
 };
 
 }  // namespace

@@ -22,7 +22,7 @@ void LogisticTask::DoDeclareParameters(ParameterSchema& s) const {
   s.AddDouble("environment_change_weight", defaults_.environment_change_weight,
               "Level-1 reward weight of the number of environment contact changes")
       .Range(0, 100);
-  // The logistic fits y = 1 / (1 + exp(k x + b)) of hand-labelled feature values (algorithm.md 7.2).
+  // The logistic fits y = 1 / (1 + exp(k x + b)) of hand-labelled feature values (appendix I-C.2).
   s.AddVector("travel_logistic", Pair(3.39617221, -7.59164285), "[k, b] of the travel-distance-ratio reward").Size(2);
   s.AddVector("path_logistic", Pair(0.64872688, -4.52948518), "[k, b] of the path-size reward").Size(2);
   s.AddVector("contact_change_logistic", Pair(11.14845406, -4.59804752), "[k, b] of the Level-1 contact-change reward")
@@ -79,7 +79,7 @@ double LogisticTask::GraspMeasure(const std::vector<ContactPoint>& fingertips,
 }
 
 // Finger contact changes per finger per step of the trajectory (the normalisation the logistic fits were made
-// with; algorithm.md 7.1): a finger changes when its surface point differs between consecutive placements, the
+// with; appendix I-C.2): a finger changes when its surface point differs between consecutive placements, the
 // first placement (from no contact) included.
 double LogisticTask::ContactChangeRatio(const PathSummary& path) const {
   if (path.num_fingers == 0 || path.robot_path.empty()) return 0.0;

@@ -1,5 +1,5 @@
 #pragma once
-// The task design shared by extrinsic_dexterity and inhand (appendix I-C.2, II-A.4 to II-A.8; algorithm.md 7):
+// The task design shared by extrinsic_dexterity and inhand (appendix I-C.2, II-A.4 to II-A.8):
 // the features of Table I, rewards that are weighted sums of logistic functions of them, the action probabilities
 // of equations 4 to 6 and the value estimate with the lambda rule. The two plugins differ only in their default
 // reward weights. This file is compiled into each task plugin library (plugins never link each other).

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Contact frames and friction-cone wrench generators (appendix I-B, algorithm.md section 2).
+/// Contact frames and friction-cone wrench generators (appendix I-B.1).
 ///
 /// A contact frame has its origin at the contact point and its z axis along the contact normal (into the object).
 /// A force f in that frame, applied at the contact, exerts the object-frame wrench (R f, p x R f).

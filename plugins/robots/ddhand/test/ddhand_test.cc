@@ -15,7 +15,7 @@ namespace dexplan {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-// The hand's defaults (algorithm.md 8.3), restated here so that the tests check the plugin against the model.
+// The hand's defaults (appendix II-C), restated here so that the tests check the plugin against the model.
 constexpr double kL0 = 0.074, kL1 = 0.050, kL2 = 0.030, kDx = 15.64e-3, kDz = 28.63e-3, kRadius = 0.002;
 constexpr double kRodLength = 0.02;
 
@@ -113,7 +113,7 @@ RobotContacts Contacts(std::optional<ContactPoint> f0, std::optional<ContactPoin
   return c;
 }
 
-// Finger commands from link angles and hand-frame points from commands, as algorithm.md 8.3 defines them.
+// Finger commands from link angles and hand-frame points from commands, as the original's DDHand model defines them.
 Eigen::Vector2d CommandOfAngles(int finger, double theta1, double theta2) {
   const double x = kL1 * std::cos(theta1) + kL2 * std::cos(theta2);
   const double z = kL1 * std::sin(theta1) + kL2 * std::sin(theta2);

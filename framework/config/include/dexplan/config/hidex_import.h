@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Reading the original planner's task folders (a folder with setup.yaml and its assets; algorithm.md section 11)
+/// Reading the original planner's task folders (a folder with setup.yaml and its assets; appendix I-D and I-E)
 /// into the same TaskSpec as a dexplan task file, mapped onto dexplan's plugins. Keys dexplan does not use are
 /// listed, each with the reason, so that nothing is silently ignored.
 

@@ -11,7 +11,7 @@
 ///   robot:       {plugin: free_spheres, config: {fingers: 3, radius: 0.15}}
 ///   mechanics:   {plugin: quasistatic}
 ///   task:        {plugin: extrinsic_dexterity}
-///   optimizer:   {plugin: ceres_trajectory}       # optional
+///   optimizer:   {plugin: my_optimizer}           # optional (a Level-3 optimiser plugin)
 ///   start: [0, 0, 2, 0, 0, 0, 1]
 ///   goal:  [0, -4, 4, 0, 0, 0, 1]
 ///   search:      {seed: 1, time_budget_s: 5, rrt: {...}, mcts: {...}}

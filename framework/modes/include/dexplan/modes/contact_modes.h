@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Contact modes of a set of environment contacts (algorithm.md section 1.3-1.5; Huang et al., "Efficient contact
+/// Contact modes of a set of environment contacts (appendix III; Huang et al., "Efficient contact
 /// mode enumeration in 3D").
 ///
 /// A contacting/separating (CS) mode assigns each contact contacting (its normal velocity stays zero) or separating

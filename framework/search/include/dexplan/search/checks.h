@@ -22,7 +22,7 @@ namespace dexplan {
 /// "3,-1,17" (for keys and messages).
 std::string PlacementKey(const Placement& placement);
 
-/// How candidate robot contacts are drawn (algorithm.md 6.5, both samplers in one): each finger keeps its
+/// How candidate robot contacts are drawn (appendix I-B.5 and II-A.3, both of the original's samplers in one): each finger keeps its
 /// previous point with keep_probability while that point stays reachable, else touches a random reachable point
 /// with active_probability, else stays free; no two fingers share a point.
 struct ContactSampling {

@@ -1,0 +1,109 @@
+#include "tier_support.h"
+
+#include <iomanip>
+#include <sstream>
+#include <typeinfo>
+
+#include <gtest/gtest.h>
+
+namespace dexplan::conformance {
+
+namespace {
+
+class FunctionTest : public testing::Test {
+ public:
+  explicit FunctionTest(std::function<void()> body) : body_(std::move(body)) {}
+  void TestBody() override { body_(); }
+
+ private:
+  std::function<void()> body_;
+};
+
+std::string KindList(std::initializer_list<ErrorKind> kinds) {
+  std::string s;
+  for (ErrorKind k : kinds) s += (s.empty() ? "" : " or ") + std::string(ErrorKindName(k));
+  return s;
+}
+
+}  // namespace
+
+void Register(const std::string& suite, const std::string& name, std::function<void()> body) {
+  testing::RegisterTest(suite.c_str(), name.c_str(), nullptr, nullptr, __FILE__, __LINE__,
+                        [body]() -> testing::Test* { return new FunctionTest(body); });
+}
+
+bool RunGuarded(const std::function<void()>& f, const std::string& what,
+                const std::function<void(const Error&)>& on_error) {
+  try {
+    f();
+    return true;
+  } catch (const Error& e) {
+    if (e.kind() == ErrorKind::kPluginFailure) {
+      ADD_FAILURE() << what << ": a non-dexplan exception escaped the plugin: " << e.what();
+    } else {
+      on_error(e);
+    }
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << what << ": a non-dexplan exception escaped: " << typeid(e).name() << ": " << e.what();
+  } catch (...) {
+    ADD_FAILURE() << what << ": a non-standard exception escaped";
+  }
+  return false;
+}
+
+void ExpectError(const std::function<void()>& f, std::initializer_list<ErrorKind> kinds, const std::string& what) {
+  const bool returned = RunGuarded(f, what, [&](const Error& e) {
+    for (ErrorKind k : kinds) {
+      if (e.kind() == k) return;
+    }
+    ADD_FAILURE() << what << ": expected a " << KindList(kinds) << ", got a " << ErrorKindName(e.kind()) << ": "
+                  << e.what();
+  });
+  if (returned) ADD_FAILURE() << what << ": expected a " << KindList(kinds) << ", but nothing was thrown";
+}
+
+void ExpectNoError(const std::function<void()>& f, const std::string& what) {
+  RunGuarded(f, what, [&](const Error& e) {
+    ADD_FAILURE() << what << " failed: " << ErrorKindName(e.kind()) << ": " << e.what();
+  });
+}
+
+std::string Fmt(double v) {
+  std::ostringstream s;
+  s << std::setprecision(9) << v;
+  return s.str();
+}
+
+std::string Fmt(const Eigen::VectorXd& v) {
+  std::ostringstream s;
+  s << std::setprecision(17) << "[";
+  for (Eigen::Index i = 0; i < v.size(); ++i) s << (i ? ", " : "") << v[i];
+  return s.str() + "]";
+}
+
+std::string Fmt(const Vector3& v, int digits) {
+  std::ostringstream s;
+  s << std::setprecision(digits) << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
+  return s.str();
+}
+
+std::string PoseText(const Pose& pose) {
+  const Vector7 v = pose.ToVector();
+  std::ostringstream s;
+  s << std::setprecision(9) << "[";
+  for (int i = 0; i < 7; ++i) s << (i ? ", " : "") << v[i];
+  return s.str() + "]";
+}
+
+Failures::~Failures() {
+  if (count_ > kMaxReported) {
+    ADD_FAILURE() << check_ << ": " << (count_ - kMaxReported) << " more failures like the above (" << count_
+                  << " in all)";
+  }
+}
+
+void Failures::Add(const std::string& message) {
+  if (++count_ <= kMaxReported) ADD_FAILURE() << check_ << ": " << message;
+}
+
+}  // namespace dexplan::conformance
