@@ -5,6 +5,7 @@ set(DEXPLAN_BAD_PLUGIN_DIR ${DEXPLAN_TEST_PLUGIN_DIR}/bad)
 set(DEXPLAN_GOOD_PLUGIN_DIR ${DEXPLAN_TEST_PLUGIN_DIR}/good)
 
 add_subdirectory(bad_plugins)
+add_subdirectory(layering)
 
 # Good plugins: every template, instantiated in the build tree as `template_<kind>`.
 set(good_targets "")
