@@ -148,3 +148,4 @@ endif()
 
 # The conformance checker's own tests above (conformance.*) are unit tests; the others have their labels.
 dexplan_label_directory_tests(unit)
+add_subdirectory(soak)
