@@ -1,9 +1,12 @@
 #include "dexplan/config/config_reader.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 
 #include "dexplan/sdk/errors.h"
+
+#include <Eigen/Eigenvalues>
 
 namespace dexplan {
 
@@ -70,7 +73,27 @@ std::string MapReader::OneOf(const std::vector<std::string>& keys) const {
 }
 
 Config MapReader::Check(const std::string& key, const Parameter& p) const {
-  return p.Check(Required(key), context_);
+  Config checked = p.Check(Required(key), context_);
+  CheckMagnitude(checked, "'" + key + "' in " + context_);
+  return checked;
+}
+
+void CheckMagnitude(const Config& checked, const std::string& what) {
+  if (checked.IsList()) {
+    const auto& items = checked.AsList();
+    for (std::size_t i = 0; i < items.size(); ++i) CheckMagnitude(items[i], what + "[" + std::to_string(i) + "]");
+    return;
+  }
+  if (checked.IsMap()) {
+    for (const auto& [key, value] : checked.Entries()) CheckMagnitude(value, what + "." + key);
+    return;
+  }
+  if (checked.type() != Config::Type::kDouble) return;
+  const double v = checked.AsDouble();
+  if (std::abs(v) > kMaxTaskNumber) {
+    throw ConfigError(checked.location(), what + " = " + NumberText(v) + " is too large: numbers in a task file are "
+                                             "at most " + NumberText(kMaxTaskNumber) + " in magnitude");
+  }
 }
 
 namespace {
@@ -134,6 +157,13 @@ std::vector<Eigen::VectorXd> MapReader::VectorList(const std::string& key, int s
 std::vector<std::string> MapReader::StringList(const std::string& key) const {
   if (!Has(key)) return {};
   return Check(key, Param(key, ParameterType::kStringList, -kInf, kInf)).AsStringList();
+}
+
+void CheckSpatialInertia(const Matrix6& m, const SourceLocation& where, const std::string& what) {
+  if (!m.allFinite()) throw ConfigError(where, what + " must hold finite numbers");
+  if (!m.isApprox(m.transpose(), 1e-9)) throw ConfigError(where, what + " must be symmetric");
+  Eigen::SelfAdjointEigenSolver<Matrix6> eig(m);
+  if (eig.eigenvalues().minCoeff() <= 0.0) throw ConfigError(where, what + " must be positive definite");
 }
 
 }  // namespace dexplan

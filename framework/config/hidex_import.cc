@@ -1,11 +1,14 @@
 #include "dexplan/config/hidex_import.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
 
+#include "dexplan/config/config_reader.h"
 #include "dexplan/config/yaml_config.h"
 #include "dexplan/sdk/errors.h"
+#include "dexplan/world/object.h"
 
 namespace dexplan {
 
@@ -13,8 +16,19 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The values a number may take, with the words for messages ("> 0").
+struct Range {
+  double lo = -kMaxTaskNumber;
+  double hi = kMaxTaskNumber;
+  const char* text = nullptr;
+};
+constexpr double kTiny = 1e-9;
+const Range kAnyNumber{};
+const Range kPositive{kTiny, kMaxTaskNumber, "> 0"};
+const Range kNonNegative{0.0, kMaxTaskNumber, ">= 0"};
+
 // A lenient reader: the original's files carry keys that do not matter; every key read is remembered so that the
-// rest can be reported.
+// rest can be reported. Every number read is finite, at most kMaxTaskNumber in magnitude and in its range.
 class Reader {
  public:
   Reader(const Config& node, std::string context) : node_(node), context_(std::move(context)) {}
@@ -27,38 +41,66 @@ class Reader {
     if (!Has(key)) throw ConfigError(node_.location(), "setup.yaml needs '" + Path(key) + "'");
     return *node_.Find(key);
   }
-  double Number(const std::string& key) {
+  double Number(const std::string& key, const Range& range = kAnyNumber) {
     const Config& v = Get(key);
-    if (!v.IsNumber()) throw ConfigError(v.location(), "'" + Path(key) + "' must be a number");
-    return v.AsDouble();
+    if (!v.IsNumber()) throw ConfigError(v.location(), "'" + Path(key) + "' must be a number, got " + Shown(v));
+    return Checked(v, Path(key), range);
   }
-  double Number(const std::string& key, double fallback) { return Has(key) ? Number(key) : fallback; }
+  double NumberOr(const std::string& key, double fallback, const Range& range = kAnyNumber) {
+    return Has(key) ? Number(key, range) : fallback;
+  }
+  /// A whole number in [lo, hi].
+  std::int64_t Integer(const std::string& key, double lo, double hi) {
+    const Config& v = Get(key);
+    const std::string what = "'" + Path(key) + "'";
+    if (v.IsInt()) {
+      if (static_cast<double>(v.AsInt()) < lo || static_cast<double>(v.AsInt()) > hi) {
+        throw ConfigError(v.location(), what + " = " + std::to_string(v.AsInt()) + " must be in [" + NumberText(lo) +
+                                            ", " + NumberText(hi) + "]");
+      }
+      return v.AsInt();
+    }
+    if (!v.IsNumber()) throw ConfigError(v.location(), what + " must be a whole number, got " + Shown(v));
+    const double d = Checked(v, Path(key), Range{lo, hi, nullptr});
+    if (d != std::floor(d)) throw ConfigError(v.location(), what + " = " + NumberText(d) + " must be a whole number");
+    return static_cast<std::int64_t>(d);
+  }
+  std::int64_t IntegerOr(const std::string& key, std::int64_t fallback, double lo, double hi) {
+    return Has(key) ? Integer(key, lo, hi) : fallback;
+  }
   bool Bool(const std::string& key, bool fallback) {
     if (!Has(key)) return fallback;
     const Config& v = Get(key);
-    if (!v.IsBool()) throw ConfigError(v.location(), "'" + Path(key) + "' must be true or false");
+    if (!v.IsBool()) throw ConfigError(v.location(), "'" + Path(key) + "' must be true or false, got " + Shown(v));
     return v.AsBool();
   }
   std::string String(const std::string& key) {
     const Config& v = Get(key);
-    if (!v.IsString()) throw ConfigError(v.location(), "'" + Path(key) + "' must be a string");
+    if (!v.IsString()) throw ConfigError(v.location(), "'" + Path(key) + "' must be a string, got " + Shown(v));
     return v.AsString();
   }
-  Eigen::VectorXd Vector(const std::string& key, int size) {
+  Eigen::VectorXd Vector(const std::string& key, int size, const Range& range = kAnyNumber) {
+    return VectorOf(Get(key), Path(key), size, range);
+  }
+  /// A list of lists of `size` numbers each.
+  std::vector<Eigen::VectorXd> VectorList(const std::string& key, int size) {
     const Config& v = Get(key);
-    Eigen::VectorXd out;
-    try {
-      out = v.AsVector();
-    } catch (const ConfigError&) {
-      throw ConfigError(v.location(), "'" + Path(key) + "' must be a list of numbers");
+    if (!v.IsList()) {
+      throw ConfigError(v.location(), "'" + Path(key) + "' must be a list of lists of " + std::to_string(size) +
+                                          " numbers, got " + Shown(v));
     }
-    if (size >= 0 && out.size() != size) {
-      throw ConfigError(v.location(), "'" + Path(key) + "' must have " + std::to_string(size) + " numbers, got " +
-                                          std::to_string(out.size()));
+    std::vector<Eigen::VectorXd> out;
+    for (std::size_t i = 0; i < v.AsList().size(); ++i) {
+      out.push_back(VectorOf(v.AsList()[i], Path(key) + "[" + std::to_string(i) + "]", size, kAnyNumber));
     }
     return out;
   }
-  Reader Child(const std::string& key) { return Reader(Get(key), Path(key)); }
+  /// The map at `key`. @throws ConfigError when it is missing or not a map.
+  Reader Child(const std::string& key) {
+    const Config& v = Get(key);
+    if (!v.IsMap()) throw ConfigError(v.location(), "'" + Path(key) + "' must be a map of keys, got " + Shown(v));
+    return Reader(v, Path(key));
+  }
   std::string Path(const std::string& key) const { return context_.empty() ? key : context_ + "." + key; }
   const Config& node() const { return node_; }
 
@@ -73,6 +115,44 @@ class Reader {
   }
 
  private:
+  static std::string Shown(const Config& v) {
+    return std::string(v.TypeName()) + (v.IsList() || v.IsMap() ? "" : " " + v.ToString());
+  }
+  // The number v (known to be a number) named `path`, checked against the range.
+  static double Checked(const Config& v, const std::string& path, const Range& range) {
+    const double d = v.AsDouble();
+    const std::string what = "'" + path + "' = " + v.ToString();
+    if (!std::isfinite(d)) throw ConfigError(v.location(), what + " is not a finite number; write a number");
+    if (std::abs(d) > kMaxTaskNumber) {
+      throw ConfigError(v.location(), what + " is too large: numbers are at most " + NumberText(kMaxTaskNumber) +
+                                          " in magnitude");
+    }
+    if (d < range.lo || d > range.hi) {
+      throw ConfigError(v.location(), what + " must be " +
+                                          (range.text != nullptr ? std::string(range.text)
+                                                                 : "in [" + NumberText(range.lo) + ", " +
+                                                                       NumberText(range.hi) + "]"));
+    }
+    return d;
+  }
+  static Eigen::VectorXd VectorOf(const Config& v, const std::string& path, int size, const Range& range) {
+    if (!v.IsList()) throw ConfigError(v.location(), "'" + path + "' must be a list of numbers, got " + Shown(v));
+    const auto& items = v.AsList();
+    if (size >= 0 && items.size() != static_cast<std::size_t>(size)) {
+      throw ConfigError(v.location(), "'" + path + "' must have " + std::to_string(size) + " numbers, got " +
+                                          std::to_string(items.size()));
+    }
+    Eigen::VectorXd out(static_cast<Eigen::Index>(items.size()));
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const std::string item = path + "[" + std::to_string(i) + "]";
+      if (!items[i].IsNumber()) {
+        throw ConfigError(items[i].location(), "'" + item + "' must be a number, got " + Shown(items[i]));
+      }
+      out[static_cast<Eigen::Index>(i)] = Checked(items[i], item, range);
+    }
+    return out;
+  }
+
   const Config& node_;
   std::string context_;
   std::set<std::string> seen_;
@@ -134,18 +214,18 @@ void ReadObject(Reader& root, Import& in) {
   g.where = obj.node().location();
   if (object_key == "box_object") {
     g.kind = Geometry::Kind::kBox;
-    g.size = V3(obj.Vector("shape", 3));
+    g.size = V3(obj.Vector("shape", 3, kPositive));
   } else if (object_key == "ellipsoid_object") {
     g.kind = Geometry::Kind::kEllipsoid;
-    g.size = V3(obj.Vector("semi_axis", 3));
+    g.size = V3(obj.Vector("semi_axis", 3, kPositive));
   } else if (object_key == "cylinder_object") {
     g.kind = Geometry::Kind::kCylinder;
-    const double r = obj.Number("radius");
-    g.size = Vector3(r, r, obj.Number("height"));
+    const double r = obj.Number("radius", kPositive);
+    g.size = Vector3(r, r, obj.Number("height", kPositive));
   } else {
     g.kind = Geometry::Kind::kMesh;
     g.mesh_file = in.FileInFolder(obj, "mesh_file");
-    g.size = Vector3::Constant(obj.Number("scale"));
+    g.size = Vector3::Constant(obj.Number("scale", kPositive));
   }
   const std::string contact_file = obj.String("contact_file");
   if (contact_file != "none") {
@@ -156,21 +236,17 @@ void ReadObject(Reader& root, Import& in) {
   }
   object.negate_normals = obj.Bool("negate_contact_normal", false);
   if (obj.Has("disabled_normal_directions")) {
-    for (const auto& d : obj.Get("disabled_normal_directions").AsVectorList()) {
-      if (d.size() != 3) {
-        throw ConfigError(obj.Get("disabled_normal_directions").location(), "each disabled direction has 3 numbers");
-      }
-      object.disabled_normal_directions.push_back(V3(d));
-    }
+    for (const auto& d : obj.VectorList("disabled_normal_directions", 3)) object.disabled_normal_directions.push_back(V3(d));
   }
   for (const auto& k : obj.Unread()) in.Note(obj.node().At(k), "'" + obj.Path(k) + "' is not used");
-  object.surface_points = static_cast<int>(root.Number("maximum_surface_contact_points"));
+  object.surface_points = static_cast<int>(root.Integer("maximum_surface_contact_points", 1, 100000));
   if (root.Has("object_inertia")) {
     const Eigen::VectorXd m = root.Vector("object_inertia", 36);
     Matrix6 inertia;
     for (int c = 0; c < 6; ++c) {
       for (int r = 0; r < 6; ++r) inertia(r, c) = m[6 * c + r];  // column-major
     }
+    CheckSpatialInertia(inertia, root.Get("object_inertia").location(), "'object_inertia'");
     object.inertia = inertia;
     object.mass = inertia(0, 0);
   }
@@ -190,14 +266,14 @@ void ReadEnvironment(Reader& root, Import& in) {
       body.pose.position = V3(b.Vector("location", 3));
       if (std::string(kind) == "block") {
         body.geometry.kind = Geometry::Kind::kBox;
-        body.geometry.size = V3(b.Vector("dimension", 3));
+        body.geometry.size = V3(b.Vector("dimension", 3, kPositive));
       } else if (std::string(kind) == "ellipsoid") {
         body.geometry.kind = Geometry::Kind::kEllipsoid;
-        body.geometry.size = V3(b.Vector("dimension", 3));
+        body.geometry.size = V3(b.Vector("dimension", 3, kPositive));
       } else {
         body.geometry.kind = Geometry::Kind::kCylinder;
-        const double r = b.Number("radius");
-        body.geometry.size = Vector3(r, r, b.Number("height"));
+        const double r = b.Number("radius", kPositive);
+        body.geometry.size = Vector3(r, r, b.Number("height", kPositive));
       }
       in.out.task.world.environment.push_back(body);
     }
@@ -211,9 +287,9 @@ void ReadEnvironment(Reader& root, Import& in) {
 // Physics: the friction coefficients, the weight and the mechanics plugin (task_dynamics). Returns the
 // characteristic length, which the search's translation weight is scaled by.
 double ReadPhysics(Reader& root, TaskSpec& t) {
-  const double characteristic_length = root.Number("characteristic_length", 1.0);
-  t.world.physics.robot_friction = root.Number("robot_object_friction_coefficient");
-  t.world.physics.environment_friction = root.Number("environment_object_friction_coefficient");
+  const double characteristic_length = root.NumberOr("characteristic_length", 1.0, kPositive);
+  t.world.physics.robot_friction = root.Number("robot_object_friction_coefficient", kNonNegative);
+  t.world.physics.environment_friction = root.Number("environment_object_friction_coefficient", kNonNegative);
   t.world.physics.weight = root.Vector("object_weight", 6);
   const std::string dynamics = root.String("task_dynamics");
   if (dynamics != "quasistatic" && dynamics != "quasidynamic" && dynamics != "force_closure" && dynamics != "none") {
@@ -237,8 +313,8 @@ void NoteInitialContactLocations(Reader& r, Import& in) {
 // free_sphere_robot: the free_spheres plugin.
 PluginSpec ReadFreeSphereRobot(Reader r, Import& in) {
   Config config = Config::Map();
-  const double fingers = r.Number("number_of_contacts");
-  config.Set("fingers", Config::Int(static_cast<std::int64_t>(fingers), r.Get("number_of_contacts").location()));
+  const std::int64_t fingers = r.Integer("number_of_contacts", 1, 1000);
+  config.Set("fingers", Config::Int(fingers, r.Get("number_of_contacts").location()));
   config.Set("radius", Config::Double(r.Number("radius"), r.Get("radius").location()));
   config.Set("contact", Config::String(r.Bool("patch_contact", true) ? "patch" : "point"));
   if (r.Has("workspace_limits")) {
@@ -325,7 +401,7 @@ void ReadRobot(Reader& root, Import& in) {
 void ReadTaskDesign(Reader& root, Import& in) {
   const std::string l1 = root.Has("level_1_reward") ? root.String("level_1_reward") : "CMGLevel1Reward";
   Config task_config = Config::Map();
-  const double grasp = root.Number("grasp_measure_charac_length", -1.0);
+  const double grasp = root.NumberOr("grasp_measure_charac_length", -1.0);
   if (grasp > 0) task_config.Set("grasp_characteristic_length", Config::Double(grasp));
   const SourceLocation where =
       root.Has("level_1_reward") ? root.Get("level_1_reward").location() : root.node().location();
@@ -343,15 +419,18 @@ void ReadTaskDesign(Reader& root, Import& in) {
 
 // rrt_options: Level 1's RRT; translations weigh `characteristic_length` times setup.yaml's translation weight.
 void ReadRrtOptions(Reader rrt, double characteristic_length, RrtOptions& rs) {
-  rs.max_samples = static_cast<int>(rrt.Number("max_samples"));
-  rs.goal_bias = rrt.Number("goal_biased_prob");
-  rs.goal_threshold = rrt.Number("goal_thr");
+  rs.max_samples = static_cast<int>(rrt.Integer("max_samples", 1, 1e7));
+  rs.goal_bias = rrt.Number("goal_biased_prob", Range{0.0, 1.0, "in [0, 1] (a probability)"});
+  rs.goal_threshold = rrt.Number("goal_thr", kNonNegative);
   Reader ext = rrt.Child("extend_epsilon");
-  rs.extend_translation = ext.Number("translation");
-  rs.extend_rotation = ext.Number("rotation_degree") * M_PI / 180.0;
+  rs.extend_translation = ext.Number("translation", kPositive);
+  rs.extend_rotation = ext.Number("rotation_degree", Range{kTiny, 360.0, "in (0, 360]"}) * M_PI / 180.0;
   Reader weight = rrt.Child("weight");
-  rs.motion.rotation_weight = weight.Number("rotation");
-  rs.motion.translation_weight = weight.Number("translation") * characteristic_length;
+  rs.motion.rotation_weight = weight.Number("rotation", kNonNegative);
+  rs.motion.translation_weight = weight.Number("translation", kNonNegative) * characteristic_length;
+  if (rs.motion.rotation_weight + rs.motion.translation_weight <= 0.0) {
+    throw ConfigError(weight.node().location(), "'rrt_options.weight': rotation and translation cannot both be 0");
+  }
   Reader sample = rrt.Child("sample");
   rs.bounds_upper = V3(sample.Vector("position_upper_bound", 3));
   rs.bounds_lower = V3(sample.Vector("position_lower_bound", 3));
@@ -373,10 +452,10 @@ void ReadRrtOptions(Reader rrt, double characteristic_length, RrtOptions& rs) {
 // mcts_options: the time budget and the Level-1 and Level-2 iteration counts (non-positive ones keep the defaults).
 void ReadMctsOptions(Reader mcts, SearchOptions& search) {
   Level1Options& m = search.level1;
-  const double max_time = mcts.Number("max_time", 5.0);
+  const double max_time = mcts.NumberOr("max_time", 5.0, Range{-kMaxTaskNumber, 1e6, "at most 1e6 (seconds)"});
   search.time_budget_s = max_time > 0 ? max_time : 5.0;
   auto iterations = [&](const char* key, int fallback) {
-    const double v = mcts.Number(key, fallback);
+    const std::int64_t v = mcts.IntegerOr(key, fallback, -kMaxTaskNumber, 1e9);
     return v > 0 ? static_cast<int>(v) : fallback;
   };
   m.first_iterations = iterations("l1_1st_max_iterations", m.first_iterations);
@@ -399,8 +478,10 @@ void ReadStartGoalAndSearch(Reader& root, double characteristic_length, Import& 
     return Pose::FromVector(v);
   };
   t.start = pose("object_start_pose");
+  t.start_where = root.Get("object_start_pose").location();
   t.goal = pose("object_goal_pose");
-  const double seed = root.Number("random_seed", -1);
+  t.goal_where = root.Get("object_goal_pose").location();
+  const std::int64_t seed = root.IntegerOr("random_seed", -1, -9.2e18, 9.2e18);
   t.search.seed = seed >= 0 ? static_cast<std::uint64_t>(seed) : 0;
   if (seed < 0 && root.Has("random_seed")) {
     in.Note(root.Get("random_seed"),
@@ -410,13 +491,43 @@ void ReadStartGoalAndSearch(Reader& root, double characteristic_length, Import& 
   ReadRrtOptions(root.Child("rrt_options"), characteristic_length, t.search.rrt);
   if (root.Has("refine_object_trajectory")) {
     Reader refine = root.Child("refine_object_trajectory");
-    t.search.level1.refine_distance = refine.Bool("enabled", false) ? refine.Number("distance", 0.0) : 0.0;
+    t.search.level1.refine_distance = refine.Bool("enabled", false) ? refine.NumberOr("distance", 0.0, kNonNegative) : 0.0;
   }
   if (root.Has("transition_pruning") && root.Bool("transition_pruning", false)) {
     in.Note(root.Get("transition_pruning"),
             "'transition_pruning: true' is not used: dexplan checks every relocation in Level 2");
   }
   ReadMctsOptions(root.Child("mcts_options"), t.search);
+}
+
+// The original's contact files may hold points that are not on the object (peg_out_hole's has one 2 above its
+// top face): the original would place a finger there. dexplan drops them, and notes each (the first few).
+void NoteSurfacePointsOffTheObject(const Config& root, Import& in) {
+  ObjectDescription& object = in.out.task.world.object;
+  const std::vector<ConfigError> off =
+      SurfacePointsOffTheObject(object, in.out.task.world.physics.contact_threshold);
+  object.drop_surface_points_off_object = true;
+  if (off.empty()) return;
+  const Config* contact_file = nullptr;
+  for (const auto& key : root.Keys()) {
+    const Config& value = root.At(key);
+    if (key.size() > 7 && key.compare(key.size() - 7, 7, "_object") == 0 && value.IsMap() && value.Find("contact_file")) {
+      contact_file = value.Find("contact_file");
+    }
+  }
+  auto note = [&](const std::string& text) {
+    if (contact_file != nullptr) {
+      in.Note(*contact_file, text);
+    } else {
+      in.out.notes.push_back(text);
+    }
+  };
+  const std::size_t shown = std::min<std::size_t>(off.size(), 5);
+  for (std::size_t i = 0; i < shown; ++i) note(std::string(off[i].what()) + "; the point is not used");
+  if (off.size() > shown) {
+    note(std::to_string(off.size() - shown) + " more points of " + object.surface_points_file +
+         " are off the object and not used");
+  }
 }
 
 }  // namespace
@@ -447,6 +558,7 @@ ImportedTask ImportOriginalTaskFolder(const std::string& folder) {
   for (const char* k : {"level_1_reward", "characteristic_length"}) (void)root.Has(k);
   for (const auto& k : root.Unread()) in.Note(root.node().At(k), "'" + k + "' is not used");
   ApplyContactThreshold(out.task);
+  NoteSurfacePointsOffTheObject(root_config, in);
   return out;
 }
 

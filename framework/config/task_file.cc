@@ -9,8 +9,6 @@
 #include "dexplan/sdk/errors.h"
 #include "dexplan/sdk/plugin.h"
 
-#include <Eigen/Eigenvalues>
-
 namespace dexplan {
 
 namespace fs = std::filesystem;
@@ -143,13 +141,7 @@ ObjectDescription ReadObject(const Config& node, const std::string& file) {
                         "'inertia' takes 6 numbers (the diagonal of the 6x6 spatial inertia) or 36 (the full matrix, "
                         "row by row), got " + std::to_string(v.size()));
     }
-    if (!m.isApprox(m.transpose(), 1e-9)) {
-      throw ConfigError(r.Required("inertia").location(), "'inertia' must be symmetric");
-    }
-    Eigen::SelfAdjointEigenSolver<Matrix6> eig(m);
-    if (eig.eigenvalues().minCoeff() <= 0.0) {
-      throw ConfigError(r.Required("inertia").location(), "'inertia' must be positive definite");
-    }
+    CheckSpatialInertia(m, r.Required("inertia").location(), "'inertia'");
     o.inertia = m;
   }
   return o;
@@ -225,8 +217,10 @@ void ReadSearchSection(const Config& node, const std::string& section, SearchOpt
   for (const SearchOption* o : entries) {
     const Config* value = r.Optional(o->parameter.name);
     if (value == nullptr) continue;
-    o->set(o->fields.empty() ? o->parameter.Check(*value, context) : o->fields.Apply(*value, context + "." + o->parameter.name),
-           options);
+    const Config checked = o->fields.empty() ? o->parameter.Check(*value, context)
+                                             : o->fields.Apply(*value, context + "." + o->parameter.name);
+    CheckMagnitude(checked, "'" + o->parameter.name + "' in " + context);
+    o->set(checked, options);
   }
 }
 
@@ -276,7 +270,9 @@ TaskSpec ReadTaskSpec(const Config& root, const std::string& file) {
   t.task = ReadPlugin(r.Required("task"), "task");
   if (r.Has("optimizer")) t.optimizer = ReadPlugin(r.Required("optimizer"), "optimizer");
   t.start = ReadPose(r, "start");
+  t.start_where = r.Required("start").location();
   t.goal = ReadPose(r, "goal");
+  t.goal_where = r.Required("goal").location();
   t.search = ReadSearch(r.Optional("search") ? r.Required("search") : Config(), t.start, t.goal,
                         t.world.physics.contact_threshold / kDefaultContactThreshold);
   ApplyContactThreshold(t);

@@ -1,13 +1,21 @@
 #include "dexplan/config/yaml_config.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <unordered_map>
+#include <vector>
 
-#include <yaml-cpp/yaml.h>
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/exceptions.h>
+#include <yaml-cpp/mark.h>
+#include <yaml-cpp/parser.h>
 
 namespace dexplan {
 
@@ -68,9 +76,13 @@ Config PlainScalar(const std::string& s, const SourceLocation& where) {
     char* end = nullptr;
     const long long v = std::strtoll(s.c_str(), &end, 10);
     if (errno == 0) return Config::Int(v, where);
-    throw ConfigError(where, "the integer " + s + " is too large");
+    throw ConfigError(where, "the integer " + s + " is too large (integers are at most 9223372036854775807 in magnitude)");
   }
-  if (IsYamlFloat(s)) return Config::Double(std::strtod(s.c_str(), nullptr), where);
+  if (IsYamlFloat(s)) {
+    const double v = std::strtod(s.c_str(), nullptr);
+    if (std::isinf(v)) throw ConfigError(where, "the number " + s + " is too large for a double (at most about 1.8e308)");
+    return Config::Double(v, where);
+  }
   if (s == ".inf" || s == ".Inf" || s == ".INF" || s == "+.inf") {
     return Config::Double(std::numeric_limits<double>::infinity(), where);
   }
@@ -79,54 +91,305 @@ Config PlainScalar(const std::string& s, const SourceLocation& where) {
   return Config::String(s, where);
 }
 
-Config Convert(const YAML::Node& node, const std::string& file) {
-  const SourceLocation where = At(node.Mark(), file);
-  switch (node.Type()) {
-    case YAML::NodeType::Undefined:
-    case YAML::NodeType::Null: {
-      Config c;
-      c.set_location(where);
-      return c;
+// yaml-cpp's messages in dexplan's words: what is wrong and what to do. Messages not listed keep a generic text.
+std::string DescribeYamlProblem(const std::string& msg) {
+  struct Known {
+    const char* prefix;
+    const char* text;
+  };
+  static const Known kKnown[] = {
+      {YAML::ErrorMsg::END_OF_MAP_FLOW, "a map opened with '{' is not closed with '}'"},
+      {YAML::ErrorMsg::END_OF_SEQ_FLOW, "a list opened with '[' is not closed with ']'"},
+      {YAML::ErrorMsg::END_OF_MAP, "a map ends in the middle of an entry: check the indentation of the keys"},
+      {YAML::ErrorMsg::END_OF_SEQ, "a list ends in the middle of an entry: check the indentation of the '- ' lines"},
+      {YAML::ErrorMsg::FLOW_END, "a ']' or '}' that closes nothing"},
+      {YAML::ErrorMsg::BLOCK_ENTRY, "a '- ' list entry where none can start: check the indentation"},
+      {YAML::ErrorMsg::MAP_KEY, "a '? ' key where none can start: check the indentation"},
+      {YAML::ErrorMsg::MAP_VALUE,
+       "a ':' where no value can start: check the indentation, or quote a value that holds ': '"},
+      {YAML::ErrorMsg::TAB_IN_INDENTATION, "a tab in the indentation: YAML indents with spaces only"},
+      {YAML::ErrorMsg::UNKNOWN_ANCHOR,
+       "an alias (*name) refers to no anchor: define it (&name) before its first use"},
+      {YAML::ErrorMsg::ALIAS_NOT_FOUND, "a '*' without an alias name after it: quote a value that starts with '*'"},
+      {YAML::ErrorMsg::ANCHOR_NOT_FOUND, "a '&' without an anchor name after it: quote a value that starts with '&'"},
+      {YAML::ErrorMsg::CHAR_IN_ALIAS, "an alias name (*name) with a character not allowed in it"},
+      {YAML::ErrorMsg::CHAR_IN_ANCHOR, "an anchor name (&name) with a character not allowed in it"},
+      {YAML::ErrorMsg::MULTIPLE_ANCHORS, "a value with two anchors (&name): give it one"},
+      {YAML::ErrorMsg::MULTIPLE_TAGS, "a value with two tags (!tag): give it one at most"},
+      {YAML::ErrorMsg::MULTIPLE_ALIASES, "two aliases (*name) for one value: give one"},
+      {YAML::ErrorMsg::ALIAS_CONTENT, "an alias (*name) with a value or tag of its own: an alias stands alone"},
+      {YAML::ErrorMsg::EOF_IN_SCALAR, "a quoted string is not closed before the end of the file"},
+      {YAML::ErrorMsg::DOC_IN_SCALAR, "a '---' or '...' line inside a quoted string"},
+      {YAML::ErrorMsg::CHAR_IN_SCALAR, "a character that cannot be in a plain value here: quote the value"},
+      {YAML::ErrorMsg::SINGLE_QUOTED_CHAR, "a character that cannot be in a single-quoted string"},
+      {YAML::ErrorMsg::INVALID_ESCAPE, "an unknown escape sequence in a double-quoted string (write \\\\ for a backslash)"},
+      {YAML::ErrorMsg::INVALID_HEX, "a \\x, \\u or \\U escape without its hex digits in a double-quoted string"},
+      {YAML::ErrorMsg::INVALID_UNICODE, "an escape that is no Unicode character in a double-quoted string"},
+      {YAML::ErrorMsg::ZERO_INDENT_IN_BLOCK, "a block scalar ('|' or '>') with indentation 0"},
+      {YAML::ErrorMsg::CHAR_IN_BLOCK, "an unexpected character after a block scalar's '|' or '>'"},
+      {YAML::ErrorMsg::CHAR_IN_TAG_HANDLE, "a tag (!tag) with a character not allowed in it"},
+      {YAML::ErrorMsg::TAG_WITH_NO_SUFFIX, "a tag handle (!name!) without a tag after it"},
+      {YAML::ErrorMsg::END_OF_VERBATIM_TAG, "a verbatim tag (!<...>) is not closed with '>'"},
+      {YAML::ErrorMsg::YAML_DIRECTIVE_ARGS, "a %YAML directive needs exactly one version, e.g. %YAML 1.2"},
+      {YAML::ErrorMsg::YAML_VERSION, "a %YAML directive with a version that is not a number, e.g. %YAML 1.2"},
+      {YAML::ErrorMsg::YAML_MAJOR_VERSION, "a %YAML directive for a YAML version newer than 1.x"},
+      {YAML::ErrorMsg::REPEATED_YAML_DIRECTIVE, "a second %YAML directive"},
+      {YAML::ErrorMsg::TAG_DIRECTIVE_ARGS, "a %TAG directive needs a handle and a prefix"},
+      {YAML::ErrorMsg::REPEATED_TAG_DIRECTIVE, "a second %TAG directive for the same handle"},
+      {YAML::ErrorMsg::UNKNOWN_TOKEN, "a character that cannot start anything here"},
+      {YAML::ErrorMsg::BAD_FILE, "lists and maps are nested too deeply"},
+  };
+  for (const Known& k : kKnown) {
+    if (msg.rfind(k.prefix, 0) == 0) return k.text;
+  }
+  return "the text is not valid YAML here: check the brackets, quotes, colons and indentation around this position";
+}
+
+// A finished node: its value, how big and how deep it is, and (for scalars, which can be map keys) its text.
+struct Built {
+  Config value;
+  std::size_t nodes = 1;
+  int height = 0;  // 0 for a scalar or null, 1 + the highest child for a list or map
+  bool scalar = false;
+  std::string text;
+  SourceLocation where;
+};
+
+// Builds the Config tree from yaml-cpp's parse events, checking the limits as it goes, so that a hostile file
+// stops at its first excess (a self-referencing alias, a billion laughs, runaway nesting) instead of exhausting
+// memory or the stack.
+class TreeBuilder : public YAML::EventHandler {
+ public:
+  TreeBuilder(const std::string& text, const std::string& file) : text_(text), file_(file) {}
+
+  bool has_root() const { return has_root_; }
+  Config TakeRoot() { return std::move(root_); }
+
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (documents_++ == 0) return;
+    const bool marker = mark.pos >= 0 && text_.compare(static_cast<std::size_t>(mark.pos), 3, "---") == 0;
+    if (marker) {
+      throw ConfigError(At(mark, file_), "a second YAML document starts here (a '---' line), and a file holds one "
+                                         "document: remove the '---' line and what follows it, or move that into a "
+                                         "file of its own");
     }
-    case YAML::NodeType::Scalar:
-      // yaml-cpp tags quoted scalars "!" and plain ones "?".
-      if (node.Tag() == "!") return Config::String(node.Scalar(), where);
-      return PlainScalar(node.Scalar(), where);
-    case YAML::NodeType::Sequence: {
-      std::vector<Config> items;
-      for (const auto& item : node) items.push_back(Convert(item, file));
-      return Config::List(std::move(items), where);
+    throw ConfigError(At(mark, file_), "a second YAML document starts here: the document before ends where this "
+                                       "line cannot continue it (a key after a top-level list, or a '- ' entry "
+                                       "after a top-level map); check the indentation");
+  }
+  void OnDocumentEnd() override {}
+
+  void OnAnchor(const YAML::Mark& /*mark*/, const std::string& name) override { anchor_name_ = name; }
+
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    Built b;
+    b.where = At(mark, file_);
+    b.value.set_location(b.where);
+    Count(1, b.where);
+    Finish(std::move(b), anchor);
+  }
+
+  void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
+                const std::string& value) override {
+    Built b;
+    b.where = At(mark, file_);
+    if (value.size() > YamlLimits::kMaxScalarBytes) {
+      throw ConfigError(b.where, "a value of " + std::to_string(value.size()) + " bytes starts here; one value may "
+                                 "be at most " + std::to_string(YamlLimits::kMaxScalarBytes >> 20) + " MiB");
     }
-    case YAML::NodeType::Map: {
-      Config map = Config::Map({}, where);
-      for (const auto& kv : node) {
-        const SourceLocation key_at = At(kv.first.Mark(), file);
-        if (!kv.first.IsScalar()) throw ConfigError(key_at, "map keys must be plain names");
-        const std::string key = kv.first.Scalar();
-        if (map.Has(key)) {
-          throw ConfigError(key_at, "key '" + key + "' appears twice in this map (first at line " +
-                                        std::to_string(map.KeyLocation(key).line) + ")");
-        }
-        map.Set(key, Convert(kv.second, file), key_at);
-      }
-      return map;
+    Count(1, b.where);
+    // yaml-cpp tags quoted scalars "!" and plain ones "?".
+    b.value = tag == "!" ? Config::String(value, b.where) : PlainScalar(value, b.where);
+    b.scalar = true;
+    b.text = value;
+    Finish(std::move(b), anchor);
+  }
+
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    const SourceLocation where = At(mark, file_);
+    const auto it = anchors_.find(anchor);
+    if (it == anchors_.end()) throw ConfigError(where, "an alias (*name) refers to no anchor");
+    const Anchor& a = it->second;
+    const std::string name = a.name.empty() ? std::string("the alias") : "*" + a.name;
+    if (a.open) {
+      throw ConfigError(where, "the alias " + (a.name.empty() ? std::string() : name + " ") +
+                                   "is used inside its own anchor (" + (a.name.empty() ? "" : "&" + a.name + " ") +
+                                   "at line " + std::to_string(a.built.where.line) +
+                                   "), so it would contain itself: write the values out instead");
+    }
+    alias_nodes_ += a.built.nodes;
+    if (alias_nodes_ > YamlLimits::kMaxAliasNodes) {
+      throw ConfigError(where, "aliases expand to more than " + std::to_string(YamlLimits::kMaxAliasNodes) +
+                                   " values in all (the last one, " + name + ", here); use fewer or smaller aliases");
+    }
+    CheckDepth(static_cast<int>(stack_.size()) + a.built.height, where, " (counting what " + name + " expands to)");
+    Count(a.built.nodes, where);
+    Add(Built(a.built));
+  }
+
+  void OnSequenceStart(const YAML::Mark& mark, const std::string& /*tag*/, YAML::anchor_t anchor,
+                       YAML::EmitterStyle::value /*style*/) override {
+    Open(mark, anchor, false);
+  }
+  void OnSequenceEnd() override { Close(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string& /*tag*/, YAML::anchor_t anchor,
+                  YAML::EmitterStyle::value /*style*/) override {
+    Open(mark, anchor, true);
+  }
+  void OnMapEnd() override { Close(); }
+
+ private:
+  struct Frame {
+    Built built;  // the list or map so far
+    bool map = false;
+    YAML::anchor_t anchor = 0;
+    std::size_t entries = 0;
+    bool have_key = false;
+    std::string key;
+    SourceLocation key_at;
+    std::unordered_map<std::string, int> key_lines;
+  };
+  struct Anchor {
+    std::string name;
+    bool open = true;  // its list or map is still being read
+    Built built;
+  };
+
+  void Count(std::size_t nodes, const SourceLocation& where) {
+    nodes_ += nodes;
+    if (nodes_ > YamlLimits::kMaxNodes) {
+      throw ConfigError(where, "the file holds more than " + std::to_string(YamlLimits::kMaxNodes) +
+                                   " values (counting what aliases expand to) by here; a task file needs far fewer");
     }
   }
-  return Config();
+
+  void CheckDepth(int depth, const SourceLocation& where, const std::string& how) const {
+    if (depth > YamlLimits::kMaxDepth) {
+      throw ConfigError(where, "lists and maps are nested deeper than " + std::to_string(YamlLimits::kMaxDepth) +
+                                   " levels at line " + std::to_string(where.line) + how +
+                                   "; a task file needs a few: check for unclosed brackets");
+    }
+  }
+
+  // Remembers the node of an anchor: when its list or map opens (open) and again when it is complete.
+  void Register(YAML::anchor_t anchor, const Built& built, bool open) {
+    if (anchor == 0) return;
+    const auto [it, added] = anchors_.try_emplace(anchor);
+    Anchor& a = it->second;
+    if (added) a.name = anchor_name_;
+    a.open = open;
+    a.built = built;
+  }
+
+  void Open(const YAML::Mark& mark, YAML::anchor_t anchor, bool map) {
+    Frame f;
+    f.built.where = At(mark, file_);
+    CheckDepth(static_cast<int>(stack_.size()) + 1, f.built.where, "");
+    Count(1, f.built.where);
+    f.built.value = map ? Config::Map({}, f.built.where) : Config::List({}, f.built.where);
+    f.built.height = 1;
+    f.map = map;
+    f.anchor = anchor;
+    Register(anchor, f.built, true);
+    stack_.push_back(std::move(f));
+  }
+
+  void Close() {
+    Frame f = std::move(stack_.back());
+    stack_.pop_back();
+    if (f.anchor != 0) Register(f.anchor, f.built, false);
+    Add(std::move(f.built));
+  }
+
+  void Finish(Built b, YAML::anchor_t anchor) {
+    if (anchor != 0) Register(anchor, b, false);
+    Add(std::move(b));
+  }
+
+  void Add(Built b) {
+    if (stack_.empty()) {
+      root_ = std::move(b.value);
+      has_root_ = true;
+      return;
+    }
+    Frame& top = stack_.back();
+    top.built.nodes += b.nodes;
+    top.built.height = std::max(top.built.height, b.height + 1);
+    if (top.map && !top.have_key) {
+      if (!b.scalar) throw ConfigError(b.where, "map keys must be plain names");
+      top.key = std::move(b.text);
+      top.key_at = b.where;
+      top.have_key = true;
+      return;
+    }
+    const std::size_t limit = top.map ? YamlLimits::kMaxMapEntries : YamlLimits::kMaxItems;
+    if (++top.entries > limit) {
+      throw ConfigError(b.where, std::string(top.map ? "the map" : "the list") + " that starts at line " +
+                                     std::to_string(top.built.where.line) + " has more than " +
+                                     std::to_string(limit) + " entries by here");
+    }
+    if (!top.map) {
+      top.built.value.Append(std::move(b.value));
+      return;
+    }
+    top.have_key = false;
+    const auto [seen, added] = top.key_lines.emplace(top.key, top.key_at.line);
+    if (!added) {
+      throw ConfigError(top.key_at, "key '" + top.key + "' appears twice in this map (first at line " +
+                                        std::to_string(seen->second) + ")");
+    }
+    top.built.value.Set(top.key, std::move(b.value), top.key_at);
+  }
+
+  const std::string& text_;
+  const std::string& file_;
+  std::vector<Frame> stack_;
+  std::unordered_map<YAML::anchor_t, Anchor> anchors_;
+  std::string anchor_name_;
+  std::size_t nodes_ = 0;
+  std::size_t alias_nodes_ = 0;
+  int documents_ = 0;
+  Config root_;
+  bool has_root_ = false;
+};
+
+// CRLF and lone CR line breaks as LF (YAML counts each as one line break; yaml-cpp would read a file with CR-only
+// line ends as one line).
+std::string NormalizeLineBreaks(const std::string& text) {
+  if (text.find('\r') == std::string::npos) return text;
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '\r') {
+      out += text[i];
+      continue;
+    }
+    out += '\n';
+    if (i + 1 < text.size() && text[i + 1] == '\n') ++i;
+  }
+  return out;
 }
 
 }  // namespace
 
 Config ParseYaml(const std::string& text, const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(At(e.mark, file), "malformed YAML: " + e.msg);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(At(e.mark, file), "malformed YAML: " + e.msg);
+  if (text.size() > YamlLimits::kMaxBytes) {
+    SourceLocation where;
+    where.file = file;
+    throw ConfigError(where, "the file has " + std::to_string(text.size()) + " bytes; a task file may have at most " +
+                                 std::to_string(YamlLimits::kMaxBytes >> 20) + " MiB");
   }
-  Config c = Convert(root, file);
+  const std::string normalized = NormalizeLineBreaks(text);
+  std::istringstream in(normalized);
+  TreeBuilder builder(normalized, file);
+  try {
+    YAML::Parser parser(in);
+    // One document; a second one (after '---') is an error from the builder, at its first line.
+    if (parser.HandleNextDocument(builder)) parser.HandleNextDocument(builder);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(At(e.mark, file), "malformed YAML: " + DescribeYamlProblem(e.msg));
+  }
+  Config c = builder.has_root() ? builder.TakeRoot() : Config();
   if (!c.location().IsKnown()) {
     SourceLocation where;
     where.file = file;
@@ -138,11 +401,22 @@ Config ParseYaml(const std::string& text, const std::string& file) {
 }
 
 Config LoadYamlFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw InputError("cannot read " + path + ": it is a folder; give the YAML file");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("cannot read " + path + ": " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseYaml(text.str(), path);
+  // At most one byte more than the limit, so that an endless or huge file is not read whole.
+  std::string text;
+  char buffer[1 << 16];
+  while (text.size() <= YamlLimits::kMaxBytes) {
+    in.read(buffer, sizeof(buffer));
+    if (in.gcount() <= 0) break;
+    text.append(buffer, static_cast<std::size_t>(in.gcount()));
+  }
+  if (in.bad()) throw InputError("cannot read " + path + ": the read failed part way");
+  return ParseYaml(text, path);
 }
 
 }  // namespace dexplan

@@ -52,6 +52,9 @@ TriangleMesh LoadMesh(const std::string& file, double scale) {
   if (!std::filesystem::is_regular_file(file, ec)) {
     throw InputError("cannot read the mesh file " + file + ": it does not exist or is not a file");
   }
+  if (!(scale > 0.0) || !std::isfinite(scale)) {
+    throw InputError("the mesh file " + file + " is scaled by " + NumberText(scale) + "; a mesh's scale must be > 0");
+  }
   std::string extension = std::filesystem::path(file).extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -67,7 +70,10 @@ TriangleMesh LoadMesh(const std::string& file, double scale) {
   if (extension == ".stl") flags |= static_cast<unsigned int>(aiProcess_DropNormals);
   const aiScene* scene = importer.ReadFile(file, flags);
   if (scene == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0) {
-    throw InputError("cannot read the mesh file " + file + ": " + importer.GetErrorString());
+    const std::string detail = importer.GetErrorString();
+    throw InputError("cannot read the mesh file " + file + ": it is damaged or not in a mesh format dexplan reads "
+                     "(STL, OBJ, PLY, OFF, glTF and the other formats of assimp)" +
+                     (detail.empty() ? std::string() : "; the importer stopped with: " + detail));
   }
   TriangleMesh mesh;
   // Merge every sub-mesh, joining vertices at identical positions across sub-meshes too.
@@ -75,9 +81,20 @@ TriangleMesh LoadMesh(const std::string& file, double scale) {
   for (unsigned int m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* sub = scene->mMeshes[m];
     if (sub == nullptr) continue;
+    if (sub->mNumVertices > 0 && sub->mVertices == nullptr) {
+      throw InputError("the mesh file " + file + " is damaged: a part of it has no vertex positions");
+    }
     std::vector<int> remap(sub->mNumVertices);
     for (unsigned int v = 0; v < sub->mNumVertices; ++v) {
       const aiVector3D& a = sub->mVertices[v];
+      if (!std::isfinite(a.x) || !std::isfinite(a.y) || !std::isfinite(a.z) ||
+          std::abs(scale * static_cast<double>(a.x)) > kMaxMeshCoordinate ||
+          std::abs(scale * static_cast<double>(a.y)) > kMaxMeshCoordinate ||
+          std::abs(scale * static_cast<double>(a.z)) > kMaxMeshCoordinate) {
+        throw InputError("the mesh file " + file + " has a vertex at (" + NumberText(a.x) + ", " + NumberText(a.y) +
+                         ", " + NumberText(a.z) + "), which is not finite or (scaled) further than " +
+                         NumberText(kMaxMeshCoordinate) + " from the origin; fix or re-export the mesh");
+      }
       const std::array<double, 3> key = {scale * static_cast<double>(a.x), scale * static_cast<double>(a.y),
                                          scale * static_cast<double>(a.z)};
       auto [it, inserted] = index_of.try_emplace(key, static_cast<int>(mesh.vertices.size()));
@@ -87,12 +104,24 @@ TriangleMesh LoadMesh(const std::string& file, double scale) {
     for (unsigned int f = 0; f < sub->mNumFaces; ++f) {
       const aiFace& face = sub->mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines
+      if (face.mIndices == nullptr || face.mIndices[0] >= sub->mNumVertices || face.mIndices[1] >= sub->mNumVertices ||
+          face.mIndices[2] >= sub->mNumVertices) {
+        throw InputError("the mesh file " + file + " is damaged: a triangle refers to a vertex it does not have");
+      }
       const Eigen::Vector3i t(remap[face.mIndices[0]], remap[face.mIndices[1]], remap[face.mIndices[2]]);
       if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;  // degenerate
       mesh.triangles.push_back(t);
     }
   }
   if (mesh.triangles.empty()) throw InputError("the mesh file " + file + " has no triangles");
+  if (mesh.triangles.size() > kMaxMeshTriangles) {
+    throw InputError("the mesh file " + file + " has " + std::to_string(mesh.triangles.size()) +
+                     " triangles; dexplan takes at most " + std::to_string(kMaxMeshTriangles) +
+                     ": simplify the mesh (a few thousand triangles are plenty for planning)");
+  }
+  if (!(mesh.Area() > 0.0)) {
+    throw InputError("the mesh file " + file + " has no area: all its triangles are degenerate (zero area)");
+  }
   // Triangles must be counter-clockwise seen from outside; a closed mesh with a negative volume is inside out.
   if (mesh.Volume() < 0.0 && world_internal::IsClosedMesh(mesh)) {
     for (auto& t : mesh.triangles) std::swap(t[1], t[2]);

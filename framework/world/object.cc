@@ -1,9 +1,13 @@
 #include "dexplan/world/object.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string_view>
 
 #include "dexplan/sdk/errors.h"
@@ -26,25 +30,49 @@ std::string_view Trim(std::string_view s) {
   return s;
 }
 
-// Parses "x, y, z, nx, ny, nz" (any spacing around the commas); false unless there are exactly 6 finite numbers.
-bool ParseCsvLine(std::string_view line, double (&values)[6]) {
+const char* const kCsvFieldNames[6] = {"x", "y", "z", "nx", "ny", "nz"};
+
+// True when the line holds nothing but spaces (a blank line, skipped).
+bool IsBlank(std::string_view line) { return Trim(line).empty(); }
+
+// Parses "x, y, z, nx, ny, nz" (any spacing around the commas) into 6 finite numbers; anything else is a
+// ConfigError at the file's line and the field's column.
+void ParseCsvLine(std::string_view line, const SourceLocation& at_line, double (&values)[6]) {
   int count = 0;
   std::size_t start = 0;
+  SourceLocation where = at_line;
+  const std::string expected = "; each line is 'x, y, z, nx, ny, nz': 6 numbers separated by commas";
   while (true) {
     const std::size_t comma = line.find(',', start);
-    const std::string_view field =
-        Trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
-    if (count == 6 || field.empty()) return false;
+    const std::string_view raw = line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
+    const std::string_view field = Trim(raw);
+    where.column = static_cast<int>(start + static_cast<std::size_t>(field.data() - raw.data())) + 1;
+    if (count == 6) throw ConfigError(where, "more than 6 fields" + expected);
+    const std::string name = std::string("field ") + std::to_string(count + 1) + " (" + kCsvFieldNames[count] + ")";
+    if (field.empty()) throw ConfigError(where, name + " is empty" + expected);
     std::string_view number = field;
     if (number.front() == '+') number.remove_prefix(1);
     double v = 0.0;
     const auto [end, error] = std::from_chars(number.data(), number.data() + number.size(), v);
-    if (error != std::errc() || end != number.data() + number.size() || !std::isfinite(v)) return false;
+    if (error == std::errc::result_out_of_range) {
+      throw ConfigError(where, name + " '" + std::string(field) + "' is out of the range of a number");
+    }
+    if (error != std::errc() || end != number.data() + number.size()) {
+      throw ConfigError(where, name + " '" + std::string(field) + "' is not a number" + expected);
+    }
+    if (!std::isfinite(v)) throw ConfigError(where, name + " is " + std::string(field) + ": it must be a finite number");
     values[count++] = v;
     if (comma == std::string_view::npos) break;
     start = comma + 1;
   }
-  return count == 6;
+  if (count != 6) {
+    where.column = 0;
+    throw ConfigError(where, "only " + std::to_string(count) + " field" + (count == 1 ? "" : "s") + expected);
+  }
+}
+
+std::string PointText(const Vector3& p) {
+  return "(" + NumberText(p.x()) + ", " + NumberText(p.y()) + ", " + NumberText(p.z()) + ")";
 }
 
 // `count` points spaced evenly by length along the outline where the plane through the origin with unit normal
@@ -286,36 +314,110 @@ Matrix6 ShapeInertia(const Geometry& g, const TriangleMesh& mesh, double m) {
 
 }  // namespace
 
+namespace {
+
+// The object's surface points file, each point checked against the object's shape (`mesh`: its loaded or
+// tessellated mesh); see SurfacePointCheck for `off_object`.
+std::vector<ContactPoint> ReadCheckedSurfacePoints(const ObjectDescription& spec, const TriangleMesh& mesh,
+                                                   double contact_threshold, std::vector<ConfigError>* off_object) {
+  const Geometry& g = spec.geometry;
+  std::unique_ptr<world_internal::MeshDistance> mesh_distance;
+  if (g.kind == Geometry::Kind::kMesh) mesh_distance = std::make_unique<world_internal::MeshDistance>(mesh);
+  SurfacePointCheck on_surface;
+  on_surface.signed_distance = [&](const Vector3& p) {
+    return mesh_distance ? mesh_distance->SignedDistance(p, nullptr) : world_internal::PrimitiveSignedDistance(g, p, nullptr);
+  };
+  on_surface.tolerance = SurfacePointTolerance(mesh.Max() - mesh.Min(), contact_threshold);
+  on_surface.tolerance_doc = "the larger of 2.5 contact thresholds and 5% of the object's size";
+  on_surface.off_object = off_object;
+  return ReadSurfacePointCsv(spec.surface_points_file, UnitCsvScale(g), spec.negate_normals,
+                             spec.disabled_normal_directions, &on_surface);
+}
+
+// The object's mesh: loaded (with the task file position of the geometry in errors) or tessellated.
+TriangleMesh ObjectMesh(const Geometry& g) {
+  if (g.kind != Geometry::Kind::kMesh) return TessellatePrimitive(g, 48);
+  try {
+    return LoadMesh(g.mesh_file, g.size.x());
+  } catch (const InputError& e) {
+    Rethrow(g, e, "object mesh");
+  }
+}
+
+}  // namespace
+
+std::vector<ConfigError> SurfacePointsOffTheObject(const ObjectDescription& spec, double contact_threshold) {
+  std::vector<ConfigError> off_object;
+  if (spec.surface_points_file.empty()) return off_object;
+  ReadCheckedSurfacePoints(spec, ObjectMesh(spec.geometry), contact_threshold, &off_object);
+  return off_object;
+}
+
 std::vector<ContactPoint> ReadSurfacePointCsv(const std::string& file, const Vector3& scale, bool negate,
-                                              const std::vector<Vector3>& disabled_normal_directions) {
-  std::ifstream in(file);
-  if (!in) throw InputError("cannot read the surface points file " + file);
+                                              const std::vector<Vector3>& disabled_normal_directions,
+                                              const SurfacePointCheck* on_surface) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) {
+    throw InputError("cannot read the surface points file " + file + ": it is a folder; give the CSV file");
+  }
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError("cannot read the surface points file " + file + ": " + std::strerror(errno));
   std::vector<ContactPoint> out;
   std::string line;
   // A normal is transformed as a normal (by the inverse scale), so a unit-sphere CSV gives the ellipsoid's normals;
   // for boxes, cylinders and uniformly scaled meshes this changes nothing.
   const Vector3 inverse_scale = scale.cwiseInverse();
-  bool first_line = true;
+  SourceLocation where;
+  where.file = file;
+  std::size_t rows = 0;
   while (std::getline(in, line)) {
-    if (first_line && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // a UTF-8 byte order mark
-    first_line = false;
+    ++where.line;
+    if (where.line == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // a UTF-8 byte order mark
+    if (IsBlank(line)) continue;
+    if (++rows > kMaxSurfacePointRows) {
+      throw ConfigError(where, "more than " + std::to_string(kMaxSurfacePointRows) +
+                                   " points; a surface points file may hold at most that many");
+    }
     double v[6];
-    if (!ParseCsvLine(line, v)) continue;
+    ParseCsvLine(line, where, v);
     Vector3 n(v[3], v[4], v[5]);
+    if (std::abs(n.norm() - 1.0) > kSurfaceNormalTolerance) {
+      throw ConfigError(where, "the normal " + PointText(n) + " has length " + NumberText(n.norm()) +
+                                   "; normals must be unit vectors (length 1 within " +
+                                   NumberText(kSurfaceNormalTolerance) + ")");
+    }
+    const Vector3 position = Vector3(v[0], v[1], v[2]).cwiseProduct(scale);
+    if (on_surface != nullptr) {
+      const double distance = on_surface->signed_distance(position);
+      if (!(std::abs(distance) <= on_surface->tolerance)) {
+        const ConfigError off(where, "the point " + PointText(Vector3(v[0], v[1], v[2])) + " is " +
+                                     NumberText(std::abs(distance)) + (distance < 0 ? " inside" : " outside") +
+                                     " the object's surface" +
+                                     (scale == Vector3::Ones() ? "" : " (scaled by " + PointText(scale) + " to the object)") +
+                                     "; points must lie on it within " + NumberText(on_surface->tolerance) + " (" +
+                                     on_surface->tolerance_doc + "): is this the file for this object and scale?");
+        if (on_surface->off_object == nullptr) throw off;
+        on_surface->off_object->push_back(off);
+        continue;
+      }
+    }
     if (negate) n = -n;
     n = n.cwiseProduct(inverse_scale);
-    const double len = n.norm();
-    if (!(len > 0.0) || !std::isfinite(len)) continue;
-    n /= len;
+    n /= n.norm();
     if (IsDisabled(n, disabled_normal_directions)) continue;
-    out.emplace_back(Vector3(v[0], v[1], v[2]).cwiseProduct(scale), n);
+    out.emplace_back(position, n);
   }
-  if (in.bad()) throw InputError("error reading the surface points file " + file);
+  if (in.bad()) throw InputError("cannot read the surface points file " + file + ": the read failed part way");
   if (out.empty()) {
-    throw InputError("the surface points file " + file +
-                     " has no usable point (one 'x, y, z, nx, ny, nz' per line, normals not disabled)");
+    throw InputError(rows == 0 ? "the surface points file " + file + " holds no points (one 'x, y, z, nx, ny, nz' per line)"
+                               : "no point of the surface points file " + file +
+                                     " is left: each is disabled by disabled_normal_directions or off the object");
   }
   return out;
+}
+
+double SurfacePointTolerance(const Vector3& bounding_box_size, double contact_threshold) {
+  return std::max(2.5 * contact_threshold, 0.05 * bounding_box_size.norm());
 }
 
 Vector3 UnitCsvScale(const Geometry& geometry) {
@@ -327,16 +429,11 @@ ObjectModel ObjectModel::Build(const ObjectDescription& spec, const PhysicsDescr
   ObjectModel o;
   const Geometry& g = spec.geometry;
   o.geometry_ = g;
+  o.mesh_ = ObjectMesh(g);
   if (g.kind == Geometry::Kind::kMesh) {
-    try {
-      o.mesh_ = LoadMesh(g.mesh_file, g.size.x());
-    } catch (const InputError& e) {
-      Rethrow(g, e, "object mesh");
-    }
     o.center_ = 0.5 * (o.mesh_.Min() + o.mesh_.Max());
     for (const Vector3& v : o.mesh_.vertices) o.bounding_radius_ = std::max(o.bounding_radius_, v.norm());
   } else {
-    o.mesh_ = TessellatePrimitive(g, 48);
     o.center_ = Vector3::Zero();
     switch (g.kind) {
       case Geometry::Kind::kBox: o.bounding_radius_ = 0.5 * g.size.norm(); break;
@@ -350,9 +447,10 @@ ObjectModel ObjectModel::Build(const ObjectDescription& spec, const PhysicsDescr
   // Candidate robot contacts.
   const std::size_t wanted = static_cast<std::size_t>(std::max(spec.surface_points, 0));
   if (!spec.surface_points_file.empty()) {
-    std::vector<ContactPoint> points =
-        ReadSurfacePointCsv(spec.surface_points_file, UnitCsvScale(g), spec.negate_normals,
-                            spec.disabled_normal_directions);
+    // Every point must be on the object: a file for another shape or scale would give contacts in the air.
+    std::vector<ConfigError> off_object;
+    std::vector<ContactPoint> points = ReadCheckedSurfacePoints(
+        spec, o.mesh_, physics.contact_threshold, spec.drop_surface_points_off_object ? &off_object : nullptr);
     if (points.size() > wanted) {
       // A uniformly random subset of `wanted` points (partial Fisher-Yates), kept in file order.
       std::vector<std::size_t> index(points.size());

@@ -284,7 +284,12 @@ std::string UnitSuffix(const Parameter& p) {
 }
 
 void CheckNumber(const Parameter& p, const Config& value, double v, const std::string& what) {
-  if (std::isnan(v) || v < p.minimum || v > p.maximum) {
+  // Whatever the range, a value is a finite number: infinity and NaN would reach the plugin's arithmetic.
+  if (!std::isfinite(v)) {
+    throw ConfigError(value.location(), what + " = " + FormatBound(v) + " is not a finite number: it must be in " +
+                                            RangeText(p) + UnitSuffix(p) + ", written as a number");
+  }
+  if (v < p.minimum || v > p.maximum) {
     throw ConfigError(value.location(), what + " = " + FormatBound(v) + " is out of range: it must be in " +
                                             RangeText(p) + UnitSuffix(p));
   }

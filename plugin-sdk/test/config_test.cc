@@ -1,5 +1,8 @@
 #include "dexplan/sdk/config.h"
 
+#include <cmath>
+#include <limits>
+
 #include <gtest/gtest.h>
 
 namespace dexplan {
@@ -76,6 +79,26 @@ TEST(ParameterSchema, RejectsUnknownKeysWithTheNearestValidOne) {
             "contact, offset, workspaces, enabled");
   ParameterSchema empty;
   EXPECT_EQ(ErrorOf(empty, user), "t.yaml:2:2: unknown key 'radiu' in robot 'r' config, which takes no parameters");
+}
+
+// Infinity and NaN are no values of a number parameter, whatever its range (a plugin's arithmetic would take them).
+TEST(ParameterSchema, RejectsInfinityAndNaN) {
+  auto with = [](const std::string& key, Config value) {
+    Config user = Config::Map();
+    user.Set(key, std::move(value));
+    return ErrorOf(Example(), user);
+  };
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(with("radius", Config::Double(inf, At(4, 9))),
+            "t.yaml:4:9: 'radius' in robot 'r' config = inf is not a finite number: it must be in [0, inf) m, "
+            "written as a number");
+  EXPECT_EQ(with("radius", Config::Double(std::nan(""), At(4, 9))),
+            "t.yaml:4:9: 'radius' in robot 'r' config = .nan is not a finite number: it must be in [0, inf) m, "
+            "written as a number");
+  const Config list = Config::List({Config::Int(1, At(7, 14)), Config::Double(-inf, At(7, 17)), Config::Int(2)}, At(7, 13));
+  EXPECT_EQ(with("offset", list),
+            "t.yaml:7:17: 'offset' in robot 'r' config[1] = -inf is not a finite number: it must be in (-inf, inf) m, "
+            "written as a number");
 }
 
 TEST(ParameterSchema, RejectsWrongTypesAndRanges) {

@@ -4,10 +4,13 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -28,6 +31,12 @@ class OriginalFolder : public testing::Test {
     std::ofstream(dir_ / "assets" / "points.csv") << "0.5,0,0,-1,0,0\n-0.5,0,0,1,0,0\n0,0,0.5,0,0,-1\n";
   }
   ~OriginalFolder() override { fs::remove_all(dir_); }
+
+  static std::string Replace(std::string text, const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    if (at == std::string::npos) ADD_FAILURE() << "'" << from << "' not in " << text;
+    return at == std::string::npos ? text : text.replace(at, from.size(), to);
+  }
 
   void Write(const std::string& text) { std::ofstream(dir_ / "setup.yaml") << text; }
 
@@ -192,6 +201,124 @@ TEST_F(OriginalFolder, ARandomSeedLeftOutIsSeedZero) {
   bool noted = false;
   for (const auto& n : time_seeded.notes) noted = noted || n.find("'random_seed: -1'") != std::string::npos;
   EXPECT_TRUE(noted);
+}
+
+// Each bad value is a ConfigError at its own line of setup.yaml, saying what is wrong.
+TEST_F(OriginalFolder, BadValuesAreNamedAtTheirLine) {
+  struct Case {
+    std::string from, to;
+    std::string says;
+  };
+  const std::vector<Case> cases = {
+      {"characteristic_length: 1", "characteristic_length: .nan", "'characteristic_length' = .nan is not a finite number"},
+      {"object_start_pose: [0, 0, 0.5,", "object_start_pose: [.nan, 0, 0.5,", "'object_start_pose[0]' = .nan is not a finite number"},
+      {"object_start_pose: [0, 0, 0.5,", "object_start_pose: [nan, 0, 0.5,", "'object_start_pose[0]' must be a number, got string \"nan\""},
+      {"object_goal_pose: [1, 0,", "object_goal_pose: [.inf, 0,", "'object_goal_pose[0]' = .inf is not a finite number"},
+      {"object_weight: [0, 0, -1,", "object_weight: [0, 0, .nan,", "'object_weight[2]' = .nan is not a finite number"},
+      {"object_weight: [0, 0, -1,", "object_weight: [1e308, 0, -1,", "'object_weight[0]' = 1e+308 is too large"},
+      {"robot_object_friction_coefficient: 0.7", "robot_object_friction_coefficient: .nan", "is not a finite number"},
+      {"environment_object_friction_coefficient: 0.4", "environment_object_friction_coefficient: -0.4",
+       "'environment_object_friction_coefficient' = -0.4 must be >= 0"},
+      {"shape: [1, 2, 1]", "shape: [-1, 1, 1]", "'box_object.shape[0]' = -1 must be > 0"},
+      {"max_samples: 40", "max_samples: -1", "'rrt_options.max_samples' = -1 must be in [1, 1e+07]"},
+      {"max_samples: 40", "max_samples: 2.5", "'rrt_options.max_samples' = 2.5 must be a whole number"},
+      {"goal_biased_prob: 0.8", "goal_biased_prob: 2", "'rrt_options.goal_biased_prob' = 2 must be in [0, 1]"},
+      {"goal_thr: 0.1", "goal_thr: -1", "'rrt_options.goal_thr' = -1 must be >= 0"},
+      {"rotation_degree: 30", "rotation_degree: 0", "'rrt_options.extend_epsilon.rotation_degree' = 0 must be in (0, 360]"},
+      {"weight: {rotation: 0.5, translation: 1}", "weight: {rotation: 0, translation: 0}", "cannot both be 0"},
+      {"maximum_surface_contact_points: 50", "maximum_surface_contact_points: .nan", "is not a finite number"},
+      {"maximum_surface_contact_points: 50", "maximum_surface_contact_points: 0", "must be in [1, 100000]"},
+      {"environment:\n  block_1:\n    dimension: [8, 8, 1]\n    location: [0, 0, -0.5]\n", "environment: x\n",
+       "'environment' must be a map of keys, got string \"x\""},
+      {"dimension: [8, 8, 1]", "dimension: [8, 0, 1]", "'environment.block_1.dimension[1]' = 0 must be > 0"},
+      {"number_of_contacts: 2", "number_of_contacts: .inf", "is not a finite number"},
+      {"max_time: 3", "max_time: 1e7", "must be at most 1e6 (seconds)"},
+      {"l2_max_iterations: 4", "l2_max_iterations: .nan", "is not a finite number"},
+      {"random_seed: 7", "random_seed: 0.5", "must be a whole number"},
+      {"transition_pruning: true", "refine_object_trajectory: 3\ntransition_pruning: true",
+       "'refine_object_trajectory' must be a map of keys, got integer 3"},
+  };
+  for (const Case& c : cases) {
+    std::string setup = Setup(Box(), Spheres());
+    const auto at = setup.find(c.from);
+    ASSERT_NE(at, std::string::npos) << c.from;
+    const int line = 1 + static_cast<int>(std::count(setup.begin(), setup.begin() + static_cast<long>(at), '\n'));
+    setup.replace(at, c.from.size(), c.to);
+    Write(setup);
+    try {
+      ImportOriginalTaskFolder(dir_.string());
+      ADD_FAILURE() << c.to << ": no error";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(e.problem().find(c.says), std::string::npos) << c.to << ": " << e.what();
+      EXPECT_EQ(e.location().line, line) << c.to << ": " << e.what();
+      EXPECT_EQ(fs::path(e.location().file).filename(), "setup.yaml") << e.what();
+    }
+  }
+}
+
+TEST_F(OriginalFolder, TheInertiaMustBeASpatialInertia) {
+  std::string inertia = "object_inertia: [";
+  for (int i = 0; i < 36; ++i) inertia += std::string(i ? ", " : "") + (i % 7 == 0 ? "1" : "0");
+  const std::string good = inertia + "]\n";
+  Write(Setup(Box(), Spheres()) + good);
+  EXPECT_DOUBLE_EQ(ImportOriginalTaskFolder(dir_.string()).task.world.object.mass, 1.0);
+  for (const auto& [bad, says] : std::vector<std::pair<std::string, std::string>>{
+           {Replace(good, "[1,", "[.nan,"), "'object_inertia[0]' = .nan is not a finite number"},
+           {Replace(good, "[1,", "[-1,"), "'object_inertia' must be positive definite"},
+           {Replace(good, "[1, 0,", "[1, 0.5,"), "'object_inertia' must be symmetric"}}) {
+    Write(Setup(Box(), Spheres()) + bad);
+    try {
+      ImportOriginalTaskFolder(dir_.string());
+      ADD_FAILURE() << bad << ": no error";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(e.problem().find(says), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST_F(OriginalFolder, AMeshScaleMustBePositive) {
+  std::ofstream(dir_ / "assets" / "part.stl") << "solid x\nendsolid x\n";
+  Write(Setup("mesh_object:\n  mesh_file: \"assets/part.stl\"\n  scale: -1\n  contact_file: none\n", Spheres()));
+  try {
+    ImportOriginalTaskFolder(dir_.string());
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(e.problem().find("'mesh_object.scale' = -1 must be > 0"), std::string::npos) << e.what();
+    EXPECT_EQ(e.location().line, 3) << e.what();
+  }
+}
+
+// The original's contact files are taken as they are, but a point off the object is noted (with the CSV's line)
+// and dropped; a line that is no point is an error.
+TEST_F(OriginalFolder, ContactFilePointsOffTheObjectAreNotedAndDropped) {
+  std::ofstream(dir_ / "assets" / "points.csv") << "0.5,0,0,-1,0,0\n0,0,1e6,0,0,-1\n0,0,0.5,0,0,-1\n";
+  Write(Setup(Box(), Spheres()));
+  const ImportedTask imported = ImportOriginalTaskFolder(dir_.string());
+  EXPECT_TRUE(imported.task.world.object.drop_surface_points_off_object);
+  bool noted = false;
+  for (const auto& n : imported.notes) {
+    noted = noted || (n.find("setup.yaml:3:") != std::string::npos && n.find("points.csv:2: the point (0, 0, 1e+06)") !=
+                                                                        std::string::npos &&
+                      n.find("the point is not used") != std::string::npos);
+  }
+  EXPECT_TRUE(noted);
+  std::ofstream(dir_ / "assets" / "points.csv") << "0.5,0,0,-1,0,0\n0,0,abc,0,0,-1\n";
+  try {
+    ImportOriginalTaskFolder(dir_.string());
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(fs::path(e.location().file).filename(), "points.csv");
+    EXPECT_EQ(e.location().line, 2);
+    EXPECT_NE(e.problem().find("field 3 (z) 'abc' is not a number"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(OriginalFolder, TheStartAndGoalPositionsAreKept) {
+  Write(Setup(Box(), Spheres()));
+  const TaskSpec t = ImportOriginalTaskFolder(dir_.string()).task;
+  EXPECT_EQ(fs::path(t.start_where.file).filename(), "setup.yaml");
+  EXPECT_EQ(t.start_where.line, 19);
+  EXPECT_EQ(t.goal_where.line, 20);
 }
 
 TEST_F(OriginalFolder, AFolderWithoutSetupYamlIsNotOne) {

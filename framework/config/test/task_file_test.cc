@@ -109,6 +109,51 @@ TEST(TaskFile, WrongTypesAndRangesAreNamedWithTheirPosition) {
             "t.yaml:15:58: search.rrt.bounds: lower[1] = 6 is above upper[1] = 1");
 }
 
+TEST(TaskFile, EveryNumberIsFiniteAtItsLine) {
+  // Infinity and NaN, where the range is open and where it is not.
+  EXPECT_EQ(ErrorOf(Replace(kTask, "surface_points: 80,", "surface_points: 80, mass: .inf,")),
+            "t.yaml:1:60: 'mass' in object = inf is not a finite number: it must be in [1e-12, inf), written as a "
+            "number");
+  EXPECT_EQ(ErrorOf(Replace(kTask, "goal: [0, -4, 4,", "goal: [.inf, -4, 4,")),
+            "t.yaml:11:8: 'goal' in the task file[0] = inf is not a finite number: it must be in (-inf, inf), written "
+            "as a number");
+  EXPECT_NE(ErrorOf(Replace(kTask, "robot: 0.9,", "robot: .nan,")).find("t.yaml:6:29: 'robot' in physics.friction = .nan is not a finite number"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(Replace(kTask, "max_samples: 40, goal_bias: 0.8", "max_samples: 40, goal_bias: .nan"))
+                .find("t.yaml:15:37: 'goal_bias' in search.rrt = .nan is not a finite number"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(Replace(kTask, "at: [0, 3, 0.25]", "at: [0, -.inf, 0.25]"))
+                .find("'at' in environment[2].sphere[1] = -inf is not a finite number"),
+            std::string::npos)
+      << ErrorOf(Replace(kTask, "at: [0, 3, 0.25]", "at: [0, -.inf, 0.25]"));
+}
+
+TEST(TaskFile, NumbersStayFarFromOverflow) {
+  // Finite, but it overflows in use: every number of a task file is at most 1e9 in magnitude.
+  EXPECT_EQ(ErrorOf(Replace(kTask, "weight: [0, 0, -1, 0, 0, 0]", "weight: [1e308, 0, -1e308, 0, 0, 0]")),
+            "t.yaml:6:62: 'weight' in physics[0] = 1e+308 is too large: numbers in a task file are at most 1e+09 in "
+            "magnitude");
+  EXPECT_NE(ErrorOf(Replace(kTask, "surface_points: 80,", "surface_points: 80, inertia: [1, 1, 1, 1, 1, .nan],"))
+                .find("'inertia' in object[5] = .nan is not a finite number"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(Replace(kTask, "surface_points: 80,", "surface_points: 80, inertia: [1, 1, 1, 1, 1, 2e9],"))
+                .find("'inertia' in object[5] = 2e+09 is too large"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(Replace(kTask, "max_samples: 40,", "max_samples: 40, extend_translation: 1e300,"))
+                .find("'extend_translation' in search.rrt = 1e+300 is too large"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(Replace(kTask, "lower: [-1, -6, 0]", "lower: [-1e20, -6, 0]")).find("'bounds' in search.rrt.lower[0] = -1e+20 is too large"),
+            std::string::npos);
+  // Integers keep their own ranges: a large seed is fine.
+  EXPECT_EQ(ErrorOf(Replace(kTask, "seed: 7", "seed: 9000000000000000000")), "");
+}
+
+TEST(TaskFile, TheStartAndGoalPositionsAreKept) {
+  const TaskSpec t = ReadTaskSpec(ParseYaml(kTask, "t.yaml"), "t.yaml");
+  EXPECT_EQ(t.start_where.ToString(), "t.yaml:10:8");
+  EXPECT_EQ(t.goal_where.ToString(), "t.yaml:11:7");
+}
+
 TEST(TaskFile, StructuralProblems) {
   EXPECT_EQ(ErrorOf(Replace(kTask, "object: {box: {size: [1, 4, 4]},", "object: {box: {size: [1, 4, 4]}, mesh: {file: a.stl},")),
             "t.yaml:1:34: object takes only one of box, cylinder, ellipsoid, mesh, got both 'box' and 'mesh'");

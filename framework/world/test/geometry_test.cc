@@ -197,6 +197,41 @@ TEST(WorldGeometry, LoadMeshErrorsNameTheFile) {
   }
 }
 
+// Damaged or hostile mesh files: each an InputError naming the file and the problem.
+TEST(WorldGeometry, DamagedMeshesAreNamed) {
+  const auto dir = TempDir("damaged_meshes");
+  const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  struct Case {
+    std::string name, text, says;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n", "which is not finite"},
+           {"far.obj", "v 0 0 0\nv 1e30 0 0\nv 0 1 0\nf 1 2 3\n", "further than 1e+09 from the origin"},
+           {"flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n", "has no area"},
+           {"lines.obj", tri + "l 1 2\n", "has no triangles"}}) {
+    const std::string file = (dir / c.name).string();
+    std::ofstream(file) << c.text;
+    try {
+      LoadMesh(file, 1.0);
+      ADD_FAILURE() << c.name << ": no error";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(file), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(c.says), std::string::npos) << c.name << ": " << e.what();
+    }
+  }
+  const std::string good = (dir / "good.obj").string();
+  std::ofstream(good) << tri << "f 1 2 3\n";
+  EXPECT_EQ(LoadMesh(good, 1.0).triangles.size(), 1u);
+  for (const double scale : {0.0, -1.0, std::nan("")}) {
+    try {
+      LoadMesh(good, scale);
+      ADD_FAILURE() << "scale " << scale << ": no error";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("a mesh's scale must be > 0"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(WorldGeometry, EveryOriginalMeshLoads) {
   DEXPLAN_REQUIRE_SHARED(tasks);
   const std::vector<std::string> files = MeshFilesUnder(tasks);

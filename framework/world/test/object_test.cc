@@ -1,7 +1,10 @@
 #include "dexplan/world/object.h"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -126,29 +129,134 @@ TEST(WorldObject, CsvNormalsOfAScaledUnitEllipsoidAreTheEllipsoidNormals) {
   EXPECT_LT(worst_raw, 0.9);
 }
 
-TEST(WorldObject, MalformedLinesAreSkipped) {
+TEST(WorldObject, BlankLinesAndSpacingAreAccepted) {
   const auto dir = TempDir("csv");
   const std::string file = (dir / "points.csv").string();
-  std::ofstream(file) << "0.5,0,0,-1,0,0\n"
+  std::ofstream(file) << "\xEF\xBB\xBF"
+                         "0.5,0,0,-1,0,0\n"
                          "\n"
-                         "1,2,3,4,5\n"
-                         "a,b,c,d,e,f\n"
-                         "1,2,3,4,5,6,7\n"
-                         "  0.1 , -0.5 ,0.2, 0, 2, 0  \r\n"
-                         "1,2,3,0,0,0\n"
-                         "1,2,,0,0,1\n"
+                         "  0.1 , -0.5 ,0.2, 0, 1, 0  \r\n"
+                         "   \n"
                          "1e-1, 2.5E-1, -0.5, 0, 0, 1\n"
-                         "0.3,0.3,nan,0,0,1\n"
-                         "0.2, 0.1, 0.5, 0, 0, -1";
+                         "+0.2, 0.1, 0.5, 0, 0, -1";
   const auto pts = ReadSurfacePointCsv(file, Vector3::Ones(), false, {});
   ASSERT_EQ(pts.size(), 4u);
   EXPECT_EQ(pts[0].position, Vector3(0.5, 0, 0));
   EXPECT_EQ(pts[1].position, Vector3(0.1, -0.5, 0.2));
-  EXPECT_EQ(pts[1].normal, Vector3(0, 1, 0));  // normalised
+  EXPECT_EQ(pts[1].normal, Vector3(0, 1, 0));
   EXPECT_EQ(pts[2].position, Vector3(0.1, 0.25, -0.5));
   EXPECT_EQ(pts[3].normal, Vector3(0, 0, -1));
-  std::ofstream(dir / "bad.csv") << "x,y,z,nx,ny,nz\n1,2,3\n";
-  EXPECT_THROW(ReadSurfacePointCsv((dir / "bad.csv").string(), Vector3::Ones(), false, {}), InputError);
+}
+
+// Every line that is not 6 finite numbers with a unit normal is an error at its line (and field), however many
+// good lines the file has: nothing is dropped silently.
+TEST(WorldObject, EveryBadLineIsAnErrorAtItsLine) {
+  const auto dir = TempDir("csv");
+  const std::string file = (dir / "points.csv").string();
+  struct Case {
+    std::string line;
+    int column;
+    std::string says;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"1,2,3,4,5", 0, "only 5 fields; each line is 'x, y, z, nx, ny, nz'"},
+           {"a,b,c,d,e,f", 1, "field 1 (x) 'a' is not a number"},
+           {"1,2,3,4,5,6,7", 13, "more than 6 fields"},
+           {"0.5, 0, 0, 1, 0,", 17, "field 6 (nz) is empty"},
+           {"0.5,0,,1,0,0", 7, "field 3 (z) is empty"},
+           {"0.3,0.3,nan,0,0,1", 9, "field 3 (z) is nan: it must be a finite number"},
+           {"0.3,0.3,0.5,0,inf,1", 15, "field 5 (ny) is inf: it must be a finite number"},
+           {"0.3,0.3,1e999,0,0,1", 9, "field 3 (z) '1e999' is out of the range of a number"},
+           {"0.5,0,0,0,2,0", 0, "the normal (0, 2, 0) has length 2; normals must be unit vectors (length 1 within 0.001)"},
+           {"0.5,0,0,0,0,0", 0, "the normal (0, 0, 0) has length 0"},
+           {"x,y,z,nx,ny,nz", 1, "field 1 (x) 'x' is not a number"}}) {
+    std::ofstream(file) << "0.5,0,0,-1,0,0\n-0.5,0,0,1,0,0\n\n" << c.line << "\n0,0,0.5,0,0,-1\n";
+    try {
+      ReadSurfacePointCsv(file, Vector3::Ones(), false, {});
+      ADD_FAILURE() << c.line << ": no error";
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.location().file, file);
+      EXPECT_EQ(e.location().line, 4) << c.line;
+      EXPECT_EQ(e.location().column, c.column) << c.line << ": " << e.what();
+      EXPECT_NE(e.problem().find(c.says), std::string::npos) << c.line << ": " << e.what();
+    }
+  }
+  // A file without points says so.
+  std::ofstream(file) << "\n  \n";
+  EXPECT_THROW(ReadSurfacePointCsv(file, Vector3::Ones(), false, {}), InputError);
+}
+
+TEST(WorldObject, CsvPointsMustLieOnTheObject) {
+  const auto dir = TempDir("csv");
+  const std::string file = (dir / "points.csv").string();
+  ObjectDescription spec = ObjectOf(Box(Vector3(1, 4, 4)), 50);
+  spec.surface_points_file = file;
+  // On the unit cube's faces, so on the 1 x 4 x 4 box once scaled; then a point far off it.
+  std::ofstream(file) << "0.5,0,0,-1,0,0\n-0.5,0.1,0.2,1,0,0\n0,0,0.5,0,0,-1\n1e6,0,0,-1,0,0\n";
+  Rng rng(1);
+  try {
+    ObjectModel::Build(spec, PhysicsDescription(), rng);
+    FAIL() << "a point 1e6 away from the object was taken";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.location().line, 4) << e.what();
+    EXPECT_NE(e.problem().find("the point (1e+06, 0, 0) is 1e+06 outside the object's surface (scaled by (1, 4, 4) to "
+                               "the object); points must lie on it within 0.287228"),
+              std::string::npos)
+        << e.what();
+  }
+  // Inside the object, too.
+  std::ofstream(file) << "0.5,0,0,-1,0,0\n0,0,0,0,0,1\n";
+  try {
+    ObjectModel::Build(spec, PhysicsDescription(), rng);
+    FAIL() << "the object's centre was taken as a surface point";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.location().line, 2) << e.what();
+    EXPECT_NE(e.problem().find("0.5 inside the object's surface"), std::string::npos) << e.what();
+  }
+  // Within the tolerance (the larger of 2.5 contact thresholds and 5% of the diagonal) is on the surface.
+  EXPECT_DOUBLE_EQ(SurfacePointTolerance(Vector3(1, 4, 4), 0.02), 0.05 * std::sqrt(33.0));
+  EXPECT_DOUBLE_EQ(SurfacePointTolerance(Vector3(1, 1, 1), 0.2), 0.5);
+  std::ofstream(file) << "0.5,0,0,-1,0,0\n0.55,0,0,-1,0,0\n";
+  EXPECT_EQ(ObjectModel::Build(spec, PhysicsDescription(), rng).surface_points().size(), 2u);
+}
+
+TEST(WorldObject, ShippedCsvsLieOnTheirObjects) {
+  DEXPLAN_REQUIRE_SHARED(tasks);
+  // The unit box files on boxes of several sizes, the unit ellipsoid and cylinder files on theirs.
+  const std::vector<std::pair<std::string, Geometry>> cases = {
+      {"/pushing/assets/box_l1.csv", Box(Vector3(1, 4, 4))},
+      {"/pick_card/assets/unit_cube_surface_contacts.csv", Box(Vector3(4, 4, 0.2))},
+      {"/template_task/assets/ellipsoid_unit_semi_axis.csv", Ellipsoid(Vector3(1, 2, 0.5))},
+      {"/template_task/assets/cylinder_r1_h1.csv", Cylinder(0.5, 2)},
+      {"/ddhand_tasks/ddhand_flip_pinch/assets/box_l1_2D.csv", Box(Vector3(1, 1, 1))},
+      {"/delta_array_tasks/planar_reorient/assets/box_l1_xyplane.csv", Box(Vector3(2, 2, 2))}};
+  for (const auto& [csv, geometry] : cases) {
+    ObjectDescription spec = ObjectOf(geometry, 1000);
+    spec.surface_points_file = tasks + csv;
+    Rng rng(1);
+    EXPECT_NO_THROW(ObjectModel::Build(spec, PhysicsDescription(), rng)) << csv;
+    EXPECT_TRUE(SurfacePointsOffTheObject(spec, 0.02).empty()) << csv;
+  }
+  // The in-hand meshes' files on their meshes, at the scales the suites use (the cylinder's file is of the true
+  // cylinder, 0.08 off the facets of its mesh at scale 1).
+  for (const std::string& mesh : MeshFilesUnder(tasks + "/inhand")) {
+    for (const double scale : {0.75, 1.0}) {
+      ObjectDescription spec = ObjectOf(Mesh(mesh, scale), 1000);
+      spec.surface_points_file = mesh.substr(0, mesh.size() - 4) + ".csv";
+      if (!std::ifstream(spec.surface_points_file).good()) continue;
+      EXPECT_TRUE(SurfacePointsOffTheObject(spec, 0.02).empty()) << spec.surface_points_file << " at scale " << scale;
+    }
+  }
+  // peg_out_hole's has one point 2 above the top of its 2 x 2 x 4 peg: found, and dropped where asked to.
+  ObjectDescription peg = ObjectOf(Box(Vector3(2, 2, 4)), 100);
+  peg.surface_points_file = tasks + "/peg_out_hole/assets/unit_cube_surface_contacts.csv";
+  const std::vector<ConfigError> off = SurfacePointsOffTheObject(peg, 0.02);
+  ASSERT_EQ(off.size(), 1u);
+  EXPECT_EQ(off[0].location().line, 9);
+  Rng rng(1);
+  EXPECT_THROW(ObjectModel::Build(peg, PhysicsDescription(), rng), ConfigError);
+  peg.drop_surface_points_off_object = true;
+  EXPECT_EQ(ObjectModel::Build(peg, PhysicsDescription(), rng).surface_points().size(), 8u);
 }
 
 TEST(WorldObject, AMissingCsvIsAnInputErrorNamingIt) {

@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 
 #include "dexplan/sdk/config.h"
+#include "dexplan/sdk/types.h"
 
 namespace dexplan {
 
@@ -19,6 +20,20 @@ namespace dexplan {
 /// it is (relative paths stay relative). "~user/..." is not expanded.
 std::string ExpandHome(const std::string& path);
 
+/// The largest magnitude of a number in a task file (beyond the ranges of each key): lengths, masses, forces and
+/// their products stay far from overflow.
+constexpr double kMaxTaskNumber = 1e9;
+
+/// Throws ConfigError (at the value) when a number of `checked` (a value already checked against its parameter: a
+/// number, or a list of them, or a list of lists) is larger in magnitude than kMaxTaskNumber. Integers are left
+/// to their parameters' ranges. `what` names the value, e.g. "'weight' in physics".
+void CheckMagnitude(const Config& checked, const std::string& what);
+
+/// Throws ConfigError at `where` unless m (a 6x6 spatial inertia) is finite, symmetric and positive definite.
+void CheckSpatialInertia(const Matrix6& m, const SourceLocation& where, const std::string& what);
+
+/// Reads one map. Every typed read checks the value against its type and range (with the SDK's Parameter::Check,
+/// which also rejects infinity and NaN) and against kMaxTaskNumber.
 class MapReader {
  public:
   static constexpr double kInf = std::numeric_limits<double>::infinity();

@@ -50,6 +50,9 @@ struct TaskSpec {
   std::optional<PluginSpec> optimizer;
   Pose start;
   Pose goal;
+  /// Where start and goal were written (for the checks of the poses against the world).
+  SourceLocation start_where;
+  SourceLocation goal_where;
   /// The search: section, read through the search's option table (defaults where the file gives none).
   SearchOptions search;
 };

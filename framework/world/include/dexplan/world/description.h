@@ -39,6 +39,9 @@ struct ObjectDescription {
   /// empty to sample the shape.
   std::string surface_points_file;
   bool negate_normals = false;
+  /// Points of surface_points_file that lie off the object: an error (false), or dropped (true: for the original
+  /// planner's task folders, whose importer notes each one, see SurfacePointsOffTheObject).
+  bool drop_surface_points_off_object = false;
   /// Surface points whose normal n has n . d > 0.9 for one of these d are dropped.
   std::vector<Vector3> disabled_normal_directions;
   /// When set: sample the surface points evenly along the object's outline in the plane through its origin with

@@ -2,6 +2,7 @@
 /// @file
 /// Triangle meshes: loading with assimp, tessellating primitives, and area-weighted surface sampling.
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -28,9 +29,16 @@ struct TriangleMesh {
   Vector3 Max() const;
 };
 
+/// The most triangles a mesh file may have.
+constexpr std::size_t kMaxMeshTriangles = 2000000;
+/// The largest coordinate (after scaling) of a mesh vertex.
+constexpr double kMaxMeshCoordinate = 1e9;
+
 /// Loads any mesh format assimp reads (STL, OBJ, PLY, DAE, glTF, ...), merging all sub-meshes, triangulated, with
 /// identical vertices joined (STL normals dropped first so that the vertex set is watertight), scaled uniformly.
-/// @throws InputError naming the file and assimp's reason when it cannot be read or has no triangles.
+/// @throws InputError naming the file and the reason when it cannot be read, is damaged (faces referring to missing
+///         vertices), has vertices that are not finite or beyond kMaxMeshCoordinate, has no triangles, no area or
+///         more than kMaxMeshTriangles triangles, or when `scale` is not > 0.
 TriangleMesh LoadMesh(const std::string& file, double scale);
 
 /// A tessellation of a primitive (box, cylinder, sphere, ellipsoid), centred on its frame; `resolution` is the
