@@ -10,6 +10,7 @@ configure_file(include/dexplan/sdk/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/incl
 add_library(dexplan_sdk SHARED
   src/config.cc
   src/contact.cc
+  src/elf_check.cc
   src/solvers.cc
   src/errors.cc
   src/math.cc

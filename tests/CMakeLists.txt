@@ -48,6 +48,8 @@ target_compile_definitions(dexplan_cross_tests PRIVATE
 add_dependencies(dexplan_cross_tests dexplan dexplan_bad_plugins ${good_targets})
 dexplan_warnings(dexplan_cross_tests)
 gtest_discover_tests(dexplan_cross_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e)
+# Damaged and junk plugin files, crashing and hanging plugins, and the checker's usage, --config and task tier.
+include(${CMAKE_CURRENT_SOURCE_DIR}/plugin_robustness.cmake)
 
 # The SDK installed into a temporary prefix; every template instantiated out of tree, built against it, checked
 # with the installed dexplan-plugin-check, and loaded by name from a task file by the installed dexplan.

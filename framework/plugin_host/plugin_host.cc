@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "dexplan/sdk/elf_check.h"
+
 namespace dexplan {
 
 namespace fs = std::filesystem;
@@ -28,6 +30,10 @@ std::string ThisLibraryDir() {
   Dl_info info{};
   if (dladdr(reinterpret_cast<void*>(&ThisLibraryDir), &info) == 0 || info.dli_fname == nullptr) return "";
   return fs::path(Canonical(info.dli_fname)).parent_path().string();
+}
+
+bool EndsWith(const std::string& s, const std::string& suffix) {
+  return s.size() > suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 
@@ -68,52 +74,81 @@ PluginHost::PluginHost(std::vector<PluginSearchPath> first_paths) {
   }
 }
 
+void PluginHost::Skip(const std::string& file, const std::string& origin, const std::string& reason) {
+  skipped_libraries_.push_back(file + " (" + origin + "): " + reason);
+  warnings_.push_back("skipped " + skipped_libraries_.back());
+}
+
 void PluginHost::AddPath(const PluginSearchPath& path) {
   std::error_code ec;
   if (fs::is_regular_file(path.path, ec)) {
-    // A library given directly: its manifest is the index.
+    // A library given directly: its manifest is the index. The file is checked before it is opened, so that text,
+    // a truncated copy or an unrelated library gets one line saying what is wrong with it.
+    const LibraryFileCheck file = CheckLibraryFile(path.path);
+    if (!file.ok()) {
+      Skip(path.path, path.origin, file.problem);
+      return;
+    }
     try {
       auto library = PluginLibrary::Load(path.path, DEXPLAN_THIS_BUILD_FINGERPRINT, &warnings_);
       for (const auto& info : library->plugins()) {
         index_.push_back({info.id, info.kind, library->path(), "", path.origin});
       }
     } catch (const Error& e) {
-      index_problems_.push_back(e.what());
+      Skip(path.path, path.origin, e.what());
     }
     return;
   }
   if (!fs::is_directory(path.path, ec)) return;
-  std::vector<std::string> files;
+  std::vector<std::string> index_files, libraries;
   for (const auto& entry : fs::directory_iterator(path.path, ec)) {
     const std::string name = entry.path().filename().string();
-    const std::string suffix = ".dexplan.json";
-    if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
-      files.push_back(entry.path().string());
+    if (EndsWith(name, ".dexplan.json")) {
+      index_files.push_back(entry.path().string());
+    } else if (EndsWith(name, ".so") && fs::is_regular_file(entry.path(), ec)) {
+      libraries.push_back(entry.path().string());
     }
   }
-  std::sort(files.begin(), files.end());  // directory order is not deterministic
-  for (const auto& f : files) ReadIndexFile(f, path.origin);
+  // Directory order is not deterministic.
+  std::sort(index_files.begin(), index_files.end());
+  std::sort(libraries.begin(), libraries.end());
+  std::set<std::string> indexed;
+  for (const auto& f : index_files) {
+    const std::string library = ReadIndexFile(f, path.origin);
+    if (!library.empty()) indexed.insert(Canonical(library));
+  }
+  // A library no index file lists is not used; say so, and what it is, rather than pass over it in silence.
+  for (const auto& library : libraries) {
+    if (indexed.count(Canonical(library)) != 0) continue;
+    const LibraryFileCheck file = CheckLibraryFile(library);
+    Skip(library, path.origin,
+         file.ok() ? "it is a dexplan plugin library, but no *.dexplan.json index file in its folder lists it; copy "
+                     "the index file dexplan_add_plugin() wrote beside it too, or name the library itself in "
+                     "plugin_paths"
+                   : file.problem);
+  }
 }
 
-void PluginHost::ReadIndexFile(const std::string& file, const std::string& origin) {
+std::string PluginHost::ReadIndexFile(const std::string& file, const std::string& origin) {
   std::ifstream in(file);
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(in);
   } catch (const std::exception& e) {
     index_problems_.push_back("index file " + file + " is not valid JSON (" + e.what() + "); rebuild the plugin");
-    return;
+    return "";
   }
   if (!j.is_object() || !j.contains("library") || !j["library"].is_string() || !j.contains("kind") ||
       !j["kind"].is_string() || !j.contains("plugins") || !j["plugins"].is_array()) {
     index_problems_.push_back("index file " + file + " lacks 'library', 'kind' or 'plugins'; rebuild the plugin");
-    return;
+    return "";
   }
   const std::string library = (fs::path(file).parent_path() / j["library"].get<std::string>()).string();
   for (const auto& id : j["plugins"]) {
     if (!id.is_string()) continue;
     index_.push_back({id.get<std::string>(), j["kind"].get<std::string>(), library, file, origin});
   }
+  return library;
 }
 
 std::string PluginHost::SearchedText() const {
@@ -170,6 +205,7 @@ std::shared_ptr<const PluginLibrary> PluginHost::LibraryFor(const std::string& i
     message += known.empty() ? "\n  No " + kind + " plugins were found at all." : "\n  Known " + kind + " plugins:" + known;
     message += "\n  Searched, in order:" + SearchedText();
     for (const auto& problem : index_problems_) message += "\n  Skipped: " + problem;
+    for (const auto& skipped : skipped_libraries_) message += "\n  Skipped: " + skipped;
     message += "\n  Fix: correct the id, or add the folder that holds the plugin's library and its .dexplan.json "
                "index to `plugin_paths` in the task file or to DEXPLAN_PLUGIN_PATH.";
     throw PluginError(ErrorKind::kPluginNotFound, message);

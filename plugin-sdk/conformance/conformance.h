@@ -1,8 +1,8 @@
 #pragma once
 /// @file
 /// The conformance tiers of dexplan-plugin-check. Each tier registers GoogleTest tests for one plugin of a loaded
-/// library: the load and lifecycle tiers for every plugin, and a contract tier per kind (so far: mechanics and
-/// robot).
+/// library: the load and lifecycle tiers for every plugin, and a contract tier per kind (so far: mechanics, robot
+/// and task).
 
 #include <memory>
 #include <string>
@@ -35,5 +35,14 @@ void RegisterMechanicsTier(const std::shared_ptr<const PluginLibrary>& library, 
 /// them); bad sizes, fingers and normals are contract errors; the joint export gives one finite row per step; point
 /// contacts are finite, unit and at least one per active finger.
 void RegisterRobotTier(const std::shared_ptr<const PluginLibrary>& library, const PluginInfo& plugin);
+
+/// Task plugins only (does nothing for other kinds), configured like the others: on fixed sample paths (a single
+/// pose; a push and a pivot as Level 1 sees it; the same with finger placements and relocations; a loop back to the
+/// start; a long in-hand turn with 4 fingers; a path far from the origin), the Level-1 and Level-2 features are
+/// named once each and finite, and the rewards of them finite and in [0, 1]; ModeProbabilities and
+/// ChildProbabilities (up to 1000 entries) are non-negative and sum to 1 within 1e-9; RelocationTimestepWeights
+/// are non-negative, not all zero, one per candidate timestep; contact-candidate weights are finite and
+/// non-negative; value estimates are finite and lambda in [0, 1]; and every answer is the same on repeat.
+void RegisterTaskTier(const std::shared_ptr<const PluginLibrary>& library, const PluginInfo& plugin);
 
 }  // namespace dexplan::conformance

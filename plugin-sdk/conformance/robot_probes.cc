@@ -118,7 +118,7 @@ const Reach* GetReach(TierData& data, const std::shared_ptr<const PluginLibrary>
     data.computed = true;
     try {
       auto robot = library->CreateAs<Robot>(id);
-      robot->Configure(Config());
+      robot->Configure(CheckedConfig());
       Reach reach;
       reach.fingers = robot->NumFingers();
       reach.joints = robot->NumJoints();
@@ -151,7 +151,8 @@ const Reach* GetReach(TierData& data, const std::shared_ptr<const PluginLibrary>
     }
   }
   if (!data.reach) {
-    ADD_FAILURE() << "probing what '" << id << "' reaches (configured with defaults) failed: " << data.error;
+    ADD_FAILURE() << "probing what '" << id << "' reaches (configured with " << CheckedConfigDescription()
+                  << ") failed: " << data.error;
     return nullptr;
   }
   return &*data.reach;

@@ -112,7 +112,8 @@ void ReachesSomeCandidates(const TierData& data, const Reach& reach) {
     if (total == 0) {
       ADD_FAILURE() << "ReachableSurfacePoints: no reachable contact among " << pass.points.size()
                     << " candidate points within " << kLargestScale << " units of the origin " << pass.name
-                    << "; the robot tier needs the default configuration to reach some"
+                    << "; the robot tier needs the configuration it checks (" << CheckedConfigDescription()
+                    << ") to reach some"
                     << (p > 0 && reached_first
                             ? " (the same world points were reachable at the identity object pose: does "
                               "ReachableSurfacePoints transform them by the object pose?)"

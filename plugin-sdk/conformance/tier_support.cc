@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "isolation.h"
+
 namespace dexplan::conformance {
 
 namespace {
@@ -13,11 +15,20 @@ namespace {
 class FunctionTest : public testing::Test {
  public:
   explicit FunctionTest(std::function<void()> body) : body_(std::move(body)) {}
-  void TestBody() override { body_(); }
+  void TestBody() override { RunCheck(body_); }
 
  private:
   std::function<void()> body_;
 };
+
+struct CheckedConfigHolder {
+  Config config;
+  std::string description = "defaults";
+};
+CheckedConfigHolder& Checked() {
+  static CheckedConfigHolder holder;
+  return holder;
+}
 
 std::string KindList(std::initializer_list<ErrorKind> kinds) {
   std::string s;
@@ -31,6 +42,13 @@ void Register(const std::string& suite, const std::string& name, std::function<v
   testing::RegisterTest(suite.c_str(), name.c_str(), nullptr, nullptr, __FILE__, __LINE__,
                         [body]() -> testing::Test* { return new FunctionTest(body); });
 }
+
+void SetCheckedConfig(Config config, std::string description) {
+  Checked().config = std::move(config);
+  Checked().description = std::move(description);
+}
+const Config& CheckedConfig() { return Checked().config; }
+const std::string& CheckedConfigDescription() { return Checked().description; }
 
 bool RunGuarded(const std::function<void()>& f, const std::string& what,
                 const std::function<void(const Error&)>& on_error) {

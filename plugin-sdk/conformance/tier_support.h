@@ -19,8 +19,15 @@
 
 namespace dexplan::conformance {
 
-/// Registers the GoogleTest test suite.name running `body`.
+/// Registers the GoogleTest test suite.name running `body` (in a child process of its own when isolation is on,
+/// see isolation.h).
 void Register(const std::string& suite, const std::string& name, std::function<void()> body);
+
+/// The config every tier configures the plugins it checks with (through Configured): null (every default) unless
+/// `--config FILE` gave one; `description` says which in messages ("defaults", "the config in my.yaml").
+void SetCheckedConfig(Config config, std::string description);
+const Config& CheckedConfig();
+const std::string& CheckedConfigDescription();
 
 /// Runs f and reports (with `what`) what escaped it that a plugin must never let out: a non-dexplan exception it
 /// let escape (kPluginFailure), a foreign or a non-standard exception. Any other dexplan error is passed to
@@ -35,7 +42,7 @@ void ExpectError(const std::function<void()>& f, std::initializer_list<ErrorKind
 /// f must not throw; a dexplan error is reported with its message, anything else as an escape.
 void ExpectNoError(const std::function<void()>& f, const std::string& what);
 
-/// The plugin `id` of `library` as a T, created and configured with every default; nullptr (after a reported
+/// The plugin `id` of `library` as a T, created and configured with CheckedConfig(); nullptr (after a reported
 /// failure) when that fails.
 template <class T>
 PluginPtr<T> Configured(const std::shared_ptr<const PluginLibrary>& library, const std::string& id) {
@@ -44,10 +51,10 @@ PluginPtr<T> Configured(const std::shared_ptr<const PluginLibrary>& library, con
   ExpectNoError(
       [&] {
         plugin = library->CreateAs<T>(id);
-        plugin->Configure(Config());
+        plugin->Configure(CheckedConfig());
         ok = true;
       },
-      "creating '" + id + "' and configuring it with defaults");
+      "creating '" + id + "' and configuring it with " + CheckedConfigDescription());
   if (!ok) plugin.reset();
   return plugin;
 }

@@ -10,6 +10,7 @@
 #include <boost/dll/shared_library.hpp>
 #include <boost/filesystem.hpp>
 
+#include "dexplan/sdk/elf_check.h"
 #include "dexplan/sdk/layout.h"
 #include "dexplan/sdk/mechanics.h"
 #include "dexplan/sdk/optimizer.h"
@@ -100,6 +101,28 @@ std::vector<Row> FingerprintRows(const DexplanBuildFingerprint& p, const Dexplan
        std::string(h.compiler ? h.compiler : "?") + " " + VersionText(h.compiler_version), false},
       {"Boost version", BoostVersionText(p.boost_version), BoostVersionText(h.boost_version), false},
   };
+}
+
+const char* kNoEntryPointFix =
+    "Fix: build it with dexplan_add_plugin(<target> KIND <kind> SOURCES ... PLUGINS <id> ...), which generates the "
+    "entry point from the PLUGINS list.";
+
+// What to do about a file that CheckLibraryFile refused.
+std::string LibraryFileFix(LibraryFileStatus status) {
+  switch (status) {
+    case LibraryFileStatus::kDamaged:
+      return "Fix: the file is incomplete or corrupt (an interrupted copy or download, a full disk?); build or copy "
+             "the library again.";
+    case LibraryFileStatus::kOtherMachine:
+      return "Fix: rebuild the plugin on this machine, against this dexplan SDK.";
+    case LibraryFileStatus::kNoEntryPoint: return kNoEntryPointFix;
+    case LibraryFileStatus::kNotElf:
+    case LibraryFileStatus::kNotSharedLibrary:
+      return "Fix: plugin libraries are the shared libraries that dexplan_add_plugin() builds; point at one of them.";
+    case LibraryFileStatus::kUnreadable:
+    case LibraryFileStatus::kPluginLibrary: break;
+  }
+  return "";
 }
 
 const char* kRebuildFix =
@@ -203,7 +226,13 @@ std::shared_ptr<const PluginLibrary> PluginLibrary::Load(const std::string& path
   std::lock_guard<std::mutex> lock(registry.mutex);
   if (auto it = registry.loaded.find(path); it != registry.loaded.end()) return it->second;
 
-  // 1. Open the library. Boost's exception text appends errno words that mean nothing here ("Bad file
+  // 1. The file itself, from its ELF headers: dlopen maps a truncated library past its end (SIGBUS when the
+  //    loader touches the missing pages) and runs the constructors of any library, so only a complete shared
+  //    library of this machine that defines the entry point gets that far.
+  const LibraryFileCheck file = CheckLibraryFile(path);
+  if (!file.ok()) ThrowLoad(path, file.problem, LibraryFileFix(file.status));
+
+  // 2. Open the library. Boost's exception text appends errno words that mean nothing here ("Bad file
   //    descriptor"), so take the loader's own message from dlerror() right after the failure.
   auto library = std::make_unique<boost::dll::shared_library>();
   boost::dll::fs::error_code ec;
@@ -220,11 +249,10 @@ std::shared_ptr<const PluginLibrary> PluginLibrary::Load(const std::string& path
   boost::dll::shared_library* opened = library.get();
   registry.kept_open.push_back(std::move(library));
 
-  // 2. The entry point and the library manifest's frozen prefix.
+  // 3. The entry point and the library manifest's frozen prefix.
   if (!opened->has(DEXPLAN_ENTRY_POINT)) {
     ThrowLoad(path, "it is not a dexplan plugin library: it has no entry point '" DEXPLAN_ENTRY_POINT "'",
-              "Fix: build it with dexplan_add_plugin(<target> KIND <kind> SOURCES ... PLUGINS <id> ...), which "
-              "generates the entry point from the PLUGINS list.");
+              kNoEntryPointFix);
   }
   const auto entry = opened->get<const DexplanLibraryManifest*()>(DEXPLAN_ENTRY_POINT);
   const DexplanLibraryManifest* lib_manifest = entry();
@@ -259,7 +287,7 @@ std::shared_ptr<const PluginLibrary> PluginLibrary::Load(const std::string& path
     ThrowBroken(path, "it lists no plugins");
   }
 
-  // 3. Every plugin manifest, before anything is created.
+  // 4. Every plugin manifest, before anything is created.
   std::shared_ptr<PluginLibrary> result(new PluginLibrary());
   result->path_ = path;
   result->kind_ = kind;
@@ -331,7 +359,7 @@ std::shared_ptr<const PluginLibrary> PluginLibrary::Load(const std::string& path
     info.manifest = m;
     result->plugins_.push_back(std::move(info));
   }
-  // 4. The layouts of the shared types (after the fingerprints, which name the compiler flag where one differs).
+  // 5. The layouts of the shared types (after the fingerprints, which name the compiler flag where one differs).
   CheckLayouts(path, *lib_manifest);
   result->handle_ = std::make_unique<Handle>();
   registry.loaded.emplace(path, result);

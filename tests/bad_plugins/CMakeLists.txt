@@ -69,3 +69,11 @@ add_dependencies(dexplan_bad_plugins bad_inconsistent_robot)
 dexplan_add_plugin(bad_crashing_mechanics KIND mechanics SOURCES crashing_mechanics.cc
                    PLUGINS crashing_mechanics hanging_mechanics OUTPUT_DIRECTORY ${root}/crashing_mechanics NO_INSTALL)
 add_dependencies(dexplan_bad_plugins bad_crashing_mechanics)
+
+# Task plugins for the conformance checker's task tier: simple_task passes it, unnormalised_mode_task's mode
+# probabilities do not sum to 1, nan_reward_task's Level-1 reward is NaN on a path that stays at its start.
+dexplan_add_plugin(bad_unsound_task KIND task SOURCES unsound_task.cc
+                   PLUGINS simple_task unnormalised_mode_task nan_reward_task
+                   OUTPUT_DIRECTORY ${root}/unsound_task NO_INSTALL)
+dexplan_warnings(bad_unsound_task)
+add_dependencies(dexplan_bad_plugins bad_unsound_task)

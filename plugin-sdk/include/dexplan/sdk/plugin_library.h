@@ -3,9 +3,10 @@
 /// Loading plugin libraries and creating plugin objects: the handshake every host (the dexplan framework, the
 /// conformance checker) performs before it trusts anything from a library.
 ///
-/// Load() opens the library with RTLD_NOW | RTLD_LOCAL, finds the entry point, and checks the library manifest and
-/// every plugin manifest (magic, SDK major, interface, build fingerprint, factory) before any plugin object is
-/// created. Libraries stay loaded until the process exits. A plugin object is owned by a PluginPtr whose deleter
+/// Load() first checks the file from its ELF headers (CheckLibraryFile in elf_check.h: complete, of this machine,
+/// a shared library with the entry point), then opens it with RTLD_NOW | RTLD_LOCAL, finds the entry point, and
+/// checks the library manifest and every plugin manifest (magic, SDK major, interface, build fingerprint, factory)
+/// before any plugin object is created. Libraries stay loaded until the process exits. A plugin object is owned by a PluginPtr whose deleter
 /// calls the plugin's destroy function and holds its library.
 
 #include <memory>
@@ -44,8 +45,9 @@ class DEXPLAN_SDK_API PluginLibrary : public std::enable_shared_from_this<Plugin
   /// Loads (once per file; later calls return the same library) and checks a plugin library.
   /// `host` is the caller's build fingerprint; keep the default. Mismatches that only warn (compiler or Boost
   /// version) are appended to `warnings` when given.
-  /// @throws PluginError: kPluginLoad (dlopen failed, no entry point), kAbiMismatch (another SDK major or
-  ///         build fingerprint, with a plugin-versus-host table), kPluginInterface (a broken manifest).
+  /// @throws PluginError: kPluginLoad (not an ELF file, damaged or truncated, of another machine, not a shared
+  ///         library, dlopen failed, no entry point), kAbiMismatch (another SDK major or build fingerprint, with a
+  ///         plugin-versus-host table), kPluginInterface (a broken manifest).
   static std::shared_ptr<const PluginLibrary> Load(const std::string& path,
                                                    const DexplanBuildFingerprint& host = DEXPLAN_THIS_BUILD_FINGERPRINT,
                                                    std::vector<std::string>* warnings = nullptr);

@@ -8,7 +8,10 @@
 ///   3. the build tree's plugin folder (only when this dexplan runs from its build tree),
 ///   4. the install prefix's lib/dexplan/plugins.
 /// A directory contributes the plugin libraries described by its *.dexplan.json index files (written by
-/// dexplan_add_plugin); a path to a .so file contributes that library directly. Two libraries offering one id is an
+/// dexplan_add_plugin); a path to a .so file contributes that library directly. A .so file in a directory that no
+/// index file lists, and a library given directly that is not a usable plugin library (text, a damaged or
+/// truncated copy, a library of another machine, one without the dexplan entry point), is skipped with a warning
+/// naming the file and why; the search goes on. Two libraries offering one id is an
 /// error naming both. Libraries are loaded only when one of their plugins is asked for, and stay loaded.
 
 #include <memory>
@@ -48,9 +51,10 @@ class PluginHost {
   const std::vector<PluginSearchPath>& search_paths() const { return search_paths_; }
   /// Every plugin id found, in search order (an id offered twice appears twice).
   const std::vector<PluginIndexEntry>& index() const { return index_; }
-  /// Index files or libraries that could not be read, with the reason; they are skipped.
+  /// Index files that could not be read, with the reason; they are skipped.
   const std::vector<std::string>& index_problems() const { return index_problems_; }
-  /// Warnings from loading libraries (compiler or Boost version differences).
+  /// Warnings, one line each where they can be: libraries skipped while searching ("skipped FILE (ORIGIN):
+  /// why"), and from loading libraries (compiler or Boost version differences).
   const std::vector<std::string>& warnings() const { return warnings_; }
 
   /// The library offering `id` as a plugin of `kind`, loaded and checked.
@@ -82,12 +86,16 @@ class PluginHost {
 
  private:
   void AddPath(const PluginSearchPath& path);
-  void ReadIndexFile(const std::string& file, const std::string& origin);
+  /// Adds the plugins an index file lists; returns the library it names ("" when the file is unusable).
+  std::string ReadIndexFile(const std::string& file, const std::string& origin);
+  /// Records a library skipped while searching, with the reason, as a warning.
+  void Skip(const std::string& file, const std::string& origin, const std::string& reason);
   std::string SearchedText() const;
 
   std::vector<PluginSearchPath> search_paths_;
   std::vector<PluginIndexEntry> index_;
   std::vector<std::string> index_problems_;
+  std::vector<std::string> skipped_libraries_;
   std::vector<std::string> warnings_;
 };
 

@@ -1,0 +1,2 @@
+# A misspelled parameter name.
+fingrs: 3
