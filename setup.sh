@@ -2,7 +2,18 @@
 # Installs everything dexplan needs to build and test, from Debian 12 packages.
 # Idempotent: packages already installed are left alone, and nothing is downloaded when all are present.
 # Usage: ./setup.sh            (as root, or as a user with sudo)
+#        ./setup.sh --fuzz     also clang-14 and its libFuzzer and sanitizer runtimes, for the fuzz preset
+#                              (tests/fuzz/README.md); the normal builds and their tests, which replay the fuzz
+#                              corpora, do not need them
 set -euo pipefail
+
+fuzz=false
+for arg in "$@"; do
+  case "$arg" in
+    --fuzz) fuzz=true ;;
+    *) echo "setup: unknown option '$arg' (usage: ./setup.sh [--fuzz])" >&2; exit 2 ;;
+  esac
+done
 
 packages=(
   build-essential cmake pkg-config        # compiler and build
@@ -21,6 +32,9 @@ packages=(
   libbenchmark-dev                        # dexplan's micro-benchmarks
   chromium                                # the plan viewer's browser test (headless)
 )
+if $fuzz; then
+  packages+=(clang-14 libclang-rt-14-dev)   # libFuzzer (libclang_rt.fuzzer) and the ASan/UBSan runtimes
+fi
 # Node.js bundles the plan viewer at build time: Debian's nodejs and npm, unless a Node with npm is installed
 # already (from another package source, say).
 if ! command -v node >/dev/null || ! command -v npm >/dev/null; then

@@ -114,7 +114,9 @@ std::vector<double> TimeTicks(double low, double high, bool& decades) {
 
 std::string SuccessCurveSvg(const std::vector<RunRecord>& records, const std::string& title) {
   const std::vector<Curve> curves = Curves(records);
-  const auto [low, high] = TimeRange(records, curves);
+  // Plain variables, not a structured binding: the lambdas below use them (C++17 cannot capture a binding).
+  const auto range = TimeRange(records, curves);
+  const double low = range.first, high = range.second;
   constexpr double kWidth = 720, kLeft = 64, kTop = 48, kPlotWidth = 456, kPlotHeight = 336, kLegendStep = 20;
   // A long legend makes the picture taller rather than running off its bottom.
   const double height = std::max(440.0, kTop + 16 + kLegendStep * static_cast<double>(curves.size()) + 16);
