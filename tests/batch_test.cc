@@ -208,4 +208,102 @@ TEST(Bench, WritesAManifestForBatch) {
   EXPECT_FALSE(fs::exists(dir.path() / "out" / "runs"));
 }
 
+TEST(Batch, IdsThatWouldEscapeTheirFolderAreRefusedAndNothingIsWritten) {
+  TempDir dir("dexplan_batch_");
+  fs::create_directories(dir.path() / "a" / "b");
+  const fs::path manifest = dir.path() / "a" / "b" / "m.jsonl";
+  const std::string task = kConfigs + "/pushing.yaml";
+  WriteFile(manifest, R"({"id": "../../escape", "task": ")" + task + R"(", "seed": 1})" "\n");
+  CommandResult r = Dexplan("batch " + Quote(manifest));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find(manifest.string() + ":1:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("the id '../../escape' cannot be a run's name"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir.path() / "a" / "escape"));
+  EXPECT_FALSE(fs::exists(dir.path() / "a" / "b" / "runs"));
+
+  WriteFile(manifest, R"({"id": "", "task": ")" + task + R"(", "seed": 1})" "\n");
+  r = Dexplan("batch " + Quote(manifest));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("the id '' cannot be a run's name (it is empty)"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir.path() / "a" / "b" / "runs"));
+}
+
+TEST(Batch, AFolderOrAnEmptyShardIsAnInputError) {
+  TempDir dir("dexplan_batch_");
+  CommandResult r = Dexplan("batch " + Quote(dir.path()));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find(dir.path().string() + " is a folder, not a manifest"), std::string::npos) << r.output;
+  WriteFile(dir.path() / "m.jsonl", R"({"task": ")" + kConfigs + R"(/pushing.yaml", "seed": 1})" "\n");
+  r = Dexplan("batch " + Quote(dir.path() / "m.jsonl") + " --shard ''");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--shard is empty"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir.path() / "runs"));
+}
+
+TEST(Bench, ATaskNameThatWouldEscapeOutIsRefused) {
+  TempDir dir("dexplan_bench_");
+  fs::create_directories(dir.path() / "x" / "y");
+  WriteFile(dir.path() / "s.yaml", "seeds: 1\ntasks:\n  - {task: " + kConfigs + "/pushing.yaml, name: ../../escape}\n");
+  const fs::path out = dir.path() / "x" / "y" / "out";
+  const CommandResult r = Dexplan("bench " + Quote(dir.path() / "s.yaml") + " --out " + Quote(out));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find((dir.path() / "s.yaml").string() + ":3:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("the name '../../escape' cannot name the folder of the task's runs"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(dir.path() / "x" / "escape"));
+}
+
+TEST(Bench, OptionsAreCheckedBeforeAnythingIsWritten) {
+  TempDir dir("dexplan_bench_");
+  WriteFile(dir.path() / "s.yaml", "seeds: 1\ntasks:\n  - task: " + kConfigs + "/pushing.yaml\n");
+  const fs::path out = dir.path() / "out";
+  const std::string bench = "bench " + Quote(dir.path() / "s.yaml") + " --out " + Quote(out) + " ";
+  const std::map<std::string, std::string> expected = {
+      {"--time-budget 0", "--time-budget 0 is out of range; give seconds in [0.001, 1e+06]"},
+      {"--time-budget nan", "--time-budget 'nan' is not a number of seconds"},
+      {"--timeout nan", "--timeout 'nan' is not a number of seconds; give seconds in [1, 1e+07]"},
+      {"--timeout -1", "--timeout -1 is out of range; give seconds in [1, 1e+07]"},
+      {"--time-budget 0 --write-manifest " + Quote(dir.path() / "m.jsonl"), "--time-budget 0 is out of range"},
+  };
+  for (const auto& [options, message] : expected) {
+    const CommandResult r = Dexplan(bench + options);
+    EXPECT_EQ(r.status, 2) << options << "\n" << r.output;
+    EXPECT_EQ(r.output.rfind("dexplan: input error: " + message, 0), 0u) << options << "\n" << r.output;
+    EXPECT_FALSE(fs::exists(out)) << options;
+    EXPECT_FALSE(fs::exists(dir.path() / "m.jsonl")) << options;
+  }
+  WriteFile(dir.path() / "a_file", "x");
+  const CommandResult r = Dexplan("bench " + Quote(dir.path() / "s.yaml") + " --out " + Quote(dir.path() / "a_file"));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("a_file is a file, not a folder; give --out a folder"), std::string::npos) << r.output;
+}
+
+// plan.json, output.csv (and plan.html) are one set: when one cannot be written, none is.
+TEST(PlanFiles, WhenOneFileCannotBeWrittenNoneIs) {
+  TempDir dir("dexplan_plan_files_");
+  const fs::path out = dir.path() / "out";
+  fs::create_directories(out / "output.csv" / "in_the_way");
+  const CommandResult r = Dexplan("plan " + kConfigs + "/pushing.yaml -q --out " + Quote(out));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("dexplan: input error: cannot write " + (out / "output.csv").string() + ": Is a directory"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(out / "plan.json"));
+  EXPECT_FALSE(fs::exists(out / "plan.html"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 1) << "files were left in " << out;
+
+  // The same in a batch worker: the run is invalid input, and no plan.json is left.
+  const fs::path runs = dir.path() / "run";
+  fs::create_directories(runs / "plan.json" / "in_the_way");
+  WriteFile(dir.path() / "m.jsonl", R"({"task": ")" + kConfigs + R"(/pushing.yaml", "seed": 1, "out": "run"})" "\n");
+  const CommandResult b = Dexplan("batch " + Quote(dir.path() / "m.jsonl"));
+  ASSERT_EQ(b.status, 0) << b.output;
+  const auto lines = JsonLines(b.output);
+  ASSERT_EQ(lines.size(), 1u) << b.output;
+  EXPECT_EQ(lines[0]["status"], "invalid_input") << b.output;
+  EXPECT_FALSE(fs::exists(runs / "output.csv"));
+  EXPECT_TRUE(fs::is_regular_file(runs / "result.json"));
+}
+
 }  // namespace

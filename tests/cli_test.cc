@@ -152,6 +152,124 @@ TEST_F(PlanCommand, AnErrorInTheLastPluginMeansNothingRan) {
   EXPECT_EQ(r.output.find("robot "), std::string::npos) << "a partial report was printed:\n" << r.output;
 }
 
+// A dry run checks everything planning would before its search: files the world reads, and the poses against
+// the environment. Each problem is exit 2 at its file and line, in the dry run as in the plan.
+TEST_F(PlanCommand, ADryRunChecksWhatPlanningWould) {
+  std::string text = Task();
+  text.replace(text.find("start: [0, 0, 2,"), 16, "start: [0, 0, 1.75,");
+  const std::string inside = Write("inside.yaml", text);
+  for (const std::string& how : {std::string("plan --dry-run "), std::string("plan --time-budget 1 ")}) {
+    const CommandResult r = Dexplan(how + inside);
+    EXPECT_EQ(r.status, 2) << how << r.output;
+    EXPECT_NE(r.output.find(inside + ":9:8: 'start': at the start pose the object penetrates the environment by 0.25,"),
+              std::string::npos)
+        << how << r.output;
+  }
+  Write("points.csv", "0.5,0,0,-1,0,0\n-0.5,0,0,1,0,0\n1e6,0,0,-1,0,0\n");
+  text = Task();
+  text.replace(text.find("surface_points: 80}"), 19, "surface_points: 80, surface_points_file: points.csv}");
+  const CommandResult r = Dexplan("plan --dry-run " + Write("csv.yaml", text));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find((dir_ / "points.csv").string() + ":3: the point (1e+06, 0, 0) is 1e+06 outside the object's surface"),
+            std::string::npos)
+      << r.output;
+}
+
+TEST_F(PlanCommand, HostileYamlIsAnInputErrorNotACrash) {
+  std::string text = Task();
+  text.replace(text.find("goal: [0, -4, 4, 0, 0, 0, 1]"), 28, "goal: &g [1, *g]");
+  CommandResult r = Dexplan("plan --dry-run " + Write("alias.yaml", text));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find(":10:14: the alias *g is used inside its own anchor"), std::string::npos) << r.output;
+  r = Dexplan("plan --dry-run " + Write("two.yaml", Task() + "---\nobject: {}\n"));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find(":12:1: a second YAML document starts here"), std::string::npos) << r.output;
+  std::string cr = Task();
+  for (char& c : cr) c = c == '\n' ? '\r' : c;
+  r = Dexplan("plan --dry-run " + Write("cr.yaml", cr));
+  EXPECT_EQ(r.status, 0) << r.output;
+}
+
+TEST_F(PlanCommand, SeedsAndBudgetsAreReadStrictly) {
+  const std::string task = Write("task.yaml", Task());
+  auto error = [&](const std::string& options) {
+    const CommandResult r = Dexplan("plan " + task + " " + options);
+    EXPECT_EQ(r.status, 2) << options << "\n" << r.output;
+    return r.output;
+  };
+  EXPECT_EQ(error("--seed -1"),
+            "dexplan: input error: --seed '-1' is not a seed; give a whole number from 0 to 18446744073709551615\n");
+  EXPECT_EQ(error("--seed 99999999999999999999"),
+            "dexplan: input error: --seed 99999999999999999999 is too large for a seed; give a whole number from 0 to "
+            "18446744073709551615\n");
+  EXPECT_EQ(error("--seed ''").rfind("dexplan: input error: --seed is empty: give it a value, or leave --seed out for "
+                                     "its default",
+                                     0),
+            0u);
+  EXPECT_NE(error("--time-budget ''").find("--time-budget is empty"), std::string::npos);
+  EXPECT_EQ(error("--time-budget nan"),
+            "dexplan: input error: --time-budget 'nan' is not a number of seconds; give seconds in [0.001, 1e+06]\n");
+  EXPECT_EQ(error("--time-budget 0"), "dexplan: input error: --time-budget 0 is out of range; give seconds in [0.001, "
+                                      "1e+06]\n");
+  EXPECT_NE(error("--out ''").find("--out is empty"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir_ / "task.plan"));
+}
+
+TEST_F(PlanCommand, AnOutputFolderThatCannotBeIsNamedBeforeTheSearch) {
+  const std::string task = Write("task.yaml", Task());
+  const std::string file = Write("a_file", "x");
+  const std::string advice = "; give --out a folder you can write into (it is created if needed)\n";
+  CommandResult r = Dexplan("plan " + task + " -q --out " + file);
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("dexplan: input error: " + file + " is a file, not a folder" + advice), std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("search "), std::string::npos) << "it searched first:\n" << r.output;
+  r = Dexplan("plan " + task + " -q --out /dev/null/x");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("input error: /dev/null is not a folder, so /dev/null/x cannot be made in it" + advice),
+            std::string::npos)
+      << r.output;
+  r = Dexplan("plan " + task + " -q --out /proc/dexplan_out");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("input error: /proc/dexplan_out is in a kernel file system"), std::string::npos) << r.output;
+  r = Dexplan("plan " + task + " -q --out " + (dir_ / std::string(300, 'n')).string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("is 300 bytes long, more than the 255 a file name may have"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("internal error"), std::string::npos) << r.output;
+}
+
+TEST_F(PlanCommand, VerifyAndViewNameTheFieldAndLineOfABadPlan) {
+  const std::string plan = Write("plan.json", "{\n \"format\": \"dexplan-plan\",\n \"format_version\": 1,\n"
+                                              " \"task_file\": \"task.yaml\",\n \"seed\": 1,\n \"plugins\": [],\n"
+                                              " \"found\": true,\n \"num_fingers\": -1,\n \"steps\": []\n}\n");
+  const std::string expected = "dexplan: input error: " + plan + ":8:17: num_fingers = -1 is out of range: it must be "
+                               "a whole number in [0, 1024]; plan the task again for a new plan.json, or correct this "
+                               "field\n";
+  CommandResult r = Dexplan("verify " + plan);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, expected);
+  r = Dexplan("view " + plan);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_TRUE(r.output == expected || r.output.find("built without the viewer") != std::string::npos) << r.output;
+
+  const std::string broken = Write("broken.json", "{\"format\": \"dexplan-plan\",\n \"seed\": [1, 2,]}\n");
+  r = Dexplan("verify " + broken);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output.rfind("dexplan: input error: " + broken + ":2:16: not valid JSON: syntax error", 0), 0u)
+      << r.output;
+  EXPECT_EQ(r.output.find("json.exception"), std::string::npos) << r.output;
+}
+
+TEST_F(PlanCommand, AFolderGivenToVerifyIsAnInputError) {
+  const CommandResult r = Dexplan("verify " + dir_.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, "dexplan: input error: " + dir_.string() + " is a folder, not a plan; give its plan.json\n");
+  const CommandResult empty = Dexplan("verify ''");
+  EXPECT_EQ(empty.status, 2);
+  EXPECT_EQ(empty.output, "dexplan: input error: the plan argument of dexplan verify is empty: give the plan.json to "
+                          "check\n");
+}
+
 TEST(PlanCommandInput, AMissingFileIsInvalidInput) {
   const CommandResult r = Dexplan("plan /nonexistent/task.yaml");
   EXPECT_EQ(r.status, 2);

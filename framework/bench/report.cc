@@ -246,9 +246,7 @@ json ReportJson(const std::vector<RunRecord>& ours, const std::vector<RunRecord>
 
 void WriteReport(const std::vector<RunRecord>& records, const std::vector<RunRecord>* compare,
                  const std::string& folder, const std::string& title) {
-  std::error_code ec;
-  fs::create_directories(folder, ec);
-  if (ec) throw InputError("cannot create the report folder " + folder + ": " + ec.message());
+  CreateOutputFolder(folder, "give --out a folder you can write into for the report");
   const fs::path dir(folder);
   WriteFileAtomically((dir / "report.md").string(), ReportMarkdown(records, compare, title) + RunLinks(records, folder));
   // Names that are not UTF-8 (from hand-made records) are replaced rather than failing the whole report.

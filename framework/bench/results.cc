@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "dexplan/plan/plan_json.h"
 #include "dexplan/sdk/errors.h"
 
 namespace dexplan::bench {
@@ -97,13 +98,6 @@ std::uint64_t RequiredSeed(const json& j, const std::string& where) {
   return static_cast<std::uint64_t>(x);
 }
 
-// nlohmann's messages start with "[json.exception.parse_error.101] ", which says nothing to a user.
-std::string ParseProblem(const json::parse_error& e) {
-  const std::string what = e.what();
-  const auto end = what.find("] ");
-  return end == std::string::npos ? what : what.substr(end + 2);
-}
-
 std::string ReadText(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError("cannot read " + file.string() + ": " + std::strerror(errno));
@@ -123,29 +117,14 @@ void ReadJsonLines(const std::string& path, std::vector<RunRecord>& records) {
   for (int number = 1; std::getline(in, line); ++number) {
     if (IsBlank(line)) continue;
     const std::string where = path + ":" + std::to_string(number);
-    json j;
-    try {
-      j = json::parse(line);
-    } catch (const json::parse_error& e) {
-      throw InputError(where + ": not valid JSON (" + ParseProblem(e) +
-                       "); expected one run record (a JSON object) per line");
-    }
+    const json j = ParseJsonText(line, path, "expected one run record (a JSON object) per line", number);
     records.push_back(RunRecordFromJson(j, where));
   }
 }
 
 RunRecord ReadResultFile(const fs::path& file) {
   const std::string text = ReadText(file);
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    // e.byte is one past the offending character; the line it is on makes the message point at it.
-    const std::size_t upto = std::min(text.size(), e.byte > 0 ? e.byte - 1 : 0);
-    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(upto), '\n');
-    throw InputError(file.string() + ":" + std::to_string(line) + ": not valid JSON (" + ParseProblem(e) +
-                     "); expected one run record as a JSON object");
-  }
+  const json j = ParseJsonText(text, file.string(), "expected one run record as a JSON object");
   // A result.json is one record, so its fields are not on lines of their own: the file names it.
   return RunRecordFromJson(j, file.string());
 }

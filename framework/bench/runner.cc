@@ -56,8 +56,10 @@ RunRecord RecordOf(const Problem& p) {
   return r;
 }
 
+const char* const kOtherOut = "give the problem another 'out' in its manifest line";
+
 void Store(const RunRecord& r) {
-  fs::create_directories(r.out);
+  CreateOutputFolder(r.out, kOtherOut);
   WriteFileAtomically(ResultFile(r.out), RunRecordLine(r) + "\n");
 }
 
@@ -82,19 +84,20 @@ RunRecord RunProblemInProcess(const Problem& problem) {
     r.plugins = described;
     const PlanningSetup setup = PlanningSetup::Build(task, plugins);
     const Plan plan = setup.MakePlan(task);
+    PlanningSetup::MoreFiles page;
+#if DEXPLAN_HAVE_VIEWER
+    page = [&setup](const Plan& p) { return std::vector<OutputFile>{PlanHtmlFile(p, setup.world())}; };
+#endif
     r.total_time_s = plan.stats.total_time_s;
     if (!plan.found) {
       r.status = RunStatus::kNoPlan;
       r.exit_code = 1;
       r.message = "no plan within the budget";
-    } else if (const PlanningSetup::Written written = setup.VerifyAndWrite(plan, problem.out); !written.ok) {
+    } else if (const PlanningSetup::Written written = setup.VerifyAndWrite(plan, problem.out, page); !written.ok) {
       r.status = RunStatus::kPluginError;
       r.exit_code = 3;
       r.message = "the plan found fails verification (" + written.report.Summary(3) + "); kept as rejected-plan.json";
     } else {
-#if DEXPLAN_HAVE_VIEWER
-      WritePlanHtml(plan, setup.world(), (std::filesystem::path(problem.out) / "plan.html").string());
-#endif
       r.status = RunStatus::kFound;
       r.exit_code = 0;
       r.time_to_first_plan_s = plan.stats.time_to_first_plan_s;
@@ -148,6 +151,8 @@ std::vector<RunRecord> RunProblemsIsolated(const std::string& manifest, const st
                                                             : options.executable;
   const int jobs = options.jobs > 0 ? options.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   std::vector<RunRecord> records(indices.size());
+  // Every run's folder can be made before any worker starts: a bad one fails the whole run now, not half way.
+  for (const std::size_t k : indices) CheckOutputFolder(problems[k].out, kOtherOut);
 
   struct Worker {
     std::size_t slot;  // into indices / records
@@ -165,8 +170,9 @@ std::vector<RunRecord> RunProblemsIsolated(const std::string& manifest, const st
 
   auto start = [&](std::size_t slot) {
     const Problem& p = problems[indices[slot]];
-    fs::create_directories(p.out);
-    fs::remove(ResultFile(p));
+    CreateOutputFolder(p.out, kOtherOut);
+    std::error_code ec;
+    fs::remove(ResultFile(p), ec);
     const std::string log = (fs::path(p.out) / "log.txt").string();
     const std::string index = std::to_string(indices[slot]);
     std::vector<std::string> args = {executable, "batch", manifest, "--index", index, "--in-process"};

@@ -1,7 +1,10 @@
 #include "dexplan/bench/suite.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -61,6 +64,50 @@ Pose ReadPoseValue(const MapReader& r, const std::string& key) {
   return Pose::FromVector(v);
 }
 
+constexpr std::size_t kMaxNameLength = 128;
+constexpr std::size_t kMaxIdLength = 255;
+constexpr const char* kNameRule =
+    "letters, digits, '.', '_' and '-', not starting with '.', at most 128 characters";
+
+// Why `name` cannot be one file name of a run's folder ("" when it can): names become folders under the output
+// folder only when they are one path component of a safe character set, so that none reaches outside it.
+std::string NameProblem(const std::string& name) {
+  if (name.empty()) return "it is empty";
+  if (name.size() > kMaxNameLength) return "it is " + std::to_string(name.size()) + " characters long";
+  if (name.front() == '.') return "it starts with '.'";
+  for (const char c : name) {
+    const bool safe = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
+                      c == '_' || c == '-';
+    if (safe) continue;
+    if (c == '/') return "it holds '/'";
+    if (c >= ' ' && c < 127) return std::string("it holds '") + c + "'";
+    char code[8];
+    std::snprintf(code, sizeof(code), "\\x%02x", static_cast<unsigned>(static_cast<unsigned char>(c)));
+    return std::string("it holds the byte ") + code;
+  }
+  return std::string();
+}
+
+// An id names the run's folder runs/<id> by default: names (as NameProblem) separated by '/'.
+std::string IdProblem(const std::string& id) {
+  if (id.size() > kMaxIdLength) return "it is " + std::to_string(id.size()) + " characters long, more than 255";
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t slash = id.find('/', begin);
+    const std::string part = id.substr(begin, slash == std::string::npos ? std::string::npos : slash - begin);
+    const std::string problem = NameProblem(part);
+    if (!problem.empty()) return id.find('/') == std::string::npos ? problem : "its part '" + part + "': " + problem;
+    if (slash == std::string::npos) return std::string();
+    begin = slash + 1;
+  }
+}
+
+// Whether `path` is `folder` or inside it (both absolute and normal).
+bool IsInside(const fs::path& path, const fs::path& folder) {
+  const fs::path rel = path.lexically_relative(folder);
+  return !rel.empty() && *rel.begin() != ".." && !rel.is_absolute();
+}
+
 json PoseJson(const Pose& p) {
   const auto v = p.ToVector();
   return json(std::vector<double>(v.data(), v.data() + v.size()));
@@ -103,11 +150,22 @@ json ProblemToJson(const Problem& p, const std::string& manifest_folder) {
 }
 
 std::vector<Problem> ReadManifest(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) {
+    const bool inside = fs::is_regular_file(fs::path(path) / "manifest.jsonl", ec);
+    throw InputError(path + " is a folder, not a manifest; give the manifest file (JSONL, one problem per line)" +
+                     (inside ? ", such as " + (fs::path(path) / "manifest.jsonl").string() : std::string()));
+  }
   std::ifstream in(path);
-  if (!in) throw InputError("cannot read the manifest " + path + "; give a JSONL file with one problem per line");
-  const std::string folder = fs::absolute(fs::path(path)).parent_path().string();
+  if (!in) {
+    throw InputError("cannot read the manifest " + path + " (" + std::strerror(errno) +
+                     "); give a JSONL file with one problem per line");
+  }
+  const std::string folder = fs::absolute(fs::path(path)).lexically_normal().parent_path().string();
+  const fs::path runs = fs::path(folder) / "runs";
   std::vector<Problem> problems;
   std::set<std::string> ids;
+  std::map<std::string, int> outs;  // each problem's folder, and the line that names it
   std::string line;
   int number = 0;
   while (std::getline(in, line)) {
@@ -128,16 +186,51 @@ std::vector<Problem> ReadManifest(const std::string& path) {
                                                                          : fs::path(p.task).stem().string();
     p.group = r.String("group", stem);
     p.id = r.String("id", p.group + "/" + std::to_string(p.seed));
+    if (const std::string problem = IdProblem(p.id); !problem.empty()) {
+      const bool written = r.Has("id");
+      throw ConfigError(written ? r.Required("id").location() : root.location(),
+                        std::string(written ? "the id '" : "the default id '") + p.id + "'" +
+                            (written ? "" : " (<group>/<seed>)") + " cannot be a run's name (" + problem +
+                            "); an id is names separated by '/', each of " + kNameRule +
+                            (written ? "" : "; give the line an 'id'"));
+    }
     ReadOverrides(r, p);
     if (r.Has("set_file")) {
       p.set_file = Absolute(r.RequiredString("set_file"), folder);
       Relocate(p.set, p.set_file);
     }
-    p.out = Absolute(r.String("out", "runs/" + p.id), folder);
+    if (r.Has("out")) {
+      // A folder the line chooses, anywhere (an absolute path, or relative to the manifest), but one of its own.
+      const std::string written = r.RequiredString("out");
+      const SourceLocation at = r.Required("out").location();
+      if (written.empty()) {
+        throw ConfigError(at, "'out' is empty; give the folder for the run's files, or leave 'out' out for runs/<id>");
+      }
+      p.out = Absolute(written, folder);
+      if (IsInside(fs::path(folder), fs::path(p.out))) {
+        throw ConfigError(at, "'out' " + written + " is the manifest's folder or holds it (" + p.out +
+                                  "); give every problem a folder of its own, e.g. runs/<id>");
+      }
+    } else {
+      p.out = (runs / p.id).lexically_normal().string();
+      if (!IsInside(fs::path(p.out), runs) || fs::path(p.out) == runs) {
+        throw ConfigError(root.location(), "the run's folder " + p.out + " is not inside " + runs.string() +
+                                               "; give the line an 'id' of " + kNameRule);
+      }
+    }
     if (!ids.insert(p.id).second) {
       throw InputError(where + ": the id '" + p.id + "' is used twice; every problem needs its own id (and out)");
     }
+    if (const auto [it, fresh] = outs.emplace(p.out, number); !fresh) {
+      throw InputError(where + ": the run's folder " + p.out + " is line " + std::to_string(it->second) +
+                       "'s too; every problem needs a folder ('out') of its own");
+    }
     problems.push_back(std::move(p));
+  }
+  if (in.bad()) throw InputError("cannot read the manifest " + path + " (" + std::strerror(errno) + ")");
+  if (problems.empty()) {
+    throw InputError("the manifest " + path + " holds no problems (only blank lines and # comments); give one "
+                     "JSON problem per line, e.g. {\"task\": \"task.yaml\", \"seed\": 1}");
   }
   return problems;
 }
@@ -205,6 +298,17 @@ void ReadSuite(const std::string& file, std::vector<Entry>& entries, std::vector
                                : tp.filename() == "setup.yaml" ? tp.parent_path().filename().string()
                                                                : tp.stem().string();
       e.base.group = t.String("name", stem);
+      if (const std::string problem = NameProblem(e.base.group); !problem.empty()) {
+        // The name is the folder of the task's runs, <out>/runs/<name>/<seed>.
+        if (t.Has("name")) {
+          throw ConfigError(t.Required("name").location(), "the name '" + e.base.group +
+                                                               "' cannot name the folder of the task's runs (" +
+                                                               problem + "); give a name of " + kNameRule);
+        }
+        throw ConfigError(t.Required("task").location(),
+                          "the task's name '" + e.base.group + "' (from its file name) cannot name the folder of its "
+                          "runs (" + problem + "); give the task a 'name' of " + kNameRule);
+      }
       e.seeds = static_cast<int>(t.Integer("seeds", default_seeds, 1, 1e6));
       e.first_seed = static_cast<std::uint64_t>(t.Integer("first_seed", static_cast<double>(default_first), 0, 9.007e15));
       e.base.time_budget_s = default_budget;
@@ -236,7 +340,9 @@ std::vector<Problem> ExpandSuite(const std::string& suite_file, const std::strin
   std::vector<std::string> stack;
   ReadSuite(suite_file, entries, stack);
   if (entries.empty()) throw InputError("the suite " + suite_file + " lists no tasks; add 'tasks: [{task: file}]'");
+  if (out_folder.empty()) throw InputError("the bench's output folder is an empty path; give --out a folder");
   const std::string out = fs::absolute(out_folder).lexically_normal().string();
+  const fs::path runs = fs::path(out) / "runs";
   std::vector<Problem> problems;
   for (const Entry& e : entries) {
     // The goal threshold as an angle needs the task's rotation weight, random orientations its start and goal.
@@ -247,7 +353,10 @@ std::vector<Problem> ExpandSuite(const std::string& suite_file, const std::strin
       Problem p = e.base;
       p.seed = e.first_seed + static_cast<std::uint64_t>(k);
       p.id = p.group + "/" + std::to_string(p.seed);
-      p.out = (fs::path(out) / "runs" / p.group / std::to_string(p.seed)).string();
+      p.out = (runs / p.group / std::to_string(p.seed)).string();
+      if (!IsInside(fs::path(p.out).lexically_normal(), runs)) {  // the name was checked: never, but checked again
+        throw InputError("the run's folder " + p.out + " is not inside " + runs.string() + "; rename the task");
+      }
       if (options.time_budget_s) p.time_budget_s = options.time_budget_s;
       if (options.timeout_s) p.timeout_s = *options.timeout_s;
       if (e.goal_threshold_deg) {

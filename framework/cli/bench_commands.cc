@@ -63,6 +63,22 @@ void PrintCounts(const std::vector<RunRecord>& records, std::ostream& out) {
   out << "\n";
 }
 
+// Where --write-manifest writes: a file (not a folder) in a folder that exists.
+void CheckManifestPath(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) {
+    throw InputError("--write-manifest " + path + " is a folder; give the manifest's file name, e.g. " +
+                     (fs::path(path) / "manifest.jsonl").string());
+  }
+  const fs::path folder = fs::absolute(fs::path(path), ec).parent_path();
+  const std::string problem = OutputFolderProblem(folder.string());
+  if (!problem.empty() || !fs::is_directory(folder, ec)) {
+    throw InputError("--write-manifest " + path + ": " +
+                     (problem.empty() ? "the folder " + folder.string() + " does not exist" : problem) +
+                     "; give a file in a folder you can write into");
+  }
+}
+
 }  // namespace
 
 int RunBatch(const BatchOptions& options) {
@@ -117,6 +133,10 @@ int RunBench(const BenchOptions& options) {
   }
   const std::string name = fs::path(options.suite).stem().string();
   const std::string out = options.out.empty() ? name + ".bench" : options.out;
+  // Every option is checked before anything is written.
+  const char* const kWritableOut = "give --out a folder you can write into (it is created if needed)";
+  if (options.write_manifest.empty()) CheckOutputFolder(out, kWritableOut);
+  if (!options.write_manifest.empty()) CheckManifestPath(options.write_manifest);
   ExpandOptions expand;
   expand.seeds = options.seeds;
   expand.time_budget_s = options.time_budget_s;
@@ -141,7 +161,7 @@ int RunBench(const BenchOptions& options) {
                              "options); give another --out, or delete the folder to start again");
     }
   } else {
-    fs::create_directories(out);
+    CreateOutputFolder(out, kWritableOut);
     WriteManifest(manifest, problems);
   }
   problems = ReadManifest(manifest);

@@ -215,12 +215,7 @@ int RunPlan(const PlanOptions& options) {
   std::vector<std::string> notes;
   TaskSpec task = LoadTaskSource(options.task, Config(), &notes);
   if (options.seed) task.search.seed = *options.seed;
-  if (options.time_budget_s) {
-    if (!(*options.time_budget_s >= 0.001 && *options.time_budget_s <= 1e6)) {
-      throw InputError("--time-budget " + NumberText(*options.time_budget_s) + " is out of range; give seconds in [0.001, 1e6]");
-    }
-    task.search.time_budget_s = *options.time_budget_s;
-  }
+  if (options.time_budget_s) task.search.time_budget_s = *options.time_budget_s;  // checked by main.cc
   const TaskPlugins plugins = CreateTaskPlugins(task);
   for (const auto& w : plugins.host->warnings()) std::cerr << "dexplan: warning: " << w << "\n";
 
@@ -233,6 +228,9 @@ int RunPlan(const PlanOptions& options) {
 
   const PlanningSetup setup = PlanningSetup::Build(task, plugins);
   const std::string out = options.out.empty() ? DefaultOutputFolder(options.task) : options.out;
+  // Before the search, so that a folder the plan cannot be written into fails now, not after the budget.
+  CheckOutputFolder(out, options.out.empty() ? "give --out a folder you can write into"
+                                             : "give --out a folder you can write into (it is created if needed)");
   std::cout << "dexplan " << DEXPLAN_VERSION << ": planning " << task.file << "\n"
             << "  object " << DescribeGeometry(task.world.object.geometry) << " with " << setup.world().ObjectSurfacePoints().size()
             << " surface points; robot " << plugins.robot->plugin_id() << " (" << plugins.robot->NumFingers()
@@ -264,7 +262,11 @@ int RunPlan(const PlanOptions& options) {
               << " s; try a larger --time-budget, another --seed, or check that the goal is reachable\n";
     return 1;
   }
-  const PlanningSetup::Written written = setup.VerifyAndWrite(plan, out);
+  PlanningSetup::MoreFiles page;
+#if DEXPLAN_HAVE_VIEWER
+  page = [&setup](const Plan& p) { return std::vector<OutputFile>{PlanHtmlFile(p, setup.world())}; };
+#endif
+  const PlanningSetup::Written written = setup.VerifyAndWrite(plan, out, page);
   const VerifyReport& report = written.report;
   if (!written.ok) {
     std::cout << "result       the plan found fails verification (" << report.Summary(5)
@@ -283,7 +285,6 @@ int RunPlan(const PlanOptions& options) {
   std::vector<std::string> files = {"plan.json", "output.csv"};
   if (!plan.execution.empty()) files.push_back("execution.csv");
 #if DEXPLAN_HAVE_VIEWER
-  WritePlanHtml(plan, setup.world(), (fs::path(out) / "plan.html").string());
   files.push_back("plan.html");
 #endif
   std::cout << "written      ";

@@ -1,8 +1,11 @@
 // dexplan: plans dexterous manipulation by hierarchical contact exploration.
+#include <filesystem>
 #include <iostream>
+#include <limits>
 
 #include <CLI/CLI.hpp>
 
+#include "arguments.h"
 #include "commands.h"
 #include "dexplan/sdk/errors.h"
 #include "dexplan/sdk/version.h"
@@ -21,8 +24,10 @@ int main(int argc, char** argv) {
   auto* plan_cmd = app.add_subcommand("plan", "Load and check a task file and its plugins, and plan");
   plan_cmd->add_option("task", plan.task, "The task file (.yaml), or a task folder of the original planner")->required();
   plan_cmd->add_flag("--dry-run", plan.dry_run, "Only load and check the task and its plugins, and report what would run");
-  plan_cmd->add_option("--seed", plan.seed, "The random seed (default: the task's search.seed)");
-  plan_cmd->add_option("--time-budget", plan.time_budget_s, "Seconds to search (default: the task's search.time_budget_s)");
+  std::string plan_seed, plan_budget;
+  auto* plan_seed_opt = plan_cmd->add_option("--seed", plan_seed, "The random seed (default: the task's search.seed)");
+  auto* plan_budget_opt =
+      plan_cmd->add_option("--time-budget", plan_budget, "Seconds to search (default: the task's search.time_budget_s)");
   plan_cmd->add_option("-o,--out", plan.out, "Folder for plan.json and output.csv (default: <task name>.plan beside the task)");
   plan_cmd->add_flag("-q,--quiet", plan.quiet, "No progress line");
 
@@ -43,11 +48,15 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("suite", bench.suite, "The suite file (.yaml), e.g. configs/suites/env.yaml");
   bench_cmd->add_option("--report", bench.report,
                         "Report on these results instead (results.jsonl files or folders of result.json files)");
-  bench_cmd->add_option("--seeds", bench.seeds, "Seeds per task (default: the suite's)")->check(CLI::PositiveNumber);
-  bench_cmd->add_option("-j,--jobs", bench.jobs, "Worker processes at once (default: the number of cores)")
-      ->check(CLI::NonNegativeNumber);
-  bench_cmd->add_option("--time-budget", bench.time_budget_s, "Every run's search budget in seconds (default: each task's)");
-  bench_cmd->add_option("--timeout", bench.timeout_s, "Kill a run still going after this many seconds (default: 3 x budget + 30, at least 60)");
+  std::string bench_seeds, bench_jobs;
+  auto* bench_seeds_opt = bench_cmd->add_option("--seeds", bench_seeds, "Seeds per task (default: the suite's)");
+  auto* bench_jobs_opt =
+      bench_cmd->add_option("-j,--jobs", bench_jobs, "Worker processes at once (default: the number of cores)");
+  std::string bench_budget, bench_timeout;
+  auto* bench_budget_opt =
+      bench_cmd->add_option("--time-budget", bench_budget, "Every run's search budget in seconds (default: each task's)");
+  auto* bench_timeout_opt = bench_cmd->add_option(
+      "--timeout", bench_timeout, "Kill a run still going after this many seconds (default: 3 x budget + 30, at least 60)");
   bench_cmd->add_option("-o,--out", bench.out, "Output folder (default: <suite name>.bench here; an existing one is resumed)");
   bench_cmd->add_option("--compare", bench.compare, "Put these results (JSONL or folder) side by side with ours");
   bench_cmd->add_option("--write-manifest", bench.write_manifest,
@@ -57,8 +66,11 @@ int main(int argc, char** argv) {
   auto* batch_cmd = app.add_subcommand("batch", "Run problems of a manifest (JSONL), printing one JSON line each");
   batch_cmd->add_option("manifest", batch.manifest, "The manifest: one JSON problem per line")->required();
   auto* shard_opt = batch_cmd->add_option("--shard", batch.shard, "Run shard i of n (0 <= i < n): lines i, i+n, i+2n, ...");
-  batch_cmd->add_option("--index", batch.index, "Run only problem k (0-based, counting problem lines)")->excludes(shard_opt);
-  batch_cmd->add_option("-j,--jobs", batch.jobs, "Worker processes at once (default 1)")->check(CLI::PositiveNumber);
+  std::string batch_index, batch_jobs;
+  auto* batch_index_opt =
+      batch_cmd->add_option("--index", batch_index, "Run only problem k (0-based, counting problem lines)")
+          ->excludes(shard_opt);
+  auto* batch_jobs_opt = batch_cmd->add_option("-j,--jobs", batch_jobs, "Worker processes at once (default 1)");
   batch_cmd->add_flag("--rerun", batch.rerun, "Run problems again even when their result.json exists");
   batch_cmd->add_flag("--in-process", batch.in_process, "Run the problem in this process (what each worker does)")
       ->group("");
@@ -84,6 +96,21 @@ int main(int argc, char** argv) {
   }
 
   try {
+    dexplan::cli::CheckNoEmptyValues(app);
+    // Numbers read strictly here, before anything runs or is written.
+    using dexplan::cli::WholeArgument;
+    if (*plan_seed_opt) plan.seed = dexplan::cli::SeedArgument("--seed", plan_seed);
+    if (*bench_seeds_opt) bench.seeds = static_cast<int>(WholeArgument("--seeds", bench_seeds, 1, 1000000));
+    if (*bench_jobs_opt) bench.jobs = static_cast<int>(WholeArgument("--jobs", bench_jobs, 0, 4096));
+    if (*batch_jobs_opt) batch.jobs = static_cast<int>(WholeArgument("--jobs", batch_jobs, 1, 4096));
+    if (*batch_index_opt) {
+      batch.index = WholeArgument("--index", batch_index, 0, std::numeric_limits<std::size_t>::max());
+    }
+    if (*plan_budget_opt) plan.time_budget_s = dexplan::cli::SecondsArgument("--time-budget", plan_budget, 0.001, 1e6);
+    if (*bench_budget_opt) {
+      bench.time_budget_s = dexplan::cli::SecondsArgument("--time-budget", bench_budget, 0.001, 1e6);
+    }
+    if (*bench_timeout_opt) bench.timeout_s = dexplan::cli::SecondsArgument("--timeout", bench_timeout, 1.0, 1e7);
     if (*plugins_cmd) return dexplan::cli::RunPlugins(plugins);
     if (*plan_cmd) return dexplan::cli::RunPlan(plan);
     if (*verify_cmd) return dexplan::cli::RunVerify(verify);
@@ -95,6 +122,11 @@ int main(int argc, char** argv) {
   } catch (const dexplan::Error& e) {
     std::cerr << "dexplan: " << dexplan::ErrorKindName(e.kind()) << ": " << e.what() << "\n";
     return e.exit_code();
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A file or folder the system refused: the user's to fix (a path, its permissions, the disk).
+    std::cerr << "dexplan: input error: cannot use " << (e.path1().empty() ? std::string("a file") : e.path1().string())
+              << ": " << e.code().message() << "; check the path, its permissions and the disk\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "dexplan: internal error: " << e.what() << "\n"
               << "This is a bug in dexplan; please report it with the command and task file.\n";

@@ -1,26 +1,17 @@
 #include "dexplan/plan/plan_io.h"
 
-#include <filesystem>
-#include <system_error>
-
-#include "dexplan/sdk/errors.h"
-
 namespace dexplan {
 
-namespace fs = std::filesystem;
-
-void WritePlanFiles(const Plan& plan, const std::string& folder) {
-  std::error_code ec;
-  fs::create_directories(folder, ec);
-  if (ec) throw InputError("cannot create the output folder " + folder + ": " + ec.message());
-  WriteFileAtomically((fs::path(folder) / "plan.json").string(), PlanJsonText(plan));
-  WriteFileAtomically((fs::path(folder) / "output.csv").string(), OutputCsv(plan));
-  const fs::path execution = fs::path(folder) / "execution.csv";
+void WritePlanFiles(const Plan& plan, const std::string& folder, const std::vector<OutputFile>& more) {
+  std::vector<OutputFile> files = {{"plan.json", PlanJsonText(plan)}, {"output.csv", OutputCsv(plan)}};
+  std::vector<std::string> stale;
   if (!plan.execution.empty()) {
-    WriteFileAtomically(execution.string(), ExecutionCsv(plan));
+    files.push_back({"execution.csv", ExecutionCsv(plan)});
   } else {
-    fs::remove(execution, ec);  // a stale one from an earlier run with another robot
+    stale.push_back("execution.csv");  // a stale one from an earlier run with another robot
   }
+  files.insert(files.end(), more.begin(), more.end());
+  WriteFilesAtomically(folder, files, stale);
 }
 
 }  // namespace dexplan

@@ -81,16 +81,17 @@ VerifyReport PlanningSetup::Verify(const Plan& plan) const {
   return VerifyPlan(plan, *world_, checker_->object(), *plugins_->robot, *plugins_->mechanics, verify_options_);
 }
 
-PlanningSetup::Written PlanningSetup::VerifyAndWrite(const Plan& plan, const std::string& folder) const {
+PlanningSetup::Written PlanningSetup::VerifyAndWrite(const Plan& plan, const std::string& folder,
+                                                    const MoreFiles& more) const {
   Written w;
   w.report = Verify(plan);
   if (!w.report.ok) {
-    std::filesystem::create_directories(folder);
+    CreateOutputFolder(folder, "give another output folder");
     w.rejected_file = (std::filesystem::path(folder) / "rejected-plan.json").string();
     WriteFileAtomically(w.rejected_file, PlanJsonText(plan));
     return w;
   }
-  WritePlanFiles(plan, folder);
+  WritePlanFiles(plan, folder, more ? more(plan) : std::vector<OutputFile>{});
   w.ok = true;
   return w;
 }

@@ -99,10 +99,14 @@ std::string PlanHtml(const Plan& plan, const World& world, const std::string& ti
   return html;
 }
 
-void WritePlanHtml(const Plan& plan, const World& world, const std::string& path) {
+OutputFile PlanHtmlFile(const Plan& plan, const World& world) {
   const std::string title = plan.task_file.empty() ? std::string("plan")
                                                    : std::filesystem::path(plan.task_file).filename().string();
-  WriteFileAtomically(path, PlanHtml(plan, world, title));
+  return {"plan.html", PlanHtml(plan, world, title)};
+}
+
+void WritePlanHtml(const Plan& plan, const World& world, const std::string& path) {
+  WriteFileAtomically(path, PlanHtmlFile(plan, world).text);
 }
 
 }  // namespace dexplan

@@ -254,7 +254,8 @@ TEST_F(ResultFiles, MalformedLinesGiveFileAndLine) {
   const std::string good = RunRecordLine(FullRecord());
   const std::string bad_json = Write("bad.jsonl", good + "\n\n{\"id\": \"x\",\n" + good + "\n");
   const std::string error = ReadError(bad_json);
-  EXPECT_EQ(error.rfind(bad_json + ":3: not valid JSON", 0), 0u) << error;
+  EXPECT_EQ(error.rfind(bad_json + ":3:12: not valid JSON: syntax error", 0), 0u) << error;
+  EXPECT_EQ(error.find("json.exception"), std::string::npos) << error;
 
   json j = Minimal();
   j["seed"] = -4;
@@ -263,7 +264,8 @@ TEST_F(ResultFiles, MalformedLinesGiveFileAndLine) {
 
   // Two records on one line are not one record.
   const std::string two = Write("two.jsonl", good + " " + good + "\n");
-  EXPECT_EQ(ReadError(two).rfind(two + ":1: not valid JSON", 0), 0u) << ReadError(two);
+  EXPECT_EQ(ReadError(two).rfind(two + ":1:" + std::to_string(good.size() + 2) + ": not valid JSON", 0), 0u)
+      << ReadError(two);
 }
 
 TEST_F(ResultFiles, ReadsEveryResultJsonBelowAFolderInPathOrder) {
@@ -290,7 +292,7 @@ TEST_F(ResultFiles, BadResultJsonIsNamed) {
   Write("a/result.json", RunRecordLine(FullRecord()) + "\n");
   const std::string bad = Write("b/result.json", "{\n  \"id\": \"b\",\n  \"group\": oops\n}\n");
   const std::string error = ReadError(dir_.string());
-  EXPECT_EQ(error.rfind(bad + ":3: not valid JSON", 0), 0u) << error;
+  EXPECT_EQ(error.rfind(bad + ":3:12: not valid JSON: syntax error", 0), 0u) << error;
 
   json j = Minimal();
   j.erase("task");

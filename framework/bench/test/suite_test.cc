@@ -155,6 +155,90 @@ TEST_F(SuiteTest, ManifestErrorsNameTheLine) {
   EXPECT_THROW(ReadManifest(typo), ConfigError);
 }
 
+// The message ReadManifest gives for a manifest of these lines, or "" when it reads.
+std::string ManifestError(const std::string& path) {
+  try {
+    ReadManifest(path);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return std::string();
+}
+
+TEST_F(SuiteTest, ManifestIdsAreNamesThatStayInRuns) {
+  const std::string task = "\"task\": \"" + kConfigs + "/pushing.yaml\"";
+  fs::create_directories(dir_ / "a" / "b");
+  auto line = [&](const std::string& fields) {
+    const std::string m = (dir_ / "a" / "b" / "m.jsonl").string();
+    std::ofstream(m) << "# one problem\n{" + task + ", " + fields + "}\n";
+    return ManifestError(m);
+  };
+  const std::string m = (dir_ / "a" / "b" / "m.jsonl").string();
+  std::string error = line("\"id\": \"../../escape\"");
+  EXPECT_EQ(error.rfind(m + ":2:", 0), 0u) << error;
+  EXPECT_NE(error.find("the id '../../escape' cannot be a run's name (its part '..': it starts with '.')"),
+            std::string::npos)
+      << error;
+  EXPECT_NE(line("\"id\": \"\"").find("the id '' cannot be a run's name (it is empty)"), std::string::npos);
+  EXPECT_NE(line("\"id\": \"a b\"").find("(it holds ' ')"), std::string::npos);
+  EXPECT_NE(line("\"id\": \".hidden\"").find("(it starts with '.')"), std::string::npos);
+  EXPECT_NE(line("\"id\": \"/etc/x\"").find("(its part '': it is empty)"), std::string::npos);
+  EXPECT_NE(line("\"id\": \"" + std::string(129, 'x') + "\"").find("(it is 129 characters long)"), std::string::npos);
+  EXPECT_NE(line("\"group\": \"../up\"").find("the default id '../up/1' (<group>/<seed>) cannot be a run's name"),
+            std::string::npos);
+  EXPECT_NE(line("\"out\": \"\"").find("'out' is empty"), std::string::npos);
+  EXPECT_NE(line("\"out\": \"..\"").find("is the manifest's folder or holds it"), std::string::npos);
+  EXPECT_EQ(line("\"id\": \"pushing/3\""), "");
+  EXPECT_EQ(ReadManifest(m)[0].out, (dir_ / "a" / "b" / "runs" / "pushing" / "3").string());
+  // An 'out' of the line's own choosing may be anywhere, but not shared.
+  EXPECT_EQ(line("\"out\": \"../../elsewhere\""), "");
+  EXPECT_EQ(ReadManifest(m)[0].out, (dir_ / "elsewhere").string());
+  const std::string twice = Write("twice.jsonl", "{" + task + ", \"id\": \"a\", \"out\": \"x\"}\n{" + task +
+                                                     ", \"id\": \"b\", \"out\": \"x\"}\n");
+  EXPECT_NE(ManifestError(twice).find("twice.jsonl:2: the run's folder " + (dir_ / "x").string() + " is line 1's too"),
+            std::string::npos)
+      << ManifestError(twice);
+}
+
+TEST_F(SuiteTest, AManifestIsAFileWithProblems) {
+  fs::create_directories(dir_ / "runs");
+  std::ofstream(dir_ / "runs" / "manifest.jsonl") << "\n";
+  const std::string folder = (dir_ / "runs").string();
+  EXPECT_EQ(ManifestError(folder), folder + " is a folder, not a manifest; give the manifest file (JSONL, one "
+                                            "problem per line), such as " + folder + "/manifest.jsonl");
+  const std::string empty = Write("empty.jsonl", "# nothing\n\n");
+  EXPECT_NE(ManifestError(empty).find("holds no problems"), std::string::npos) << ManifestError(empty);
+}
+
+TEST_F(SuiteTest, SuiteTaskNamesAreOneSafeName) {
+  const std::string escape = Write("escape.yaml", "tasks:\n  - {task: " + kConfigs + "/pushing.yaml, name: ../../escape}\n");
+  try {
+    ExpandSuite(escape, (dir_ / "out").string());
+    FAIL() << "a name with '/' expanded";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.location().line, 2) << e.what();
+    EXPECT_NE(std::string(e.what()).find("the name '../../escape' cannot name the folder of the task's runs (it "
+                                         "starts with '.')"),
+              std::string::npos)
+        << e.what();
+  }
+  fs::create_directories(dir_ / "my tasks");
+  fs::copy_file(kConfigs + "/pushing.yaml", dir_ / "my tasks" / "push it.yaml");
+  const std::string spaced = Write("spaced.yaml", "tasks:\n  - task: my tasks/push it.yaml\n");
+  try {
+    ExpandSuite(spaced, (dir_ / "out").string());
+    FAIL() << "a name with a space expanded";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("the task's name 'push it' (from its file name)"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("give the task a 'name'"), std::string::npos) << e.what();
+  }
+  const std::string named = Write("named.yaml", "tasks:\n  - {task: my tasks/push it.yaml, name: push_it, seeds: 1}\n");
+  const auto problems = ExpandSuite(named, (dir_ / "out").string());
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].out, (dir_ / "out" / "runs" / "push_it" / "1").string());
+}
+
 TEST(ShardIndices, SplitsEveryNth) {
   EXPECT_EQ(ShardIndices(7, "0/3"), (std::vector<std::size_t>{0, 3, 6}));
   EXPECT_EQ(ShardIndices(7, "2/3"), (std::vector<std::size_t>{2, 5}));

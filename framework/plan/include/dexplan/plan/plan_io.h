@@ -1,9 +1,10 @@
 #pragma once
 /// @file
 /// Writing and reading plans: plan.json (plan_json.h), output.csv and execution.csv (plan_csv.h), each written
-/// whole or not at all (atomic_file.h), and all of them into one folder.
+/// whole or not at all (atomic_file.h), and all of them into one folder as one set.
 
 #include <string>
+#include <vector>
 
 #include "dexplan/plan/atomic_file.h"
 #include "dexplan/plan/plan.h"
@@ -12,7 +13,9 @@
 
 namespace dexplan {
 
-/// Writes plan.json, output.csv and (robots with a joint export) execution.csv into `folder` (created if needed).
-void WritePlanFiles(const Plan& plan, const std::string& folder);
+/// Writes plan.json, output.csv, (robots with a joint export) execution.csv and the files in `more` (the page,
+/// plan.html, where the viewer is built) into `folder` (created if needed), as one set: all of them or none
+/// (WriteFilesAtomically). @throws InputError naming the file or folder that cannot be written.
+void WritePlanFiles(const Plan& plan, const std::string& folder, const std::vector<OutputFile>& more = {});
 
 }  // namespace dexplan

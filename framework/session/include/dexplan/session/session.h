@@ -5,11 +5,13 @@
 /// verification). The world is built from the task's seed, so that a plan and its verification see the same
 /// surface points.
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "dexplan/config/task_file.h"
+#include "dexplan/plan/atomic_file.h"
 #include "dexplan/plan/plan.h"
 #include "dexplan/plan/verify.h"
 #include "dexplan/search/planner.h"
@@ -43,11 +45,13 @@ class PlanningSetup {
     VerifyReport report;
     std::string rejected_file;  ///< when it failed verification: rejected-plan.json, where it was kept instead
   };
-  /// Verifies a found plan and writes its files (plan.json, output.csv, execution.csv: WritePlanFiles) into
-  /// `folder` (created if needed). A plan that fails its own verification is a planner bug: it is kept as
-  /// rejected-plan.json for the report, never written as the plan. The page (plan.html) is the caller's to write,
-  /// where the viewer is built (dexplan/viewer/view.h).
-  Written VerifyAndWrite(const Plan& plan, const std::string& folder) const;
+  /// Files a caller adds to a verified plan's set, made from the plan (the page, plan.html, where the viewer is
+  /// built: dexplan/viewer/view.h's PlanHtmlFile).
+  using MoreFiles = std::function<std::vector<OutputFile>(const Plan& plan)>;
+  /// Verifies a found plan and writes its files (plan.json, output.csv, execution.csv and those of `more`:
+  /// WritePlanFiles) into `folder` (created if needed), all of them or none. A plan that fails its own
+  /// verification is a planner bug: it is kept as rejected-plan.json for the report, never written as the plan.
+  Written VerifyAndWrite(const Plan& plan, const std::string& folder, const MoreFiles& more = {}) const;
 
  private:
   PlanningSetup() = default;

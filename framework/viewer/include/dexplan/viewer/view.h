@@ -8,6 +8,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "dexplan/plan/atomic_file.h"
 #include "dexplan/plan/plan.h"
 #include "dexplan/world/world.h"
 
@@ -21,7 +22,10 @@ nlohmann::json ViewData(const Plan& plan, const World& world, const std::string&
 /// The whole page.
 std::string PlanHtml(const Plan& plan, const World& world, const std::string& title);
 
-/// Writes PlanHtml to `path`, whole or not at all.
+/// The page as the file plan.html of a plan's set (WritePlanFiles), titled after the plan's task file.
+OutputFile PlanHtmlFile(const Plan& plan, const World& world);
+
+/// Writes PlanHtmlFile's page to `path`, whole or not at all.
 void WritePlanHtml(const Plan& plan, const World& world, const std::string& path);
 
 }  // namespace dexplan
