@@ -151,6 +151,7 @@ endif()
 # The conformance checker's own tests above (conformance.*) are unit tests; the others have their labels.
 dexplan_label_directory_tests(unit)
 
-# The fuzz targets' replays over their corpora and regressions (tests/fuzz/README.md).
+# The fuzz targets' replays over their corpora and regressions, and the malformed-input corpus (README.md in each).
 add_subdirectory(fuzz)
+add_subdirectory(malformed)
 add_subdirectory(soak)

@@ -6,8 +6,8 @@ tests' own (never from ../shared, which is not part of the repository).
 
 Deterministic. plan_json's seeds are plans made by dexplan itself: with --dexplan, configs/pushing.yaml and the
 malformed corpus's base task are planned (seed 1) and their plan.json files kept beside handwritten.json (every
-field a plan may have, written by hand); without it the plan_json seeds are left as they are. The fuzzers add what they find to a corpus folder of their own
-(tests/fuzz/README.md), not to these.
+field a plan may have, written by hand); without it the plan_json seeds are left as they are. The fuzzers add
+what they find to a corpus folder of their own (tests/fuzz/README.md), not to these.
 """
 
 import argparse

@@ -3,6 +3,7 @@
 /// The round trip the suite and manifest targets check: problems written to a manifest (as `dexplan bench` writes
 /// one) read back as the same problems.
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -11,11 +12,13 @@
 
 namespace dexplan::fuzz {
 
-/// Writes `problems` to the manifest `file` and reads it back; a failure, or problems with another id, seed, task
+/// Writes `problems` to the manifest `file` (making its folder) and reads it back; a failure, or problems with another id, seed, task
 /// or output folder, is a Finding of `target`.
 inline void CheckManifestRoundTrip(const char* target, const std::vector<bench::Problem>& problems,
                                    const std::string& file) {
   std::vector<bench::Problem> back;
+  std::error_code ec;
+  std::filesystem::create_directories(std::filesystem::path(file).parent_path(), ec);  // as dexplan bench does
   try {
     bench::WriteManifest(file, problems);
     back = bench::ReadManifest(file);

@@ -1,0 +1,2 @@
+- box_object
+- environment

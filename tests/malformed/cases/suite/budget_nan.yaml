@@ -1,0 +1,3 @@
+time_budget_s: .nan
+tasks:
+  - task: task.yaml

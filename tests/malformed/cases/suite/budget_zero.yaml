@@ -1,0 +1,3 @@
+time_budget_s: 0
+tasks:
+  - task: task.yaml

@@ -1,0 +1,3 @@
+first_seed: -1
+tasks:
+  - task: task.yaml

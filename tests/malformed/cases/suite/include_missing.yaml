@@ -1,0 +1,3 @@
+include: [nowhere.yaml]
+tasks:
+  - task: task.yaml

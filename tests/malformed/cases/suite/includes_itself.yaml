@@ -1,0 +1,3 @@
+include: [includes_itself.yaml]
+tasks:
+  - task: task.yaml

@@ -1,0 +1,2 @@
+seeds: 1
+tasks: [{task: task.yaml, name: included}]

@@ -1,0 +1,3 @@
+seeds: 1.5
+tasks:
+  - task: task.yaml

@@ -1,0 +1,3 @@
+seeds: .nan
+tasks:
+  - task: task.yaml

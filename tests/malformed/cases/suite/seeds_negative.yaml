@@ -1,0 +1,3 @@
+seeds: -3
+tasks:
+  - task: task.yaml

@@ -1,0 +1,3 @@
+seeds: many
+tasks:
+  - task: task.yaml

@@ -1,0 +1,3 @@
+seeds: 0
+tasks:
+  - task: task.yaml

@@ -1,0 +1,3 @@
+tasks:
+  - task: task.yaml
+    goal: [0, 0, 1, 0, 0, 0, 5]

@@ -1,0 +1,2 @@
+tasks:
+  - task: nowhere.yaml

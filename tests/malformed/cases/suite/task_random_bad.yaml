@@ -1,0 +1,3 @@
+tasks:
+  - task: task.yaml
+    random: {orientations: s2}

@@ -1,0 +1,3 @@
+tasks:
+  - task: task.yaml
+    seeds: 0

@@ -1,0 +1,3 @@
+tasks:
+  - task: task.yaml
+    set: [1, 2]

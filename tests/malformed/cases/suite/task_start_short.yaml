@@ -1,0 +1,3 @@
+tasks:
+  - task: task.yaml
+    start: [0, 0, 1]

@@ -1,0 +1,3 @@
+tasks:
+  - task: task.yaml
+    goal_threshold_deg: 200

@@ -1,0 +1,3 @@
+tasks:
+  - task: task.yaml
+    goal_threshold: -1

@@ -1,0 +1,3 @@
+tasks:
+  - task: task.yaml
+    timeout_s: 0

@@ -1,0 +1,3 @@
+seeds: 2
+taks:
+  - task: task.yaml

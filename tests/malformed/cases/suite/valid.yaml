@@ -1,0 +1,3 @@
+seeds: 2
+tasks:
+  - task: task.yaml

@@ -1,0 +1,18 @@
+object:
+  box: {size: [1, 1, 1]}
+  surface_points: 40
+environment:
+  - box: {size: [8, 8, 1], at: [0, 0, -0.5]}
+physics:
+  friction: {robot: 0.8, environment: 0.8}
+  weight: [0, 0, -1, 0, 0, 0]
+robot:
+  plugin: free_spheres
+  config: {fingers: 1, radius: 0.1, contact: patch}
+mechanics:
+  plugin: quasidynamic
+task:
+  plugin: extrinsic_dexterity
+start: [0, 0, 0.5, 0, 0, 0, 1]
+goal: [1, 0, 0.5, 0, 0, 0, 1]
+search: [1, 2]

@@ -1,0 +1,3 @@
+object: |
+  x
+ bad

@@ -1,0 +1,3 @@
+object:
+  box: {size: [1, 1, 1]}
+ surface_points: 10

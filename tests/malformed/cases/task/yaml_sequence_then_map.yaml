@@ -1,0 +1,2 @@
+- object
+robot: {plugin: free_spheres}

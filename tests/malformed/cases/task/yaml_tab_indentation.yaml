@@ -1,0 +1,2 @@
+object:
+	box: {size: [1, 1, 1]}

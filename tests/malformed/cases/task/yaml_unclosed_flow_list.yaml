@@ -1,0 +1,1 @@
+object: {box: {size: [1, 1, 1}

@@ -1,0 +1,2 @@
+robot: {plugin: "free_spheres}
+mechanics: {plugin: quasistatic}

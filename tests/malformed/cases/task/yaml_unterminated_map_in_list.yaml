@@ -1,0 +1,1 @@
+environment: [{box: {size: [1, 1, 1]}
