@@ -151,7 +151,7 @@ class Corpus:
 
     def file(self, path, data):
         if isinstance(data, str):
-            data = data.encode()
+            data = data.encode("utf-8", "surrogateescape")  # '\udcff' is the byte 0xff
         assert path not in self.files, path
         self.files[path] = data
         return path
@@ -974,6 +974,10 @@ def suite_cases(c):
          None),
     ]:
         suite(name, text, 2, err(name, lines, words), pending)
+    suite("set_key_invalid_utf8", "tasks:\n  - task: task.yaml\n    set: {object: {k\udcff: 1}}\n", 2,
+          err("set_key_invalid_utf8", [3], r".*(UTF-8|byte)"), FINDING_PENDING,
+          note="found by the suite fuzzer: a set key that is not UTF-8 ends as an internal error "
+               "([json.exception.type_error.316]) when the manifest is written")
     suite("no_tasks", "seeds: 2\n", 2, r"dexplan: input error: .*no_tasks\.yaml.*no tasks")
     suite("empty", "", 2, r"dexplan: .*empty\.yaml")
     file = c.file("suite/includes_itself.yaml", "include: [includes_itself.yaml]\ntasks:\n  - task: task.yaml\n")

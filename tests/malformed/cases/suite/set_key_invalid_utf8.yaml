@@ -1,0 +1,3 @@
+tasks:
+  - task: task.yaml
+    set: {object: {kÿ: 1}}
