@@ -140,20 +140,30 @@ TEST(ShippedConfigs, EveryTaskFileIsPlannedAbove) {
   EXPECT_EQ(yaml_files, std::size(kConfigCases));
 }
 
+// A one-finger task: a unit box on a table with more environment bodies (YAML list entries, one per line) and a goal.
+std::string TableTask(const std::string& bodies, const std::string& goal) {
+  return "object: {box: {size: [1, 1, 1]}, surface_points: 60}\n"
+         "environment:\n"
+         "  - box: {size: [8, 8, 1], at: [0, 0, -0.5]}\n" +
+         bodies +
+         "robot: {plugin: free_spheres, config: {fingers: 1, radius: 0.1}}\n"
+         "mechanics: {plugin: quasistatic}\n"
+         "task: {plugin: extrinsic_dexterity}\n"
+         "start: [0, 0, 0.5, 0, 0, 0, 1]\n"
+         "goal: " + goal + "\n"
+         "search: {seed: 1, time_budget_s: 1, rrt: {rotation_axis: [0, 0, 1]}}\n";
+}
+
 TEST(UnreachableGoal, EndsWithoutAPlanWithinTheBudget) {
   TempDir dir("dexplan_e2e_");
-  // The goal pose is inside the environment block, so no motion can reach it.
-  const fs::path task = dir.path() / "goal_in_block.yaml";
-  std::ofstream(task) << "object: {box: {size: [1, 1, 1]}, surface_points: 60}\n"
-                         "environment:\n"
-                         "  - box: {size: [8, 8, 1], at: [0, 0, -0.5]}\n"
-                         "  - box: {size: [1.5, 1.5, 1.5], at: [2, 0, 0.75]}\n"
-                         "robot: {plugin: free_spheres, config: {fingers: 1, radius: 0.1}}\n"
-                         "mechanics: {plugin: quasistatic}\n"
-                         "task: {plugin: extrinsic_dexterity}\n"
-                         "start: [0, 0, 0.5, 0, 0, 0, 1]\n"
-                         "goal: [2, 0, 0.5, 0, 0, 0, 1]\n"
-                         "search: {seed: 1, time_budget_s: 1, rrt: {rotation_axis: [0, 0, 1]}}\n";
+  // The goal pose is in a closed cage (four walls and a lid, clear of the object), so no motion can reach it.
+  const fs::path task = dir.path() / "goal_in_cage.yaml";
+  std::ofstream(task) << TableTask("  - box: {size: [0.5, 3, 2.5], at: [1.75, 0, 1.25]}\n"
+                                   "  - box: {size: [0.5, 3, 2.5], at: [4.25, 0, 1.25]}\n"
+                                   "  - box: {size: [3, 0.5, 2.5], at: [3, -1.25, 1.25]}\n"
+                                   "  - box: {size: [3, 0.5, 2.5], at: [3, 1.25, 1.25]}\n"
+                                   "  - box: {size: [3, 3, 0.5], at: [3, 0, 2.75]}\n",
+                                   "[3, 0, 0.5, 0, 0, 0, 1]");
   const double budget_s = 1.0;
   const CommandResult r = Dexplan("plan " + Quote(task) + " -q --out " + Quote(dir.path() / "plan"));
   EXPECT_EQ(r.status, 1) << r.output;
@@ -161,6 +171,20 @@ TEST(UnreachableGoal, EndsWithoutAPlanWithinTheBudget) {
   EXPECT_FALSE(fs::exists(dir.path() / "plan" / "plan.json"));
   // A loose bound (start-up, loading plugins, a slow machine), not a speed test.
   EXPECT_LT(r.seconds, budget_s + 5.0) << r.output;
+}
+
+TEST(UnreachableGoal, AGoalInsideTheEnvironmentIsAnInputError) {
+  TempDir dir("dexplan_e2e_");
+  // The goal pose is inside an environment block: an input error at the goal's line, before any search.
+  const fs::path task = dir.path() / "goal_in_block.yaml";
+  std::ofstream(task) << TableTask("  - box: {size: [1.5, 1.5, 1.5], at: [2, 0, 0.75]}\n", "[2, 0, 0.5, 0, 0, 0, 1]");
+  for (const std::string& how : {std::string("plan --dry-run "), std::string("plan -q ")}) {
+    const CommandResult r = Dexplan(how + Quote(task) + " --out " + Quote(dir.path() / "plan"));
+    EXPECT_EQ(r.status, 2) << how << r.output;
+    EXPECT_NE(r.output.find("goal_in_block.yaml:9:7: 'goal': at the goal pose the object penetrates the environment"),
+              std::string::npos)
+        << how << r.output;
+  }
 }
 
 TEST(Determinism, TheSameSeedGivesTheSamePlan) {

@@ -218,6 +218,8 @@ int RunPlan(const PlanOptions& options) {
   if (options.time_budget_s) task.search.time_budget_s = *options.time_budget_s;  // checked by main.cc
   const TaskPlugins plugins = CreateTaskPlugins(task);
   for (const auto& w : plugins.host->warnings()) std::cerr << "dexplan: warning: " << w << "\n";
+  // Everything up to the search, for a dry run too: "valid" means the plan would start.
+  const PlanningSetup setup = PlanningSetup::Build(task, plugins);
 
   if (options.dry_run) {
     PrintTask(task, plugins);
@@ -226,7 +228,6 @@ int RunPlan(const PlanOptions& options) {
     return 0;
   }
 
-  const PlanningSetup setup = PlanningSetup::Build(task, plugins);
   const std::string out = options.out.empty() ? DefaultOutputFolder(options.task) : options.out;
   // Before the search, so that a folder the plan cannot be written into fails now, not after the budget.
   CheckOutputFolder(out, options.out.empty() ? "give --out a folder you can write into"

@@ -11,6 +11,20 @@ namespace dexplan {
 
 Rng WorldRng(std::uint64_t seed) { return Rng(seed ^ 0x5deece66dULL); }
 
+void CheckPoseAgainstEnvironment(const World& world, const Pose& pose, const SourceLocation& where,
+                                 const std::string& name, double penetration_limit) {
+  double deepest = 0.0;
+  for (const ContactPoint& c : world.EnvironmentContacts(pose)) deepest = std::min(deepest, c.signed_distance);
+  if (!(deepest < -penetration_limit)) return;
+  const std::string problem =
+      "at the " + name + " pose the object penetrates the environment by " + NumberText(-deepest) +
+      ", more than the penetration limit " + NumberText(penetration_limit) +
+      " (2.5 contact thresholds): move the " + name + " pose out of the environment (or the bodies away from it)";
+  if (where.IsKnown()) throw ConfigError(where, "'" + name + "': " + problem);
+  throw InputError(problem);
+}
+
+
 PlanningSetup PlanningSetup::Build(const TaskSpec& task, const TaskPlugins& plugins) {
   PlanningSetup setup;
   setup.plugins_ = &plugins;
@@ -20,6 +34,9 @@ PlanningSetup PlanningSetup::Build(const TaskSpec& task, const TaskPlugins& plug
                                                         *plugins.robot, *plugins.mechanics, *plugins.task,
                                                         task.search.sampling);
   const MotionOptions& motion = task.search.rrt.motion;
+  // A pose the search starts from or aims at must be one the verifier accepts: not inside the environment.
+  CheckPoseAgainstEnvironment(*setup.world_, task.start, task.start_where, "start", motion.penetration_limit);
+  CheckPoseAgainstEnvironment(*setup.world_, task.goal, task.goal_where, "goal", motion.penetration_limit);
   setup.verify_options_ =
       VerifyOptions::ForTask(task.world.physics.contact_threshold, motion.step, motion.penetration_limit);
   return setup;

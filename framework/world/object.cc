@@ -362,6 +362,11 @@ std::vector<ContactPoint> ReadSurfacePointCsv(const std::string& file, const Vec
   }
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError("cannot read the surface points file " + file + ": " + std::strerror(errno));
+  const auto bytes = std::filesystem::file_size(file, ec);
+  if (!ec && bytes > kMaxSurfacePointFileBytes) {
+    throw InputError("the surface points file " + file + " has " + std::to_string(bytes) + " bytes; it may have at most " +
+                     std::to_string(kMaxSurfacePointFileBytes >> 20) + " MiB");
+  }
   std::vector<ContactPoint> out;
   std::string line;
   // A normal is transformed as a normal (by the inverse scale), so a unit-sphere CSV gives the ellipsoid's normals;

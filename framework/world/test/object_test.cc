@@ -130,7 +130,7 @@ TEST(WorldObject, CsvNormalsOfAScaledUnitEllipsoidAreTheEllipsoidNormals) {
 }
 
 TEST(WorldObject, BlankLinesAndSpacingAreAccepted) {
-  const auto dir = TempDir("csv");
+  const auto dir = TempDir("csv_spacing");
   const std::string file = (dir / "points.csv").string();
   std::ofstream(file) << "\xEF\xBB\xBF"
                          "0.5,0,0,-1,0,0\n"
@@ -151,7 +151,7 @@ TEST(WorldObject, BlankLinesAndSpacingAreAccepted) {
 // Every line that is not 6 finite numbers with a unit normal is an error at its line (and field), however many
 // good lines the file has: nothing is dropped silently.
 TEST(WorldObject, EveryBadLineIsAnErrorAtItsLine) {
-  const auto dir = TempDir("csv");
+  const auto dir = TempDir("csv_bad_lines");
   const std::string file = (dir / "points.csv").string();
   struct Case {
     std::string line;
@@ -187,7 +187,7 @@ TEST(WorldObject, EveryBadLineIsAnErrorAtItsLine) {
 }
 
 TEST(WorldObject, CsvPointsMustLieOnTheObject) {
-  const auto dir = TempDir("csv");
+  const auto dir = TempDir("csv_on_surface");
   const std::string file = (dir / "points.csv").string();
   ObjectDescription spec = ObjectOf(Box(Vector3(1, 4, 4)), 50);
   spec.surface_points_file = file;

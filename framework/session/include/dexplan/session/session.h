@@ -20,10 +20,18 @@
 
 namespace dexplan {
 
+/// Throws ConfigError at `where` (InputError when it is unknown) when the object at `pose` penetrates the
+/// environment deeper than `penetration_limit` (as the verifier would find it). `name` is "start" or "goal".
+void CheckPoseAgainstEnvironment(const World& world, const Pose& pose, const SourceLocation& where,
+                                 const std::string& name, double penetration_limit);
+
 class PlanningSetup {
  public:
-  /// Builds the world of `task` and the checks over `plugins` (which must outlive the setup).
-  /// @throws InputError / ConfigError for files or values the world cannot use.
+  /// Builds the world of `task` (loading its mesh and surface point files) and the checks over `plugins` (which
+  /// must outlive the setup), and checks the start and goal poses against the environment: everything a plan does
+  /// before its search, so that `dexplan plan --dry-run` finds every problem of the task that planning would.
+  /// @throws InputError / ConfigError for files or values the world cannot use, and for a start or goal pose
+  ///         penetrating the environment.
   static PlanningSetup Build(const TaskSpec& task, const TaskPlugins& plugins);
 
   const World& world() const { return *world_; }

@@ -4,6 +4,7 @@
 /// environment contacts, and its mass properties and friction.
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -16,8 +17,9 @@
 
 namespace dexplan {
 
-/// The most points (non-blank lines) a surface points file may hold.
+/// The most points (non-blank lines) a surface points file may hold, and its largest size.
 constexpr std::size_t kMaxSurfacePointRows = 1000000;
+constexpr std::uintmax_t kMaxSurfacePointFileBytes = 256u << 20;
 /// How far from length 1 a surface point file's normal may be.
 constexpr double kSurfaceNormalTolerance = 1e-3;
 
