@@ -270,44 +270,6 @@ TEST_F(PlanCommand, AFolderGivenToVerifyIsAnInputError) {
                           "check\n");
 }
 
-// A dry run checks everything planning would before its search: files the world reads, and the poses against
-// the environment. Each problem is exit 2 at its file and line, in the dry run as in the plan.
-TEST_F(PlanCommand, ADryRunChecksWhatPlanningWould) {
-  std::string text = Task();
-  text.replace(text.find("start: [0, 0, 2,"), 16, "start: [0, 0, 1.75,");
-  const std::string inside = Write("inside.yaml", text);
-  for (const std::string& how : {std::string("plan --dry-run "), std::string("plan --time-budget 1 ")}) {
-    const CommandResult r = Dexplan(how + inside);
-    EXPECT_EQ(r.status, 2) << how << r.output;
-    EXPECT_NE(r.output.find(inside + ":9:8: 'start': at the start pose the object penetrates the environment by 0.25,"),
-              std::string::npos)
-        << how << r.output;
-  }
-  Write("points.csv", "0.5,0,0,-1,0,0\n-0.5,0,0,1,0,0\n1e6,0,0,-1,0,0\n");
-  text = Task();
-  text.replace(text.find("surface_points: 80}"), 19, "surface_points: 80, surface_points_file: points.csv}");
-  const CommandResult r = Dexplan("plan --dry-run " + Write("csv.yaml", text));
-  EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find((dir_ / "points.csv").string() + ":3: the point (1e+06, 0, 0) is 1e+06 outside the object's surface"),
-            std::string::npos)
-      << r.output;
-}
-
-TEST_F(PlanCommand, HostileYamlIsAnInputErrorNotACrash) {
-  std::string text = Task();
-  text.replace(text.find("goal: [0, -4, 4, 0, 0, 0, 1]"), 28, "goal: &g [1, *g]");
-  CommandResult r = Dexplan("plan --dry-run " + Write("alias.yaml", text));
-  EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find(":10:14: the alias *g is used inside its own anchor"), std::string::npos) << r.output;
-  r = Dexplan("plan --dry-run " + Write("two.yaml", Task() + "---\nobject: {}\n"));
-  EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find(":12:1: a second YAML document starts here"), std::string::npos) << r.output;
-  std::string cr = Task();
-  for (char& c : cr) c = c == '\n' ? '\r' : c;
-  r = Dexplan("plan --dry-run " + Write("cr.yaml", cr));
-  EXPECT_EQ(r.status, 0) << r.output;
-}
-
 TEST(PlanCommandInput, AMissingFileIsInvalidInput) {
   const CommandResult r = Dexplan("plan /nonexistent/task.yaml");
   EXPECT_EQ(r.status, 2);

@@ -24,7 +24,6 @@ void CheckPoseAgainstEnvironment(const World& world, const Pose& pose, const Sou
   throw InputError(problem);
 }
 
-
 PlanningSetup PlanningSetup::Build(const TaskSpec& task, const TaskPlugins& plugins) {
   PlanningSetup setup;
   setup.plugins_ = &plugins;
