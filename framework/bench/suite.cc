@@ -200,13 +200,17 @@ std::vector<Problem> ReadManifest(const std::string& path) {
       Relocate(p.set, p.set_file);
     }
     if (r.Has("out")) {
-      // A folder the line chooses, anywhere (an absolute path, or relative to the manifest), but one of its own.
+      // A folder the line chooses: inside the manifest's folder, or anywhere as an absolute path; its own.
       const std::string written = r.RequiredString("out");
       const SourceLocation at = r.Required("out").location();
       if (written.empty()) {
         throw ConfigError(at, "'out' is empty; give the folder for the run's files, or leave 'out' out for runs/<id>");
       }
       p.out = Absolute(written, folder);
+      if (fs::path(ExpandHome(written)).is_relative() && !IsInside(fs::path(p.out), fs::path(folder))) {
+        throw ConfigError(at, "'out' " + written + " leaves the manifest's folder (it is " + p.out +
+                                  "); give a folder inside it, or an absolute path");
+      }
       if (IsInside(fs::path(folder), fs::path(p.out))) {
         throw ConfigError(at, "'out' " + written + " is the manifest's folder or holds it (" + p.out +
                                   "); give every problem a folder of its own, e.g. runs/<id>");

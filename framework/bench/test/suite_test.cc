@@ -187,11 +187,15 @@ TEST_F(SuiteTest, ManifestIdsAreNamesThatStayInRuns) {
   EXPECT_NE(line("\"group\": \"../up\"").find("the default id '../up/1' (<group>/<seed>) cannot be a run's name"),
             std::string::npos);
   EXPECT_NE(line("\"out\": \"\"").find("'out' is empty"), std::string::npos);
-  EXPECT_NE(line("\"out\": \"..\"").find("is the manifest's folder or holds it"), std::string::npos);
+  EXPECT_NE(line("\"out\": \"..\"").find("'out' .. leaves the manifest's folder"), std::string::npos);
+  EXPECT_NE(line("\"out\": \"../../escape\"").find("'out' ../../escape leaves the manifest's folder"),
+            std::string::npos);
+  EXPECT_NE(line("\"out\": \"" + dir_.string() + "\"").find("is the manifest's folder or holds it"),
+            std::string::npos);
   EXPECT_EQ(line("\"id\": \"pushing/3\""), "");
   EXPECT_EQ(ReadManifest(m)[0].out, (dir_ / "a" / "b" / "runs" / "pushing" / "3").string());
-  // An 'out' of the line's own choosing may be anywhere, but not shared.
-  EXPECT_EQ(line("\"out\": \"../../elsewhere\""), "");
+  // An absolute 'out' may be anywhere, but not shared.
+  EXPECT_EQ(line("\"out\": \"" + (dir_ / "elsewhere").string() + "\""), "");
   EXPECT_EQ(ReadManifest(m)[0].out, (dir_ / "elsewhere").string());
   const std::string twice = Write("twice.jsonl", "{" + task + ", \"id\": \"a\", \"out\": \"x\"}\n{" + task +
                                                      ", \"id\": \"b\", \"out\": \"x\"}\n");
