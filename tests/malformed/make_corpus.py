@@ -188,7 +188,8 @@ NAN_PENDING = None
 ALIAS_PENDING = None
 # fixed, its cases no longer pending: issue 13 accepted silently
 SILENT_PENDING = None
-PATH_PENDING = "issue 13 paths that escape"
+# fixed, its cases no longer pending: issue 13 paths that escape
+PATH_PENDING = None
 # fixed, its cases no longer pending: issue 13 messages: input errors instead of internal errors
 MESSAGE_PENDING = None
 LINE_PENDING = "issue 13 messages: every content error names its line"
@@ -1040,8 +1041,7 @@ def manifest_cases(c):
         ("id_empty", '{"task": "task.yaml", "id": "", "time_budget_s": 0.05}', r"id", None),
         ("id_absolute", '{"task": "task.yaml", "id": "/tmp/dexplan-escape", "time_budget_s": 0.05}', r"id",
          None),
-        ("out_escapes", '{"task": "task.yaml", "out": "../../escape", "time_budget_s": 0.05}', r"out",
-         PATH_PENDING),  # an explicit "out" may name any folder today
+        ("out_escapes", '{"task": "task.yaml", "out": "../../escape", "time_budget_s": 0.05}', r"out", None),
         ("group_escapes", '{"task": "task.yaml", "group": "../x", "time_budget_s": 0.05}', r"group", None),
     ]:
         manifest(name, [line], 1, words, pending)

@@ -88,6 +88,9 @@ def main():
     ap.add_argument("--filter", default="", help="only the cases whose id matches this regular expression")
     ap.add_argument("--report", help="write every case's status and output to this JSON file")
     args = ap.parse_args()
+    # The cases run in a copy of cases/: every path given here must not depend on this folder.
+    for name in ("dexplan", "plugin_check", "plugins", "bad_plugins", "cases"):
+        setattr(args, name, os.path.abspath(getattr(args, name)))
     for exe in (args.dexplan, args.plugin_check):
         if not os.access(exe, os.X_OK):
             print(f"run_corpus: {exe} is not an executable", file=sys.stderr)
