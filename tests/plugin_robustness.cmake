@@ -62,6 +62,10 @@ checker_test(reports_a_crashing_plugin STATUS 1
   EXPECT "\\[       OK \\] Mechanics/crashing_mechanics\\.RejectsBadInputs"
   EXPECT "dexplan-plugin-check: [0-9]+ checks crashed"
   ARGS ${crashing} --plugin crashing_mechanics)
+# In the sanitizer build, AddressSanitizer's own SIGSEGV handler would end the child with exit status 1 instead of
+# the signal; a plugin author's checker is not built so, and the check is for the signal.
+set_tests_properties(conformance.reports_a_crashing_plugin PROPERTIES
+  ENVIRONMENT "ASAN_OPTIONS=handle_segv=0:handle_sigbus=0")
 # A plugin that never returns: the check fails after --test-timeout, and the next check runs.
 checker_test(reports_a_hanging_plugin STATUS 1
   EXPECT "did not return within 1 s in Mechanics/hanging_mechanics\\.Case_no_contacts_at_rest"

@@ -9,6 +9,8 @@ if(DEXPLAN_BUILD_PLUGINS)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_corpus.py
                    --dexplan $<TARGET_FILE:dexplan> --plugin-check $<TARGET_FILE:dexplan_plugin_check>
                    --plugins ${DEXPLAN_PLUGIN_OUTPUT_DIRECTORY} --bad-plugins ${DEXPLAN_BAD_PLUGIN_DIR} --jobs 2)
-  set_tests_properties(malformed.corpus PROPERTIES TIMEOUT 1500 LABELS e2e)
+  # ASAN_OPTIONS: a crashing plugin given to the checker must end its child by the signal in the sanitizer build too.
+  set_tests_properties(malformed.corpus PROPERTIES TIMEOUT 1500 LABELS e2e
+                       ENVIRONMENT "ASAN_OPTIONS=handle_segv=0:handle_sigbus=0")
 endif()
 set_tests_properties(malformed.corpus_is_generated PROPERTIES LABELS unit)
