@@ -56,12 +56,7 @@ std::string Absolute(const std::string& path, const std::string& folder) {
 }
 
 Pose ReadPoseValue(const MapReader& r, const std::string& key) {
-  const Eigen::VectorXd v = r.RequiredVector(key, 7);
-  if (std::abs(v.tail<4>().norm() - 1.0) > 1e-3) {
-    throw ConfigError(r.Required(key).location(),
-                      "'" + key + "' is [x, y, z, qx, qy, qz, qw]; its quaternion must be a unit quaternion");
-  }
-  return Pose::FromVector(v);
+  return PoseFromVector(r.RequiredVector(key, 7), r.Required(key).location(), key);
 }
 
 constexpr std::size_t kMaxNameLength = 128;
@@ -281,8 +276,15 @@ void ReadSuite(const std::string& file, std::vector<Entry>& entries, std::vector
   const auto default_first = static_cast<std::uint64_t>(r.Integer("first_seed", 1, 0, 9.007e15));
   std::optional<double> default_budget;
   if (r.Has("time_budget_s")) default_budget = r.RequiredNumber("time_budget_s", 0.001, 1e6);
-  for (const std::string& include : r.StringList("include")) {
-    ReadSuite(Absolute(include, folder), entries, stack);
+  const std::vector<std::string> includes = r.StringList("include");
+  for (std::size_t k = 0; k < includes.size(); ++k) {
+    const std::string included = Absolute(includes[k], folder);
+    if (!fs::is_regular_file(included, ec)) {
+      throw ConfigError(r.Required("include").AsList()[k].location(),
+                        "the included suite '" + includes[k] + "' does not exist (relative to the suite, so " +
+                            included + ")");
+    }
+    ReadSuite(included, entries, stack);
   }
   if (const Config* tasks = r.Optional("tasks")) {
     if (!tasks->IsList()) throw ConfigError(tasks->location(), "'tasks' must be a list of {task: file, ...}");

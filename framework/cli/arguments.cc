@@ -4,7 +4,9 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <algorithm>
 #include <limits>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -37,6 +39,47 @@ void CheckNoEmptyValues(const CLI::App& app) {
       }
     }
   }
+}
+
+namespace {
+
+// The number of single-character edits that turn a into b.
+std::size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+void CheckCommandName(const CLI::App& app, int argc, const char* const* argv) {
+  if (argc < 2) return;
+  const std::string word = argv[1];
+  if (word.empty() || word[0] == '-') return;  // an option of dexplan itself: CLI11 reads it
+  std::vector<std::string> names;
+  for (const CLI::App* command : app.get_subcommands([](const CLI::App*) { return true; })) {
+    names.push_back(command->get_name());
+  }
+  if (std::find(names.begin(), names.end(), word) != names.end()) return;
+  std::string nearest;
+  std::size_t best = 3;  // suggest only a command within two edits
+  for (const std::string& name : names) {
+    const std::size_t d = EditDistance(word, name);
+    if (d < best) best = d, nearest = name;
+  }
+  std::string list;
+  for (const std::string& name : names) list += (list.empty() ? "" : ", ") + name;
+  throw InputError("unknown command " + Quoted(word) + (nearest.empty() ? "" : " (did you mean " + Quoted(nearest) + "?)") +
+                   "; the commands are " + list + " (dexplan --help describes them)");
 }
 
 namespace {

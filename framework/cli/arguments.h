@@ -17,6 +17,10 @@ namespace dexplan::cli {
 /// otherwise read as the option's default. @throws InputError naming it and what it takes.
 void CheckNoEmptyValues(const CLI::App& app);
 
+/// Refuses a first argument that names no command of `app` (`dexplan plna`), which CLI11 would report only as "A
+/// subcommand is required". @throws InputError naming the word, the nearest command, and every command.
+void CheckCommandName(const CLI::App& app, int argc, const char* const* argv);
+
 /// A whole number in [lo, hi], digits only (no sign).
 std::uint64_t WholeArgument(const std::string& option, const std::string& text, std::uint64_t lo, std::uint64_t hi);
 

@@ -18,6 +18,7 @@
 #include "dexplan/plan/plan_io.h"
 #include "dexplan/session/session.h"
 #include "dexplan/sdk/errors.h"
+#include "dexplan/sdk/math.h"
 #include "dexplan/plugin_host/plugin_host.h"
 #include "dexplan/session/task_plugins.h"
 #include "dexplan/world/world.h"
@@ -319,7 +320,23 @@ int RunVerify(const VerifyOptions& options) {
     std::cout << options.plan << ": holds no plan (the search found none)\n";
     return 1;
   }
-  const VerifyReport report = setup.Verify(plan);
+  // A task given with --task is the one to check against: its start, goal and goal threshold, not the ones the
+  // plan records (which hold any overrides of the run, from a manifest, say, and are used without --task).
+  Plan checked = plan;
+  if (!options.task.empty()) {
+    const double threshold = task.search.rrt.goal_threshold;
+    const bool same = PoseDistance(plan.start, task.start, 1, 1) <= 1e-9 &&
+                      PoseDistance(plan.goal, task.goal, 1, 1) <= 1e-9 &&
+                      std::abs(plan.goal_threshold - threshold) <= 1e-12;
+    if (!same) {
+      std::cout << options.plan << ": made for another start, goal or goal threshold than " << options.task
+                << "'s; checking it against the task's\n";
+    }
+    checked.start = task.start;
+    checked.goal = task.goal;
+    checked.goal_threshold = threshold;
+  }
+  const VerifyReport report = setup.Verify(checked);
   std::cout << options.plan << ": " << report.Summary() << "\n";
   return report.ok ? 0 : 1;
 }

@@ -34,7 +34,9 @@ int main(int argc, char** argv) {
   dexplan::cli::VerifyOptions verify;
   auto* verify_cmd = app.add_subcommand("verify", "Check a plan.json again, step by step, independently of the search");
   verify_cmd->add_option("plan", verify.plan, "The plan.json to check")->required();
-  verify_cmd->add_option("--task", verify.task, "The task it was made for (default: the task file the plan names)");
+  verify_cmd->add_option("--task", verify.task,
+                         "Check it against this task, its start, goal and goal threshold (default: the task file the "
+                         "plan names, with the plan's own start and goal)");
 
   dexplan::cli::ViewOptions view;
   auto* view_cmd = app.add_subcommand("view", "Write a plan's self-contained HTML page (3D, plots), and open it");
@@ -88,6 +90,12 @@ int main(int argc, char** argv) {
                                                             "type, default and meaning");
   options_cmd->add_flag("--markdown", markdown, "As the Markdown table of docs/task-files.md");
 
+  try {
+    dexplan::cli::CheckCommandName(app, argc, argv);
+  } catch (const dexplan::Error& e) {
+    std::cerr << "dexplan: " << dexplan::ErrorKindName(e.kind()) << ": " << e.what() << "\n";
+    return e.exit_code();
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

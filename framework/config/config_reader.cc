@@ -90,9 +90,13 @@ void CheckMagnitude(const Config& checked, const std::string& what) {
   }
   if (checked.type() != Config::Type::kDouble) return;
   const double v = checked.AsDouble();
+  CheckMagnitude(v, checked.location(), what + " = " + NumberText(v));
+}
+
+void CheckMagnitude(double v, const SourceLocation& where, const std::string& what) {
   if (std::abs(v) > kMaxTaskNumber) {
-    throw ConfigError(checked.location(), what + " = " + NumberText(v) + " is too large: numbers in a task file are "
-                                             "at most " + NumberText(kMaxTaskNumber) + " in magnitude");
+    throw ConfigError(where, what + " is too large: numbers in a task file are at most " + NumberText(kMaxTaskNumber) +
+                                 " in magnitude");
   }
 }
 
@@ -157,6 +161,15 @@ std::vector<Eigen::VectorXd> MapReader::VectorList(const std::string& key, int s
 std::vector<std::string> MapReader::StringList(const std::string& key) const {
   if (!Has(key)) return {};
   return Check(key, Param(key, ParameterType::kStringList, -kInf, kInf)).AsStringList();
+}
+
+Pose PoseFromVector(const Eigen::VectorXd& v, const SourceLocation& where, const std::string& key) {
+  const double norm = v.tail<4>().norm();
+  if (std::abs(norm - 1.0) > 1e-3) {
+    throw ConfigError(where, "'" + key + "' is [x, y, z, qx, qy, qz, qw]; its quaternion has norm " +
+                                 NumberText(norm) + ", it must be a unit quaternion (within 1e-3)");
+  }
+  return Pose::FromVector(v);
 }
 
 void CheckSpatialInertia(const Matrix6& m, const SourceLocation& where, const std::string& what) {

@@ -123,10 +123,7 @@ class Reader {
     const double d = v.AsDouble();
     const std::string what = "'" + path + "' = " + v.ToString();
     if (!std::isfinite(d)) throw ConfigError(v.location(), what + " is not a finite number; write a number");
-    if (std::abs(d) > kMaxTaskNumber) {
-      throw ConfigError(v.location(), what + " is too large: numbers are at most " + NumberText(kMaxTaskNumber) +
-                                          " in magnitude");
-    }
+    CheckMagnitude(d, v.location(), what);
     if (d < range.lo || d > range.hi) {
       throw ConfigError(v.location(), what + " must be " +
                                           (range.text != nullptr ? std::string(range.text)
@@ -452,8 +449,9 @@ void ReadRrtOptions(Reader rrt, double characteristic_length, RrtOptions& rs) {
 // mcts_options: the time budget and the Level-1 and Level-2 iteration counts (non-positive ones keep the defaults).
 void ReadMctsOptions(Reader mcts, SearchOptions& search) {
   Level1Options& m = search.level1;
-  const double max_time = mcts.NumberOr("max_time", 5.0, Range{-kMaxTaskNumber, 1e6, "at most 1e6 (seconds)"});
-  search.time_budget_s = max_time > 0 ? max_time : 5.0;
+  // The original reads max_time <= 0 as "no time limit"; dexplan's search always has a budget.
+  search.time_budget_s = mcts.NumberOr("max_time", 5.0, Range{0.001, 1e6, "in [0.001, 1e6] seconds (dexplan's search "
+                                                                          "always has a time budget)"});
   auto iterations = [&](const char* key, int fallback) {
     const std::int64_t v = mcts.IntegerOr(key, fallback, -kMaxTaskNumber, 1e9);
     return v > 0 ? static_cast<int>(v) : fallback;
@@ -471,11 +469,7 @@ void ReadMctsOptions(Reader mcts, SearchOptions& search) {
 void ReadStartGoalAndSearch(Reader& root, double characteristic_length, Import& in) {
   TaskSpec& t = in.out.task;
   auto pose = [&](const char* key) {
-    const Eigen::VectorXd v = root.Vector(key, 7);
-    if (v.tail<4>().norm() < 1e-9) {
-      throw ConfigError(root.Get(key).location(), std::string("'") + key + "' has a zero quaternion");
-    }
-    return Pose::FromVector(v);
+    return PoseFromVector(root.Vector(key, 7), root.Get(key).location(), key);
   };
   t.start = pose("object_start_pose");
   t.start_where = root.Get("object_start_pose").location();

@@ -43,14 +43,7 @@ std::string ResolveFile(const MapReader& r, const std::string& key, const std::s
 Vector3 Vec3(const Eigen::VectorXd& v) { return Vector3(v[0], v[1], v[2]); }
 
 Pose ReadPose(const MapReader& r, const std::string& key) {
-  const Eigen::VectorXd v = r.RequiredVector(key, 7);
-  const double norm = v.tail<4>().norm();
-  if (std::abs(norm - 1.0) > 1e-3) {
-    throw ConfigError(r.Required(key).location(),
-                      "'" + key + "' is [x, y, z, qx, qy, qz, qw]; its quaternion has norm " + NumberText(norm) +
-                          ", it must be a unit quaternion (within 1e-3)");
-  }
-  return Pose::FromVector(v);
+  return PoseFromVector(r.RequiredVector(key, 7), r.Required(key).location(), key);
 }
 
 // The shape keys an object or environment entry can have, with their parameters.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -198,6 +199,7 @@ class TreeBuilder : public YAML::EventHandler {
                                  "be at most " + std::to_string(YamlLimits::kMaxScalarBytes >> 20) + " MiB");
     }
     Count(1, b.where);
+    if (tag == "!") CheckQuoteClosed(mark, b.where);
     // yaml-cpp tags quoted scalars "!" and plain ones "?".
     b.value = tag == "!" ? Config::String(value, b.where) : PlainScalar(value, b.where);
     b.scalar = true;
@@ -254,6 +256,28 @@ class TreeBuilder : public YAML::EventHandler {
     bool open = true;  // its list or map is still being read
     Built built;
   };
+
+  // yaml-cpp reads a quoted string that the file ends inside as if it were closed there.
+  void CheckQuoteClosed(const YAML::Mark& mark, const SourceLocation& where) const {
+    if (mark.pos < 0 || static_cast<std::size_t>(mark.pos) >= text_.size()) return;
+    const std::size_t open = static_cast<std::size_t>(mark.pos);
+    const char quote = text_[open];
+    if (quote != '"' && quote != '\'') return;  // the mark is not at the quote: nothing to check
+    for (std::size_t i = open + 1; i < text_.size(); ++i) {
+      if (quote == '"' && text_[i] == '\\') {
+        ++i;  // an escape: the next character is never the closing quote
+      } else if (text_[i] == quote) {
+        if (quote == '\'' && i + 1 < text_.size() && text_[i + 1] == '\'') {
+          ++i;  // '' is a quote inside a single-quoted string
+        } else {
+          return;
+        }
+      }
+    }
+    throw ConfigError(where, std::string("the ") + (quote == '"' ? "double" : "single") +
+                                 "-quoted string that starts here is not closed before the end of the file: add its "
+                                 "closing " + quote);
+  }
 
   void Count(std::size_t nodes, const SourceLocation& where) {
     nodes_ += nodes;
@@ -370,6 +394,50 @@ std::string NormalizeLineBreaks(const std::string& text) {
   return out;
 }
 
+// YAML files are Unicode text; every one dexplan reads is UTF-8. Refuses the first byte that is not part of a
+// well-formed UTF-8 sequence (overlong forms, surrogates and code points past U+10FFFF included).
+void CheckUtf8(const std::string& text, const std::string& file) {
+  const auto* bytes = reinterpret_cast<const unsigned char*>(text.data());
+  const std::size_t n = text.size();
+  std::size_t i = 0;
+  while (i < n) {
+    const unsigned char b = bytes[i];
+    std::size_t length = 0;
+    unsigned char lo = 0x80, hi = 0xBF;  // the range of the second byte
+    if (b < 0x80) {
+      ++i;
+      continue;
+    } else if (b >= 0xC2 && b <= 0xDF) {
+      length = 2;
+    } else if (b >= 0xE0 && b <= 0xEF) {
+      length = 3;
+      if (b == 0xE0) lo = 0xA0;
+      if (b == 0xED) hi = 0x9F;
+    } else if (b >= 0xF0 && b <= 0xF4) {
+      length = 4;
+      if (b == 0xF0) lo = 0x90;
+      if (b == 0xF4) hi = 0x8F;
+    }
+    bool ok = length > 0 && i + length <= n;
+    for (std::size_t k = 1; ok && k < length; ++k) {
+      const unsigned char c = bytes[i + k];
+      ok = k == 1 ? (c >= lo && c <= hi) : (c >= 0x80 && c <= 0xBF);
+    }
+    if (!ok) {
+      SourceLocation where;
+      where.file = file;
+      where.line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(i), '\n'));
+      const std::size_t line_start = text.rfind('\n', i == 0 ? 0 : i - 1);
+      where.column = static_cast<int>(i - (line_start == std::string::npos || i == 0 ? 0 : line_start + 1)) + 1;
+      char hex[8];
+      std::snprintf(hex, sizeof(hex), "0x%02X", b);
+      throw ConfigError(where, std::string("byte ") + hex + " is not UTF-8 text; the file must be UTF-8: save it "
+                                                          "with that encoding, or remove the byte");
+    }
+    i += length;
+  }
+}
+
 }  // namespace
 
 Config ParseYaml(const std::string& text, const std::string& file) {
@@ -380,6 +448,7 @@ Config ParseYaml(const std::string& text, const std::string& file) {
                                  std::to_string(YamlLimits::kMaxBytes >> 20) + " MiB");
   }
   const std::string normalized = NormalizeLineBreaks(text);
+  CheckUtf8(normalized, file);
   std::istringstream in(normalized);
   TreeBuilder builder(normalized, file);
   try {

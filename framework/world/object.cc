@@ -330,6 +330,7 @@ std::vector<ContactPoint> ReadCheckedSurfacePoints(const ObjectDescription& spec
   on_surface.tolerance = SurfacePointTolerance(mesh.Max() - mesh.Min(), contact_threshold);
   on_surface.tolerance_doc = "the larger of 2.5 contact thresholds and 5% of the object's size";
   on_surface.off_object = off_object;
+  on_surface.drop_limit = (mesh.Max() - mesh.Min()).norm();
   return ReadSurfacePointCsv(spec.surface_points_file, UnitCsvScale(g), spec.negate_normals,
                              spec.disabled_normal_directions, &on_surface);
 }
@@ -401,7 +402,7 @@ std::vector<ContactPoint> ReadSurfacePointCsv(const std::string& file, const Vec
                                      (scale == Vector3::Ones() ? "" : " (scaled by " + PointText(scale) + " to the object)") +
                                      "; points must lie on it within " + NumberText(on_surface->tolerance) + " (" +
                                      on_surface->tolerance_doc + "): is this the file for this object and scale?");
-        if (on_surface->off_object == nullptr) throw off;
+        if (on_surface->off_object == nullptr || !(std::abs(distance) <= on_surface->drop_limit)) throw off;
         on_surface->off_object->push_back(off);
         continue;
       }

@@ -267,7 +267,8 @@ void ChildProbabilitiesSumToOne(const Task& task) {
 void RelocationTimestepWeightsAreSound(const Task& task) {
   Failures failures("RelocationTimestepWeights are non-negative, not all zero, one per candidate timestep");
   const std::pair<int, int> arguments[] = {{0, 0}, {0, 1}, {0, 9}, {3, 3}, {3, 20}, {50, 52}, {0, 500}};
-  for (const auto& [current, last] : arguments) {
+  for (const auto& [from, to] : arguments) {
+    const int current = from, last = to;  // copies: a lambda may not capture structured bindings before C++20
     const std::string call =
         "RelocationTimestepWeights(" + std::to_string(current) + ", " + std::to_string(last) + ")";
     std::vector<double> w;

@@ -710,10 +710,8 @@ def original_cases(c):
     case("max_points_zero", {"maximum_surface_contact_points": 0}, extra=r".*maximum_surface_contact_points")
     case("friction_negative", {"environment_object_friction_coefficient": -0.5},
          extra=r".*environment_object_friction_coefficient")
-    case("start_not_unit", {"object_start_pose": [0, 0, 0.5, 0, 0, 0, 3]}, extra=r".*object_start_pose",
-         pending=FINDING_PENDING, note="a task file refuses a quaternion of norm 3; the importer takes it")
-    case("max_time_zero", {"mcts_options.max_time": 0}, extra=r".*max_time", pending=FINDING_PENDING,
-         note="max_time 0 becomes the default budget of 5 s without a word")
+    case("start_not_unit", {"object_start_pose": [0, 0, 0.5, 0, 0, 0, 3]}, extra=r".*object_start_pose.*unit quaternion")
+    case("max_time_zero", {"mcts_options.max_time": 0}, extra=r".*max_time.*0\.001")
     text, lines = setup_yaml({"mesh_object": {"mesh_file": '"assets/cube.obj"', "contact_file": '"assets/points.csv"',
                                               "scale": -1}}, drop=["box_object"])
     d = folder("mesh_scale_negative", text, extra_files=[("assets/cube.obj", CUBE_OBJ)])
@@ -748,7 +746,7 @@ def original_cases(c):
         ("csv_seven_fields", "0.5, 0, 0, -1, 0, 0, 1\n", 1, None, r"points\.csv:1"),
         ("csv_bad_row_among_good", GOOD_CSV + "0.5, 0, zero, -1, 0, 0\n", 7, None, r"points\.csv:7"),
         ("csv_short_row_among_good", GOOD_CSV + "0.5, 0\n", 7, None, r"points\.csv:7"),
-        ("csv_far_point", GOOD_CSV + "1e6, 0, 0, -1, 0, 0\n", 7, CSV_PENDING, r"points\.csv:7"),
+        ("csv_far_point", GOOD_CSV + "1e6, 0, 0, -1, 0, 0\n", 7, None, r"points\.csv:7"),
         ("csv_non_unit_normal", GOOD_CSV + "0.5, 0, 0, -9, 0, 0\n", 7, None, r"points\.csv:7"),
         ("csv_nan_row", GOOD_CSV + "nan, 0, 0, -1, 0, 0\n", 7, None, r"points\.csv:7"),
         ("csv_inf_normal", GOOD_CSV + "0.5, 0, 0, -inf, 0, 0\n", 7, None, r"points\.csv:7"),
@@ -902,8 +900,7 @@ def plan_cases(c):
     other_text, _ = emit(other)
     c.file("plan/other_task.yaml", other_text)
     c.case("plan/verify_other_task", ["{dexplan}", "verify", "plan/valid.json", "--task", "plan/other_task.yaml"], 1,
-           r"goal", FINDING_PENDING,
-           note="a plan checked against a task with another goal passes: verify checks the plan's own goal")
+           r"made for another start, goal or goal threshold(.|\n)*from the goal")
     # Files that are not plan files.
     c.case("plan/verify_folder", ["{dexplan}", "verify", "plan"], 2, r"dexplan: input error: .*plan.*(folder|directory)",
            MESSAGE_PENDING)
@@ -963,7 +960,7 @@ def suite_cases(c):
         ("task_set_list", "tasks:\n  - task: task.yaml\n    set: [1, 2]\n", [3], r".*set", None),
         ("task_timeout_zero", "tasks:\n  - task: task.yaml\n    timeout_s: 0\n", [3], r".*timeout_s", None),
         ("include_missing", "include: [nowhere.yaml]\ntasks:\n  - task: task.yaml\n", [1], r".*nowhere\.yaml",
-         LINE_PENDING),
+         None),
         ("include_string", "include: other.yaml\n", [1], r".*include", None),
         ("yaml_syntax", "tasks:\n  - task: [task.yaml\n", [2, 3], r".*", None),
         ("root_list", "- task: task.yaml\n", [1], r".*", None),
@@ -976,9 +973,7 @@ def suite_cases(c):
     ]:
         suite(name, text, 2, err(name, lines, words), pending)
     suite("set_key_invalid_utf8", "tasks:\n  - task: task.yaml\n    set: {object: {k\udcff: 1}}\n", 2,
-          err("set_key_invalid_utf8", [3], r".*(UTF-8|byte)"), FINDING_PENDING,
-          note="found by the suite fuzzer: a set key that is not UTF-8 ends as an internal error "
-               "([json.exception.type_error.316]) when the manifest is written")
+          err("set_key_invalid_utf8", [3], r".*(UTF-8|byte)"))
     suite("no_tasks", "seeds: 2\n", 2, r"dexplan: input error: .*no_tasks\.yaml.*no tasks")
     suite("empty", "", 2, r"dexplan: .*empty\.yaml")
     file = c.file("suite/includes_itself.yaml", "include: [includes_itself.yaml]\ntasks:\n  - task: task.yaml\n")
@@ -1090,7 +1085,7 @@ def argument_cases(c):
         c.case(f"args/plan_{name}", plan + args, code, pattern, pending)
     for name, argv, code, pattern, pending in [
         ("no_command", [], 2, r"subcommand", None),
-        ("unknown_command", ["plna"], 2, r"plna", FINDING_PENDING),
+        ("unknown_command", ["plna"], 2, r"unknown command 'plna' \(did you mean 'plan'\?\)", None),
         ("plan_no_task", ["plan"], 2, r"task", None),
         ("verify_no_plan", ["verify"], 2, r"plan", None),
         ("new_plugin_bad_kind", ["new-plugin", "gripper", "x", "--dest", "{out}"], 2, r"gripper", None),
@@ -1101,9 +1096,7 @@ def argument_cases(c):
         ("plugins_no_such_path", ["plugins", "--path", "args/nowhere"], 0, r"nowhere \(--path\) \[does not exist\]",
          None),
     ]:
-        c.case(f"args/{name}", ["{dexplan}", *argv], code, pattern, pending,
-               note="an unknown command is not named: CLI11 says 'A subcommand is required'"
-               if name == "unknown_command" else None)
+        c.case(f"args/{name}", ["{dexplan}", *argv], code, pattern, pending)
     # Output folders that cannot be made: a regular file, /dev/null, /proc.
     for name, out in [("out_is_file", "args/task.yaml"), ("out_under_dev_null", "/dev/null/x"),
                       ("out_under_proc", "/proc/dexplan-test"), ("out_name_too_long", "{out}/" + "n" * 300)]:

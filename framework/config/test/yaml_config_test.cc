@@ -235,5 +235,45 @@ TEST(Yaml, NumbersBeyondADoubleAreErrors) {
   EXPECT_TRUE(std::isnan(ParseYaml("a: .nan\n", "t.yaml").GetDouble("a")));
 }
 
+TEST(Yaml, AQuotedStringTheFileEndsInIsAnError) {
+  SourceLocation where;
+  for (const char* text : {"a: 1\nb: \"open\n", "a: 1\nb: 'open\n", "a: 1\nb: \"esc\\\"\n", "a: 1\nb: 'it''s\n"}) {
+    const std::string problem = ProblemOf(text, &where);
+    EXPECT_NE(problem.find("quoted string that starts here is not closed before the end of the file"),
+              std::string::npos)
+        << text << " -> " << problem;
+    EXPECT_EQ(where.line, 2) << text;
+    EXPECT_EQ(where.column, 4) << text;
+  }
+  // Closed ones, over lines too, with escapes and doubled quotes, are read.
+  const Config c = ParseYaml("a: \"x\\\"y\"\nb: 'it''s'\nc: \"two\n  lines\"\n", "t.yaml");
+  EXPECT_EQ(c.GetString("a"), "x\"y");
+  EXPECT_EQ(c.GetString("b"), "it's");
+  EXPECT_EQ(c.GetString("c"), "two lines");
+}
+
+TEST(Yaml, BytesThatAreNotUtf8AreErrorsAtTheirPosition) {
+  SourceLocation where;
+  struct Case {
+    std::string text;
+    int line, column;
+    const char* byte;
+  };
+  for (const Case& c : {Case{"a: 1\nb: k\xff\n", 2, 5, "0xFF"},                // never in UTF-8
+                        Case{"# caf\xe9\na: 1\n", 1, 6, "0xE9"},               // Latin-1, in a comment
+                        Case{"a: \xc0\xaf\n", 1, 4, "0xC0"},                    // an overlong '/'
+                        Case{"a: \xed\xa0\x80\n", 1, 4, "0xED"},               // a UTF-16 surrogate
+                        Case{"a: \xf4\x90\x80\x80\n", 1, 4, "0xF4"},          // past U+10FFFF
+                        Case{"a: x\xe2\x82", 1, 5, "0xE2"}}) {                  // cut short at the end
+    const std::string problem = ProblemOf(c.text, &where);
+    EXPECT_NE(problem.find(std::string("byte ") + c.byte + " is not UTF-8 text"), std::string::npos) << problem;
+    EXPECT_EQ(where.line, c.line) << problem;
+    EXPECT_EQ(where.column, c.column) << problem;
+  }
+  // Two-, three- and four-byte characters and a byte order mark are text.
+  const Config ok = ParseYaml("\xef\xbb\xbf" "a: \"\xc3\xa9 \xe2\x82\xac \xf0\x9f\xa4\x96\"\n", "t.yaml");
+  EXPECT_EQ(ok.GetString("a"), "\xc3\xa9 \xe2\x82\xac \xf0\x9f\xa4\x96");
+}
+
 }  // namespace
 }  // namespace dexplan

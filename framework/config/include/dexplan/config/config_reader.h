@@ -29,6 +29,13 @@ constexpr double kMaxTaskNumber = 1e9;
 /// to their parameters' ranges. `what` names the value, e.g. "'weight' in physics".
 void CheckMagnitude(const Config& checked, const std::string& what);
 
+/// Throws ConfigError at `where` when |v| > kMaxTaskNumber. `what` names the value and shows it ("'mass' = 1e12").
+void CheckMagnitude(double v, const SourceLocation& where, const std::string& what);
+
+/// The pose [x, y, z, qx, qy, qz, qw] that `v` (7 numbers, already finite and in range) holds for the key `key`
+/// read at `where`. @throws ConfigError at `where` unless the quaternion has norm 1 within 1e-3.
+Pose PoseFromVector(const Eigen::VectorXd& v, const SourceLocation& where, const std::string& key);
+
 /// Throws ConfigError at `where` unless m (a 6x6 spatial inertia) is finite, symmetric and positive definite.
 void CheckSpatialInertia(const Matrix6& m, const SourceLocation& where, const std::string& what);
 

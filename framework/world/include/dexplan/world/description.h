@@ -40,7 +40,8 @@ struct ObjectDescription {
   std::string surface_points_file;
   bool negate_normals = false;
   /// Points of surface_points_file that lie off the object: an error (false), or dropped (true: for the original
-  /// planner's task folders, whose importer notes each one, see SurfacePointsOffTheObject).
+  /// planner's task folders, whose importer notes each one, see SurfacePointsOffTheObject) when they are within
+  /// the object's size (its bounding box diagonal) of its surface; further ones are errors either way.
   bool drop_surface_points_off_object = false;
   /// Surface points whose normal n has n . d > 0.9 for one of these d are dropped.
   std::vector<Vector3> disabled_normal_directions;

@@ -30,8 +30,11 @@ struct SurfacePointCheck {
   /// The largest distance allowed, and how it was chosen (for the message).
   double tolerance = 0.0;
   std::string tolerance_doc;
-  /// Null: a point off the object is a ConfigError. Otherwise each such point is dropped and its error added here.
+  /// Null: a point off the object is a ConfigError. Otherwise each such point no further than drop_limit from the
+  /// surface is dropped and its error added here; one further is still a ConfigError (the file is not for this
+  /// object, or its numbers are broken).
   std::vector<ConfigError>* off_object = nullptr;
+  double drop_limit = 0.0;
 };
 
 /// Reads surface points in the original planner's CSV format: one `x, y, z, nx, ny, nz` per line in the object
