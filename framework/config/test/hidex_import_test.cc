@@ -213,6 +213,8 @@ TEST_F(OriginalFolder, BadValuesAreNamedAtTheirLine) {
       {"characteristic_length: 1", "characteristic_length: .nan", "'characteristic_length' = .nan is not a finite number"},
       {"object_start_pose: [0, 0, 0.5,", "object_start_pose: [.nan, 0, 0.5,", "'object_start_pose[0]' = .nan is not a finite number"},
       {"object_start_pose: [0, 0, 0.5,", "object_start_pose: [nan, 0, 0.5,", "'object_start_pose[0]' must be a number, got string \"nan\""},
+      {"object_start_pose: [0, 0, 0.5, 0, 0, 0, 1]", "object_start_pose: [0, 0, 0.5, 0, 0, 0, 3]",
+       "'object_start_pose' is [x, y, z, qx, qy, qz, qw]; its quaternion has norm 3, it must be a unit quaternion"},
       {"object_goal_pose: [1, 0,", "object_goal_pose: [.inf, 0,", "'object_goal_pose[0]' = .inf is not a finite number"},
       {"object_weight: [0, 0, -1,", "object_weight: [0, 0, .nan,", "'object_weight[2]' = .nan is not a finite number"},
       {"object_weight: [0, 0, -1,", "object_weight: [1e308, 0, -1,", "'object_weight[0]' = 1e+308 is too large"},
@@ -232,7 +234,8 @@ TEST_F(OriginalFolder, BadValuesAreNamedAtTheirLine) {
        "'environment' must be a map of keys, got string \"x\""},
       {"dimension: [8, 8, 1]", "dimension: [8, 0, 1]", "'environment.block_1.dimension[1]' = 0 must be > 0"},
       {"number_of_contacts: 2", "number_of_contacts: .inf", "is not a finite number"},
-      {"max_time: 3", "max_time: 1e7", "must be at most 1e6 (seconds)"},
+      {"max_time: 3", "max_time: 1e7", "must be in [0.001, 1e6] seconds"},
+      {"max_time: 3", "max_time: 0", "must be in [0.001, 1e6] seconds (dexplan's search always has a time budget)"},
       {"l2_max_iterations: 4", "l2_max_iterations: .nan", "is not a finite number"},
       {"random_seed: 7", "random_seed: 0.5", "must be a whole number"},
       {"transition_pruning: true", "refine_object_trajectory: 3\ntransition_pruning: true",
@@ -291,17 +294,29 @@ TEST_F(OriginalFolder, AMeshScaleMustBePositive) {
 // The original's contact files are taken as they are, but a point off the object is noted (with the CSV's line)
 // and dropped; a line that is no point is an error.
 TEST_F(OriginalFolder, ContactFilePointsOffTheObjectAreNotedAndDropped) {
-  std::ofstream(dir_ / "assets" / "points.csv") << "0.5,0,0,-1,0,0\n0,0,1e6,0,0,-1\n0,0,0.5,0,0,-1\n";
+  // 1 from the top of a box of diagonal 2.4: dropped with a note, as peg_out_hole's file needs.
+  std::ofstream(dir_ / "assets" / "points.csv") << "0.5,0,0,-1,0,0\n0,0,1.5,0,0,-1\n0,0,0.5,0,0,-1\n";
   Write(Setup(Box(), Spheres()));
   const ImportedTask imported = ImportOriginalTaskFolder(dir_.string());
   EXPECT_TRUE(imported.task.world.object.drop_surface_points_off_object);
   bool noted = false;
   for (const auto& n : imported.notes) {
-    noted = noted || (n.find("setup.yaml:3:") != std::string::npos && n.find("points.csv:2: the point (0, 0, 1e+06)") !=
+    noted = noted || (n.find("setup.yaml:3:") != std::string::npos && n.find("points.csv:2: the point (0, 0, 1.5)") !=
                                                                         std::string::npos &&
                       n.find("the point is not used") != std::string::npos);
   }
   EXPECT_TRUE(noted);
+  // Further than the object's size from it: the file is not for this object, an error at the line.
+  std::ofstream(dir_ / "assets" / "points.csv") << "0.5,0,0,-1,0,0\n0,0,1e6,0,0,-1\n0,0,0.5,0,0,-1\n";
+  try {
+    ImportOriginalTaskFolder(dir_.string());
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(fs::path(e.location().file).filename(), "points.csv");
+    EXPECT_EQ(e.location().line, 2);
+    EXPECT_NE(e.problem().find("the point (0, 0, 1e+06) is 1e+06 outside the object's surface"), std::string::npos)
+        << e.what();
+  }
   std::ofstream(dir_ / "assets" / "points.csv") << "0.5,0,0,-1,0,0\n0,0,abc,0,0,-1\n";
   try {
     ImportOriginalTaskFolder(dir_.string());

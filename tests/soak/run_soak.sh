@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# The soak of issue 13: dexplan bench over every suite of configs/suites with many seeds (10,250 planning runs in
+# all: 100 seeds of each task of env, hidex, hidex-robots, robots and inhand, and 550 random problems of each of
+# the in-hand protocol's 11 objects), then soak_report.py over the results.
+#   tests/soak/run_soak.sh OUT [JOBS]      (OUT: a folder for the bench outputs; an existing one is resumed)
+# The hidex suites need ../shared beside the repository; without it they are left out (and said so).
+# Environment: DEXPLAN (default: build/bin/dexplan of this checkout).
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+out=${1:?usage: run_soak.sh OUT [JOBS]}
+jobs=${2:-2}
+dexplan=${DEXPLAN:-$root/build/bin/dexplan}
+mkdir -p "$out"
+run() {  # suite seeds
+  local suite=$1 seeds=$2 name
+  name=$(basename "$suite" .yaml)
+  echo "soak: $name, $seeds seeds per task, $(date -u +%T)"
+  "$dexplan" bench "$root/configs/suites/$suite" --seeds "$seeds" --jobs "$jobs" --out "$out/$name" >"$out/$name.log" 2>&1 ||
+    echo "soak: $name ended with exit $? (see $out/$name.log)"
+}
+for suite in env.yaml robots.yaml inhand.yaml; do run "$suite" 100; done
+if [ -d "$root/../shared/hidex-tasks" ]; then
+  for suite in hidex.yaml hidex-robots.yaml; do run "$suite" 100; done
+else
+  echo "soak: ../shared is absent: hidex.yaml and hidex-robots.yaml left out"
+fi
+run inhand-protocol.yaml 550
+python3 "$here/soak_report.py" "$out"/*/
