@@ -29,6 +29,7 @@ Config WrongType(const Parameter& p) {
     case ParameterType::kVector: return Config::String("not a list");
     case ParameterType::kVectorList: return Config::List({Config::Double(1.0)});
     case ParameterType::kStringList: return Config::Int(1);
+    case ParameterType::kMapList: return Config::List({Config::Int(1)});
   }
   return Config();
 }
@@ -53,7 +54,27 @@ std::vector<Config> OutOfRange(const Parameter& p) {
   if (p.type == ParameterType::kVector && p.size >= 0) {
     out.push_back(Config::Vector(Eigen::VectorXd::Zero(p.size + 1)));
   }
+  if (p.type == ParameterType::kMapList) {
+    // An entry with a key its schema does not declare.
+    Config entry = Config::Map();
+    entry.Set("dexplan_conformance_unknown_key", Config::Int(1));
+    out.push_back(Config::List({entry}));
+  }
   return out;
+}
+
+// The parameters without a default.
+std::vector<std::string> RequiredNames(const ParameterSchema& schema) {
+  std::vector<std::string> names;
+  for (const auto& p : schema.parameters()) {
+    if (p.IsRequired()) names.push_back(p.name);
+  }
+  return names;
+}
+
+// The checked config as a map to add keys to (the --config file's, or an empty map).
+Config BaseConfig() {
+  return CheckedConfig().IsMap() ? CheckedConfig() : Config::Map();
 }
 
 // A call that must be rejected before Configure, per interface.
@@ -148,22 +169,45 @@ void RegisterLifecycleTier(const std::shared_ptr<const PluginLibrary>& library, 
   });
 
   Register(suite, "ConfiguresWithDefaults", [library, id] {
+    // A plugin with required parameters (a file to read, say) cannot configure with its defaults: it must refuse
+    // them with a config error naming each missing parameter, and is then checked with the --config file's values.
+    const std::vector<std::string> required = RequiredNames(library->Create(id)->Schema());
+    if (!required.empty()) {
+      auto object = library->Create(id);
+      try {
+        object->Configure(Config());
+        ADD_FAILURE() << "Configure with every default was accepted without the required parameter(s) "
+                      << JoinNames(required);
+      } catch (const ConfigError& e) {
+        EXPECT_NE(std::string(e.what()).find("'" + required.front() + "'"), std::string::npos)
+            << "the message does not name the missing required parameter '" << required.front() << "': "
+            << e.what();
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << "Configure with every default (required: " << JoinNames(required) << ") gave a "
+                      << typeid(e).name() << ": " << e.what();
+      }
+      if (CheckedConfig().IsNull()) {
+        GTEST_SKIP() << "the plugin requires " << JoinNames(required)
+                     << ": give a config with --config FILE to check the rest";
+      }
+    }
+    const Config config = required.empty() ? Config() : CheckedConfig();
     ExpectNoError(
         [&] {
           auto object = library->Create(id);
-          object->Configure(Config());
+          object->Configure(config);
           EXPECT_TRUE(object->IsConfigured());
           for (const auto& p : object->Schema().parameters()) {
             EXPECT_TRUE(object->config().Has(p.name)) << "the configured config lacks '" << p.name << "'";
           }
-          ExpectError([&] { object->Configure(Config()); }, {ErrorKind::kContract}, "configuring twice");
+          ExpectError([&] { object->Configure(config); }, {ErrorKind::kContract}, "configuring twice");
         },
-        "Configure with every default");
+        required.empty() ? "Configure with every default" : "Configure with " + CheckedConfigDescription());
   });
 
   Register(suite, "RejectsUnknownKeys", [library, id] {
     auto object = library->Create(id);
-    Config config = Config::Map();
+    Config config = BaseConfig();
     config.Set("dexplan_conformance_unknown_key", Config::Int(1));
     ExpectError([&] { object->Configure(config); }, {ErrorKind::kConfig}, "an unknown key");
     const auto names = library->Create(id)->Schema().Names();
@@ -195,7 +239,7 @@ void RegisterLifecycleTier(const std::shared_ptr<const PluginLibrary>& library, 
       bad.insert(bad.begin(), WrongType(p));
       for (const auto& value : bad) {
         auto object = library->Create(id);
-        Config config = Config::Map();
+        Config config = BaseConfig();
         config.Set(p.name, value);
         ExpectError([&] { object->Configure(config); }, {ErrorKind::kConfig},
                     "parameter '" + p.name + "' = " + value.ToString());

@@ -267,6 +267,7 @@ const char* ParameterTypeName(ParameterType type) {
     case ParameterType::kVector: return "vector";
     case ParameterType::kVectorList: return "vector list";
     case ParameterType::kStringList: return "string list";
+    case ParameterType::kMapList: return "map list";
   }
   return "?";
 }
@@ -367,6 +368,29 @@ Config Parameter::Check(const Config& value, const std::string& context) const {
         }
       }
       return value;
+    case ParameterType::kMapList: {
+      if (entry == nullptr) {
+        throw ContractError("parameter '" + name + "' is a map list without an entry schema");
+      }
+      const std::string keys = "{" + JoinNames(entry->Names()) + "}";
+      if (!value.IsList()) {
+        throw ConfigError(value.location(), what + " must be a list of maps with keys " + keys + ", got " +
+                                                value.TypeName() +
+                                                (value.IsMap() ? "" : " " + value.ToString()));
+      }
+      std::vector<Config> items;
+      for (std::size_t i = 0; i < value.AsList().size(); ++i) {
+        const Config& item = value.AsList()[i];
+        const std::string item_name = "'" + name + "[" + std::to_string(i) + "]'" +
+                                      (context.empty() ? "" : " in " + context);
+        if (!item.IsMap()) {
+          throw ConfigError(item.location(), item_name + " must be a map with keys " + keys + ", got " +
+                                                 item.TypeName() + (item.IsList() ? "" : " " + item.ToString()));
+        }
+        items.push_back(entry->Apply(item, item_name));
+      }
+      return Config::List(std::move(items), value.location());
+    }
   }
   return value;
 }
@@ -379,6 +403,12 @@ std::string Parameter::Describe() const {
   if (!unit.empty() && unit != "1") s += " [" + unit + "]";
   if (HasRange(*this)) s += " in " + RangeText(*this);
   if (!choices.empty()) s += " one of {" + JoinNames(choices) + "}";
+  if (type == ParameterType::kMapList && entry != nullptr) {
+    s += " of {";
+    const auto& keys = entry->parameters();
+    for (std::size_t i = 0; i < keys.size(); ++i) s += (i ? "; " : "") + keys[i].name + ": " + keys[i].Describe();
+    s += "}";
+  }
   s += IsRequired() ? ", required" : ", default " + default_value.ToString();
   return s;
 }
@@ -448,6 +478,16 @@ Parameter& ParameterSchema::AddStringList(const std::string& name, const std::ve
   return Add(std::move(p));
 }
 
+Parameter& ParameterSchema::AddMapList(const std::string& name, ParameterSchema entry, const std::string& doc) {
+  Parameter p;
+  p.name = name;
+  p.type = ParameterType::kMapList;
+  p.default_value = Config::List();
+  p.doc = doc;
+  p.entry = std::make_shared<const ParameterSchema>(std::move(entry));
+  return Add(std::move(p));
+}
+
 Parameter& ParameterSchema::Add(Parameter parameter) {
   if (!IsValidPluginId(parameter.name)) {
     throw ContractError("parameter name '" + parameter.name + "' is not of the form [a-z][a-z0-9_]*");
@@ -512,6 +552,14 @@ void ParameterSchema::Validate(const std::string& owner) const {
   for (const auto& p : parameters_) {
     if (p.doc.empty()) throw ContractError(owner + ": parameter '" + p.name + "' has no documentation");
     if (p.minimum > p.maximum) throw ContractError(owner + ": parameter '" + p.name + "' has an empty range");
+    if (p.type == ParameterType::kMapList) {
+      if (p.entry == nullptr) throw ContractError(owner + ": parameter '" + p.name + "' is a map list without an entry schema");
+      if (p.entry->empty()) throw ContractError(owner + ": parameter '" + p.name + "' is a map list whose entries have no keys");
+      p.entry->Validate(owner + ": the entries of parameter '" + p.name + "'");
+    } else if (p.entry != nullptr) {
+      throw ContractError(owner + ": parameter '" + p.name + "' is a " + ParameterTypeName(p.type) +
+                          " with an entry schema, which only map lists have");
+    }
     if (p.IsRequired()) continue;
     try {
       p.Check(p.default_value, owner);

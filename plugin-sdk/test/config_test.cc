@@ -154,5 +154,124 @@ TEST(Parameter, DescribesItself) {
   EXPECT_EQ(s.Find("offset")->Describe(), "vector(3) [m], default [0.0, 0.0, 0.0]");
 }
 
+// A schema with a list of maps, as a URDF hand declares its fingertips.
+ParameterSchema WithTips() {
+  ParameterSchema tip;
+  tip.AddString("link", "", "the fingertip's link").Required();
+  tip.AddVector("point", Eigen::Vector3d::Zero(), "tip centre in the link frame").Unit("m").Size(3);
+  tip.AddDouble("radius", 0.01, "tip radius").Unit("m").Min(1e-9);
+  tip.AddString("model", "point", "contact model").Choices({"point", "patch"});
+  ParameterSchema s;
+  s.AddMapList("fingertips", std::move(tip), "one entry per fingertip");
+  s.AddInt("fingers", 3, "number of fingers").Range(1, 10);
+  return s;
+}
+
+Config Tip(Config::Entry a, int line) {
+  Config m = Config::Map({}, At(line, 7));
+  m.Set(a.first, a.second, At(line, 8));
+  return m;
+}
+
+TEST(ParameterSchema, MapListsCheckEachEntryAndFillInItsDefaults) {
+  const ParameterSchema s = WithTips();
+  EXPECT_NO_THROW(s.Validate("p"));
+  // Default: the empty list.
+  const Config defaults = s.Apply(Config(), "robot 'r' config");
+  ASSERT_TRUE(defaults.At("fingertips").IsList());
+  EXPECT_EQ(defaults.At("fingertips").size(), 0u);
+
+  Config first = Tip({"link", Config::String("index_tip", At(3, 15))}, 3);
+  first.Set("radius", Config::Int(2, At(3, 40)), At(3, 32));
+  Config second = Tip({"link", Config::String("thumb_tip", At(4, 15))}, 4);
+  second.Set("model", Config::String("patch", At(4, 40)), At(4, 33));
+  Config user = Config::Map();
+  user.Set("fingertips", Config::List({first, second}, At(3, 5)));
+  const Config complete = s.Apply(user, "robot 'r' config");
+  const auto& tips = complete.At("fingertips").AsList();
+  ASSERT_EQ(tips.size(), 2u);
+  EXPECT_EQ(tips[0].Keys(), (std::vector<std::string>{"link", "point", "radius", "model"}));
+  EXPECT_EQ(tips[0].GetString("link"), "index_tip");
+  EXPECT_TRUE(tips[0].At("radius").type() == Config::Type::kDouble) << "integers become doubles in entries too";
+  EXPECT_EQ(tips[0].GetDouble("radius"), 2.0);
+  EXPECT_EQ(tips[0].GetString("model"), "point");
+  EXPECT_EQ(tips[1].GetString("model"), "patch");
+  EXPECT_EQ(tips[1].GetDouble("radius"), 0.01);
+  EXPECT_EQ(tips[1].GetVector("point"), Eigen::Vector3d::Zero());
+  // Entries keep their locations, for the plugin's own messages.
+  EXPECT_EQ(tips[1].location().line, 4);
+  EXPECT_EQ(tips[1].At("link").location().column, 15);
+}
+
+TEST(ParameterSchema, MapListsRejectBadEntriesAtTheirLocation) {
+  const ParameterSchema s = WithTips();
+  auto with = [&](Config entry) {
+    Config user = Config::Map();
+    user.Set("fingertips", Config::List({Tip({"link", Config::String("a", At(2, 15))}, 2), std::move(entry)}, At(2, 5)));
+    return ErrorOf(s, user);
+  };
+  Config unknown = Tip({"link", Config::String("b", At(3, 15))}, 3);
+  unknown.Set("radus", Config::Double(0.1, At(3, 30)), At(3, 23));
+  EXPECT_EQ(with(unknown),
+            "t.yaml:3:23: unknown key 'radus' in 'fingertips[1]' in robot 'r' config; did you mean 'radius'? "
+            "Valid keys: link, point, radius, model");
+  EXPECT_EQ(with(Tip({"radius", Config::Double(0.1, At(3, 30))}, 3)),
+            "t.yaml:3:7: missing required parameter 'link' in 'fingertips[1]' in robot 'r' config (string, "
+            "required: the fingertip's link)");
+  Config negative = Tip({"link", Config::String("b", At(3, 15))}, 3);
+  negative.Set("radius", Config::Double(-1, At(3, 30)), At(3, 23));
+  EXPECT_EQ(with(negative),
+            "t.yaml:3:30: 'radius' in 'fingertips[1]' in robot 'r' config = -1 is out of range: it must be in "
+            "[1e-09, inf) m");
+  Config typed = Tip({"link", Config::Int(5, At(3, 15))}, 3);
+  EXPECT_EQ(with(typed),
+            "t.yaml:3:15: 'link' in 'fingertips[1]' in robot 'r' config must be a string, got integer 5");
+  Config model = Tip({"link", Config::String("b", At(3, 15))}, 3);
+  model.Set("model", Config::String("pach", At(3, 30)), At(3, 23));
+  EXPECT_EQ(with(model),
+            "t.yaml:3:30: 'model' in 'fingertips[1]' in robot 'r' config = \"pach\" is not one of point, patch; "
+            "did you mean 'patch'?");
+  EXPECT_EQ(with(Config::Int(7, At(3, 7))),
+            "t.yaml:3:7: 'fingertips[1]' in robot 'r' config must be a map with keys {link, point, radius, model}, "
+            "got integer 7");
+  Config user = Config::Map();
+  user.Set("fingertips", Config::String("tip", At(2, 15)));
+  EXPECT_EQ(ErrorOf(s, user),
+            "t.yaml:2:15: 'fingertips' in robot 'r' config must be a list of maps with keys {link, point, radius, "
+            "model}, got string \"tip\"");
+}
+
+TEST(ParameterSchema, MapListsValidateTheirEntrySchema) {
+  ParameterSchema bad_entry;
+  bad_entry.AddDouble("radius", -1, "tip radius").Min(0);
+  ParameterSchema s;
+  s.AddMapList("tips", std::move(bad_entry), "tips");
+  try {
+    s.Validate("p");
+    ADD_FAILURE() << "an entry default out of its range was accepted";
+  } catch (const ContractError& e) {
+    EXPECT_NE(std::string(e.what()).find("the entries of parameter 'tips'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'radius'"), std::string::npos) << e.what();
+  }
+  ParameterSchema no_keys;
+  no_keys.AddMapList("tips", ParameterSchema(), "tips");
+  EXPECT_THROW(no_keys.Validate("p"), ContractError);
+  Parameter without_entry;
+  without_entry.name = "tips";
+  without_entry.type = ParameterType::kMapList;
+  without_entry.default_value = Config::List();
+  without_entry.doc = "tips";
+  ParameterSchema missing;
+  missing.Add(without_entry);
+  EXPECT_THROW(missing.Validate("p"), ContractError);
+  EXPECT_STREQ(ParameterTypeName(ParameterType::kMapList), "map list");
+}
+
+TEST(Parameter, MapListsDescribeTheirEntryKeys) {
+  EXPECT_EQ(WithTips().Find("fingertips")->Describe(),
+            "map list of {link: string, required; point: vector(3) [m], default [0.0, 0.0, 0.0]; radius: double [m] "
+            "in [1e-09, inf), default 0.01; model: string one of {point, patch}, default \"point\"}, default []");
+}
+
 }  // namespace
 }  // namespace dexplan

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -125,8 +126,11 @@ enum class ParameterType : std::uint8_t {
   kVector,      ///< a list of numbers, optionally of a fixed size
   kVectorList,  ///< a list of lists of numbers, each optionally of a fixed size
   kStringList,
+  kMapList,     ///< a list of maps, each checked against the parameter's entry schema (SDK 2.1)
 };
 DEXPLAN_SDK_API const char* ParameterTypeName(ParameterType type);
+
+class ParameterSchema;
 
 /// One parameter of a plugin: name, type, default, unit, range and one line of documentation.
 struct DEXPLAN_SDK_API Parameter {
@@ -144,6 +148,9 @@ struct DEXPLAN_SDK_API Parameter {
   /// For kString: the allowed values (empty = any).
   std::vector<std::string> choices;
   std::string doc;
+  /// For kMapList: the schema every entry of the list is checked against (unknown keys, types, ranges, required
+  /// keys; defaults filled in). Null for the other types. Appended in SDK 2.1.
+  std::shared_ptr<const ParameterSchema> entry;
 
   bool IsRequired() const { return default_value.IsNull(); }
 
@@ -160,7 +167,8 @@ struct DEXPLAN_SDK_API Parameter {
   /// Checks one value against this parameter; throws ConfigError (at the value's location) when it does not fit.
   /// Integers given for a double parameter are converted.
   Config Check(const Config& value, const std::string& context) const;
-  /// "double [m] in [0, inf), default 0.15".
+  /// "double [m] in [0, inf), default 0.15"; for a map list, also every entry key:
+  /// "map list of {link: string, required; radius: double [m] in (0, inf), default 0.01}, default []".
   std::string Describe() const;
 };
 
@@ -177,6 +185,10 @@ class DEXPLAN_SDK_API ParameterSchema {
                            const std::string& doc);
   Parameter& AddStringList(const std::string& name, const std::vector<std::string>& default_value,
                            const std::string& doc);
+  /// A list of maps (default: the empty list), each entry checked against `entry` as a config is against its
+  /// schema: unknown keys (naming the nearest), types, ranges, required keys, and the entry's defaults filled in.
+  /// An entry schema may hold map lists of its own.
+  Parameter& AddMapList(const std::string& name, ParameterSchema entry, const std::string& doc);
   /// Adds a fully described parameter. Throws ContractError if the name is taken or not [a-z][a-z0-9_]*.
   Parameter& Add(Parameter parameter);
 
