@@ -105,6 +105,31 @@ JointTrajectory ExportFingerJoints(const Plugin& robot, const std::vector<Execut
   return trajectory;
 }
 
+VisualElement VisualElement::Primitive(std::string link, int finger, const Shape& shape, const Pose& pose,
+                                       std::uint32_t color, double opacity) {
+  VisualElement e;
+  e.kind = Kind::kShape;
+  e.link = std::move(link);
+  e.finger = finger;
+  e.pose = pose;
+  e.shape = shape;
+  e.color = color;
+  e.opacity = opacity;
+  return e;
+}
+
+VisualElement VisualElement::Segment(std::string link, int finger, const Vector3& from, const Vector3& to,
+                                     double radius, std::uint32_t color, double opacity, bool capsule) {
+  const Vector3 axis = to - from;
+  const double length = axis.norm();
+  // The shape's z axis along the segment (any orientation for a segment of no length).
+  const Eigen::Quaterniond turn = length > 0.0 ? Eigen::Quaterniond::FromTwoVectors(Vector3::UnitZ(), axis / length)
+                                               : Eigen::Quaterniond::Identity();
+  const double drawn = std::max(length, 1e-9 * std::max(1.0, radius));
+  return Primitive(std::move(link), finger, capsule ? Shape::Capsule(radius, drawn) : Shape::Cylinder(radius, drawn),
+                   Pose(0.5 * (from + to), turn.normalized()), color, opacity);
+}
+
 namespace {
 std::string PoseText(const Pose& p) {
   const Vector7 v = p.ToVector();
@@ -344,6 +369,57 @@ JointTrajectory Robot::ExportJointTrajectory(const std::vector<ExecutionStep>& s
   return trajectory;
 }
 
+std::vector<VisualElement> Robot::VisualGeometry(const VectorX& joints) const {
+  RequireConfigured("VisualGeometry");
+  if (!GetCapabilities().visual_geometry) ContractViolation("VisualGeometry", "this robot has no visual geometry");
+  if (joints.size() != NumJoints()) {
+    ContractViolation("VisualGeometry", "got " + std::to_string(joints.size()) + " joint values for " +
+                                            std::to_string(NumJoints()) + " joints");
+  }
+  if (!joints.allFinite()) ContractViolation("VisualGeometry", "got non-finite joint values");
+  auto elements = Guarded("DoVisualGeometry", [&] { return DoVisualGeometry(joints); });
+  const int fingers = NumFingers();
+  auto positive = [](const Vector3& v) { return v.allFinite() && (v.array() > 0.0).all(); };
+  for (std::size_t i = 0; i < elements.size(); ++i) {
+    const VisualElement& e = elements[i];
+    const std::string which = "DoVisualGeometry's element " + std::to_string(i) + " ('" + e.link + "') ";
+    if (e.link.empty()) ContractViolation("VisualGeometry", "DoVisualGeometry's element " + std::to_string(i) + " has no link name");
+    if (e.finger < -1 || e.finger >= fingers) {
+      ContractViolation("VisualGeometry", which + "belongs to finger " + std::to_string(e.finger) + "; the robot has " +
+                                              std::to_string(fingers) + " (-1 for none)");
+    }
+    if (!e.pose.IsValid()) ContractViolation("VisualGeometry", which + "has an invalid pose " + PoseText(e.pose));
+    if (!(e.opacity > 0.0 && e.opacity <= 1.0)) {
+      ContractViolation("VisualGeometry", which + "has the opacity " + NumberText(e.opacity) + ", outside (0, 1]");
+    }
+    if (e.color > 0xffffffu) ContractViolation("VisualGeometry", which + "has a colour above 0xFFFFFF");
+    switch (e.kind) {
+      case VisualElement::Kind::kShape:
+        if (!positive(e.shape.size)) ContractViolation("VisualGeometry", which + "has a shape whose size is not positive and finite");
+        break;
+      case VisualElement::Kind::kMesh: {
+        if (e.vertices.empty() || e.triangles.empty()) ContractViolation("VisualGeometry", which + "is a mesh with no triangles");
+        for (const Vector3& v : e.vertices) {
+          if (!v.allFinite()) ContractViolation("VisualGeometry", which + "has a vertex that is not finite");
+        }
+        const auto n = static_cast<int>(e.vertices.size());
+        for (const auto& t : e.triangles) {
+          for (const int k : t) {
+            if (k < 0 || k >= n) ContractViolation("VisualGeometry", which + "has a triangle with vertex " + std::to_string(k) + " of " + std::to_string(n));
+          }
+        }
+        break;
+      }
+      case VisualElement::Kind::kMeshFile:
+        if (e.mesh_file.empty()) ContractViolation("VisualGeometry", which + "names no mesh file");
+        if (!positive(e.mesh_scale)) ContractViolation("VisualGeometry", which + "has a mesh scale that is not positive and finite");
+        break;
+      default: ContractViolation("VisualGeometry", which + "has an unknown kind");
+    }
+  }
+  return elements;
+}
+
 std::vector<std::string> Robot::DoJointNames() const {
   std::vector<std::string> names;
   for (int i = 0; i < DoNumJoints(); ++i) names.push_back("joint_" + std::to_string(i));
@@ -378,6 +454,10 @@ std::optional<RobotContacts> Robot::DoSampleContacts(const Pose&, const std::vec
 
 JointTrajectory Robot::DoExportJointTrajectory(const std::vector<ExecutionStep>&) const {
   ContractViolation("ExportJointTrajectory", "declares a joint export but does not override DoExportJointTrajectory");
+}
+
+std::vector<VisualElement> Robot::DoVisualGeometry(const VectorX&) const {
+  ContractViolation("VisualGeometry", "declares visual geometry but does not override DoVisualGeometry");
 }
 
 DEXPLAN_SDK_NAMESPACE_END

@@ -1,13 +1,15 @@
 #pragma once
 /// @file
 /// The robot interface (appendix I-B): fingertips, their contact force model, kinematics, collision, and the
-/// optional relocation planner, contact sampler and joint-trajectory export.
+/// optional relocation planner, contact sampler, joint-trajectory export and visual geometry.
 ///
 /// A robot manipulates the object only with its fingertips. Where the fingertips are is given as RobotContacts:
 /// for each finger, a point on the object surface (object frame) or nothing. The robot decides whether it can reach
 /// those contacts (inverse kinematics or a workspace test), whether it collides with the world there, and which
 /// point contacts model the force each fingertip can apply (point, patch or line).
 
+#include <array>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -124,17 +126,52 @@ DEXPLAN_SDK_API JointTrajectory ExportFingerJoints(
     double contact_offset, const std::function<std::optional<VectorX>(int finger, const Vector3& world_point)>& solve,
     const std::function<VectorX(int finger)>& rest);
 
+/// One piece of a robot's visual geometry (Robot::VisualGeometry), for viewers: a primitive or a triangle mesh,
+/// placed in the world, with a colour and opacity hint and the name of the link it draws. Nothing is checked
+/// against it: it is what the plan viewer draws.
+struct DEXPLAN_SDK_API VisualElement {
+  enum class Kind : std::uint8_t {
+    kShape,     ///< `shape`, centred on `pose` (a cylinder or capsule along the pose's z axis)
+    kMesh,      ///< `vertices` and `triangles`, in the frame of `pose`
+    kMeshFile,  ///< the triangle mesh in `mesh_file` (an absolute path; the formats of a task's meshes), scaled
+                ///< by `mesh_scale` per axis, in the frame of `pose`: the page that draws it embeds the file
+  };
+  Kind kind = Kind::kShape;
+  std::string link;  ///< what it draws, e.g. "finger0_distal"; not empty
+  int finger = -1;   ///< the finger it belongs to, or -1 for a part of no one finger (a palm, a frame)
+  Pose pose;         ///< world frame
+  Shape shape;       ///< kShape (a capsule's length is that of its cylindrical part, as for collision)
+  std::vector<Vector3> vertices;              ///< kMesh
+  std::vector<std::array<int, 3>> triangles;  ///< kMesh: indices into `vertices`
+  std::string mesh_file;                      ///< kMeshFile
+  Vector3 mesh_scale = Vector3::Ones();        ///< kMeshFile
+  std::uint32_t color = 0x8c96a0;             ///< hint, 0xRRGGBB
+  double opacity = 1.0;  ///< hint, in (0, 1]: 1 for solid links, low for context such as a workspace
+
+  /// A primitive at a world pose.
+  static VisualElement Primitive(std::string link, int finger, const Shape& shape, const Pose& pose,
+                                 std::uint32_t color, double opacity = 1.0);
+  /// A cylinder (or capsule) of `radius` whose axis runs from `from` to `to` (world frame); the cylindrical part
+  /// of a capsule spans the segment, its caps stand out by the radius.
+  static VisualElement Segment(std::string link, int finger, const Vector3& from, const Vector3& to, double radius,
+                               std::uint32_t color, double opacity = 1.0, bool capsule = false);
+};
+
 class DEXPLAN_SDK_API Robot : public Plugin {
  public:
   static constexpr const char* kInterfaceName = "dexplan::Robot";
-  /// 2: ExecutionStep::free_fingertips; 3: RelocationPath::order and RelocationPath::status.
-  static constexpr std::uint32_t kInterfaceVersion = 3;
+  /// 2: ExecutionStep::free_fingertips; 3: RelocationPath::order and RelocationPath::status; 4: the optional
+  /// visual geometry (Capabilities::visual_geometry, VisualGeometry, VisualElement). The host loads only plugins
+  /// of its own interface version: a robot built against version 3 is refused, naming both versions, until it is
+  /// rebuilt (the vtable and Capabilities changed).
+  static constexpr std::uint32_t kInterfaceVersion = 4;
 
   /// Which optional parts a robot provides.
   struct Capabilities {
     bool relocation_planner = false;  ///< PlanRelocation
     bool contact_sampler = false;     ///< SampleContacts (for hands whose fingers are not independent)
     bool joint_export = false;        ///< ExportJointTrajectory
+    bool visual_geometry = false;     ///< VisualGeometry
   };
 
   ~Robot() override;
@@ -181,6 +218,15 @@ class DEXPLAN_SDK_API Robot : public Plugin {
   /// fingertip target the robot cannot reach is a ContractError naming the step and the finger (ExportFingerJoints
   /// does this for robots whose fingers have their own joints), never a silently held or made-up posture.
   JointTrajectory ExportJointTrajectory(const std::vector<ExecutionStep>& steps) const;
+  /// Optional (Capabilities::visual_geometry): what the robot looks like at these joint values (those of
+  /// ForwardKinematics, NumJoints() of them), world frame: its links as primitives or meshes, for the plan viewer.
+  /// The fingertips need not be included (the viewer draws a sphere at each contact). A robot should give the same
+  /// elements, in the same order, for any joints (only their poses change), so that a viewer can move them.
+  /// @throws ContractError when the robot has no visual geometry, for joints of the wrong size or not finite, and
+  ///         when an element is malformed (no link name, a finger that does not exist, an invalid pose, a shape
+  ///         or scale that is not positive and finite, a mesh with a triangle outside its vertices, an opacity
+  ///         outside (0, 1], a colour above 0xFFFFFF).
+  std::vector<VisualElement> VisualGeometry(const VectorX& joints) const;
 
  protected:
   Robot();
@@ -207,6 +253,7 @@ class DEXPLAN_SDK_API Robot : public Plugin {
                                                         const std::vector<ContactPoint>& surface_points,
                                                         const RobotContacts& current, Rng& rng) const;
   virtual JointTrajectory DoExportJointTrajectory(const std::vector<ExecutionStep>& steps) const;
+  virtual std::vector<VisualElement> DoVisualGeometry(const VectorX& joints) const;
 
  private:
   void CheckContacts(const char* method, const RobotContacts& contacts) const;
