@@ -19,6 +19,11 @@
 // `relocation_distance` outside it, or backs off to rest, or comes from rest. The fingers move one after another in
 // the SDK's RelocationOrder.
 //
+// The visual geometry (for the plan viewer) is, in the hand plane, a palm box across the finger bases with a motor
+// at each base, each finger's proximal and distal links as cylinders from its base to its elbow to the end of the
+// distal link (the point the IK aims at), the fingertip piece from there to the fingertip, and the fingertip rod
+// at the fingertip (along the hand's y axis, or up the z axis for vertical fingertips).
+//
 // The joint export puts each finger in contact force/stiffness (appendix equation 7) inside the object along the
 // contact normal, so that position control presses with about that force, and applies the motor calibration.
 #include <array>
@@ -215,7 +220,45 @@ class DdHand final : public dexplan::Robot, private ddhand::FingerChecks {
     Capabilities c;
     c.relocation_planner = true;
     c.joint_export = true;
+    c.visual_geometry = true;
     return c;
+  }
+
+  std::vector<dexplan::VisualElement> DoVisualGeometry(const dexplan::VectorX& joints) const override {
+    using dexplan::VisualElement;
+    constexpr std::uint32_t kLink = 0x4a6fa5, kBody = 0x37474f, kTip = 0x546e7a;
+    const ddhand::HandModel& m = kinematics_.model();
+    // Command coordinates (metres, in the hand plane) to world points; the hand frame is the command frame scaled.
+    auto world = [&](const Vector2& c) { return WorldOfHand(Vector3(scale_ * c.x(), 0.0, scale_ * c.y())); };
+    const double link_radius = 0.1 * m.distal_length * scale_;
+    std::vector<VisualElement> elements;
+    const double width = m.base_distance + 4.0 * link_radius / scale_;
+    elements.push_back(VisualElement::Primitive(
+        "palm", -1, dexplan::Shape::Box(scale_ * Vector3(width, 0.25 * m.base_distance, 0.15 * m.base_distance)),
+        Pose(world(Vector2(0.0, 0.075 * m.base_distance + 1.5 * link_radius / scale_)), hand_.orientation), kBody));
+    const Vector3 across = hand_.orientation * Vector3::UnitY();
+    for (int f = 0; f < kFingers; ++f) {
+      const std::string name = "finger" + std::to_string(f);
+      const Vector2 angles = joints.segment<2>(2 * f);
+      const Vector3 base = world(kinematics_.Base(f));
+      const Vector3 elbow = world(kinematics_.Elbow(f, angles));
+      const Vector2 end_command = kinematics_.Reach(f, angles);
+      const Vector3 end = world(end_command);
+      const Vector3 tip = WorldOfHand(kinematics_.HandPoint(f, end_command));
+      elements.push_back(VisualElement::Segment(name + "_motor", f, base - 1.5 * link_radius * across,
+                                                base + 1.5 * link_radius * across, 1.6 * link_radius, kBody));
+      elements.push_back(VisualElement::Segment(name + "_proximal", f, base, elbow, link_radius, kLink, 1.0, true));
+      elements.push_back(VisualElement::Segment(name + "_distal", f, elbow, end, 0.8 * link_radius, kLink, 1.0, true));
+      elements.push_back(VisualElement::Segment(name + "_tip", f, end, tip, 0.5 * link_radius, kTip, 1.0, true));
+      if (horizontal_) {
+        elements.push_back(VisualElement::Segment(name + "_rod", f, tip - 0.5 * rod_length_ * across,
+                                                  tip + 0.5 * rod_length_ * across, radius_, kTip));
+      } else {
+        const Vector3 up = hand_.orientation * Vector3::UnitZ();
+        elements.push_back(VisualElement::Segment(name + "_rod", f, tip, tip + rod_length_ * up, radius_, kTip));
+      }
+    }
+    return elements;
   }
 
   dexplan::ContactModel DoFingerContactModel(int) const override {

@@ -61,6 +61,13 @@ Vector2 HandKinematics::Reach(int finger, const Vector2& angles) const {
   return FromBase(finger, local);
 }
 
+Vector2 HandKinematics::Base(int finger) const { return FromBase(finger, Vector2::Zero()); }
+
+Vector2 HandKinematics::Elbow(int finger, const Vector2& angles) const {
+  const double l1 = model_.proximal_length;
+  return FromBase(finger, Vector2(l1 * std::cos(angles.x()), l1 * std::sin(angles.x())));
+}
+
 bool HandKinematics::WithinLimits(const Vector2& angles) const {
   const JointLimits& limits = model_.limits;
   const double theta1 = angles.x();

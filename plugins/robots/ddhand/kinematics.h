@@ -64,6 +64,10 @@ class HandKinematics {
   std::optional<Vector2> Solve(int finger, const Vector2& command) const;
   /// The command that link angles put `finger` at: the exact inverse of Solve.
   Vector2 Reach(int finger, const Vector2& angles) const;
+  /// Where `finger`'s base and elbow (the joint between its proximal and distal links) are, in command coordinates
+  /// (metres; the base is (-+l0/2, 0)). The distal link runs from the elbow to Reach(finger, angles).
+  Vector2 Base(int finger) const;
+  Vector2 Elbow(int finger, const Vector2& angles) const;
   /// True when the link angles satisfy the three joint-limit conditions.
   bool WithinLimits(const Vector2& angles) const;
 

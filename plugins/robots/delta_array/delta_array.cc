@@ -29,6 +29,12 @@
 // pushed into the object by contact_force / contact_stiffness along the normal (appendix equation 7), falling back
 // to the contact itself when the pushed point has no inverse kinematics.
 //
+// The visual geometry (for the plan viewer) draws each robot as linear_delta.h models it: a base disc under its
+// workspace at its location, its three rails (faint) from the lowest to the highest carriage height, the carriages at their heights,
+// the rods from each carriage to its joint on the level effector, the effector, a stem to the fingertip where
+// tip_offset is not 0, and its workspace cylinder, very faint. A robot whose carriage heights do not assemble shows
+// its base, rails and workspace only.
+//
 // Lengths are in the task's length unit; the defaults are the original delta array's, in centimetres.
 #include <algorithm>
 #include <cmath>
@@ -191,7 +197,52 @@ class DeltaArray final : public dexplan::Robot, private delta_array::RouteChecks
     Capabilities capabilities;
     capabilities.relocation_planner = true;
     capabilities.joint_export = true;
+    capabilities.visual_geometry = true;
     return capabilities;
+  }
+
+  std::vector<dexplan::VisualElement> DoVisualGeometry(const VectorX& joints) const override {
+    using dexplan::VisualElement;
+    constexpr std::uint32_t kLink = 0x4a6fa5, kBody = 0x37474f, kRail = 0x78909c;
+    constexpr double kPi = 3.14159265358979323846;
+    const delta_array::LinearDeltaGeometry& g = delta_->geometry();
+    const double thin = 0.2 * finger_radius_;
+    std::vector<VisualElement> elements;
+    elements.reserve(static_cast<std::size_t>(NumRobots()) * 14);
+    for (int i = 0; i < NumRobots(); ++i) {
+      const std::string name = "robot" + std::to_string(i);
+      const Vector3& base = Base(i);
+      const Vector3 heights = joints.segment<3>(3 * i);
+      elements.push_back(VisualElement::Segment(name + "_base", i, base - Vector3(0, 0, thin), base,
+                                                workspace_radius_, kBody, 0.45));
+      const auto tip = delta_->ForwardKinematics(heights);
+      const Vector3 effector = tip ? Vector3(base + *tip - Vector3(0, 0, g.tip_offset)) : Vector3(base);
+      for (int j = 0; j < 3; ++j) {
+        const double angle = kPi / 2.0 + 2.0 * kPi * j / 3.0;  // the rails' angles, as in linear_delta.cc
+        const Vector3 out(std::cos(angle), std::sin(angle), 0.0);
+        const Vector3 rail = base + g.base_radius * out;
+        const std::string leg = name + "_" + std::to_string(j);
+        elements.push_back(VisualElement::Segment(leg + "_rail", i, rail + Vector3(0, 0, g.actuator_min),
+                                                  rail + Vector3(0, 0, g.actuator_max), 0.5 * thin, kRail, 0.35));
+        if (!tip) continue;
+        const Vector3 carriage = rail + Vector3(0, 0, heights[j]);
+        elements.push_back(VisualElement::Primitive(leg + "_carriage", i, dexplan::Shape::Box(Vector3::Constant(4 * thin)),
+                                                    Pose(carriage, Eigen::Quaterniond::Identity()), kBody));
+        elements.push_back(VisualElement::Segment(leg + "_rod", i, carriage, effector + g.effector_radius * out,
+                                                  0.5 * thin, kLink));
+      }
+      if (tip) {
+        elements.push_back(VisualElement::Segment(name + "_effector", i, effector - Vector3(0, 0, 0.5 * thin),
+                                                  effector + Vector3(0, 0, 0.5 * thin),
+                                                  std::max(g.effector_radius, 2 * thin), kLink));
+        if (std::abs(g.tip_offset) > 0.0) {
+          elements.push_back(VisualElement::Segment(name + "_stem", i, effector, base + *tip, 0.5 * thin, kLink));
+        }
+      }
+      elements.push_back(VisualElement::Segment(name + "_workspace", i, base, base + Vector3(0, 0, workspace_height_),
+                                                workspace_radius_, kLink, 0.08));
+    }
+    return elements;
   }
 
   dexplan::ContactModel DoFingerContactModel(int) const override {

@@ -1,5 +1,5 @@
 // ddhand through the real loader: kinematics and limits, the two-finger rules, force models, collision,
-// relocation paths and the joint export.
+// relocation paths, the joint export and the visual geometry.
 #include <cmath>
 #include <limits>
 #include <random>
@@ -629,6 +629,81 @@ TEST(DdHand, ExportUsesTheContactWhenThePressedPointIsOutOfReach) {
   q << Uncalibrated(trajectory.positions[0], 0), Uncalibrated(trajectory.positions[0], 1);
   EXPECT_LT((robot->ForwardKinematics(q)[0] - kBoxPose.TransformPoint(sideways.position)).norm(), 1e-9 * 100);
   EXPECT_TRUE(trajectory.positions[0].allFinite());
+}
+
+// The two ends of a cylinder's or capsule's axis (its cylindrical part), world frame.
+std::pair<Vector3, Vector3> Ends(const VisualElement& e) {
+  const Vector3 half = 0.5 * e.shape.size.z() * e.pose.RotateVector(Vector3::UnitZ());
+  return {e.pose.position - half, e.pose.position + half};
+}
+
+const VisualElement& Find(const std::vector<VisualElement>& elements, const std::string& link) {
+  for (const VisualElement& e : elements) {
+    if (e.link == link) return e;
+  }
+  ADD_FAILURE() << "no element '" << link << "'";
+  return elements.front();
+}
+
+TEST(DdHand, VisualGeometryPutsTheLinksWhereTheKinematicsPutThem) {
+  for (const std::string type : {"horizontal", "vertical"}) {
+    const double s = 100.0;
+    const Pose hand(Vector3(1, -2, 8.3), Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Vector3(1, 2, 3).normalized())));
+    auto robot = Make(FlipPinch({{"hand_pose", PoseConfig(hand)}, {"finger_type", Config::String(type)}}));
+    ASSERT_TRUE(robot->GetCapabilities().visual_geometry);
+    const Pose object(hand.TransformPoint(Vector3(0, 0, -8.3 + 0.5)), hand.orientation);
+    const std::vector<RobotContacts> holds = {
+        Contacts({}, {}),
+        Contacts(At(object, hand.TransformPoint(Vector3(-1.7, 0, -7.8)), hand.RotateVector(Vector3(1, 0, 0))),
+                 At(object, hand.TransformPoint(Vector3(1.7, 0, -7.8)), hand.RotateVector(Vector3(-1, 0, 0))))};
+    std::vector<std::string> links;
+    for (const RobotContacts& contacts : holds) {
+      const auto q = robot->InverseKinematics(contacts, object);
+      ASSERT_TRUE(q.has_value()) << type;
+      const auto tips = robot->ForwardKinematics(*q);
+      const auto elements = robot->VisualGeometry(*q);
+      std::vector<std::string> names;
+      for (const auto& e : elements) names.push_back(e.link);
+      if (links.empty()) links = names;
+      EXPECT_EQ(names, links) << "the same elements, in the same order, for any joints";
+      EXPECT_EQ(Find(elements, "palm").finger, -1);
+      for (int f = 0; f < 2; ++f) {
+        const std::string name = "finger" + std::to_string(f);
+        const auto tip = tips[static_cast<std::size_t>(f)];
+        const VisualElement& proximal = Find(elements, name + "_proximal");
+        const VisualElement& distal = Find(elements, name + "_distal");
+        const VisualElement& piece = Find(elements, name + "_tip");
+        const VisualElement& rod = Find(elements, name + "_rod");
+        for (const VisualElement* e : {&proximal, &distal, &piece, &rod}) {
+          EXPECT_EQ(e->finger, f);
+          EXPECT_EQ(e->kind, VisualElement::Kind::kShape);
+        }
+        const auto [base, elbow] = Ends(proximal);
+        const auto [distal_start, distal_end] = Ends(distal);
+        const auto [piece_start, piece_end] = Ends(piece);
+        // The base is l0/2 from the hand's origin along its x axis; the links have their lengths and follow on.
+        EXPECT_LT((hand.Inverse().TransformPoint(base) - Vector3((f == 0 ? -0.5 : 0.5) * kL0 * s, 0, 0)).norm(), 1e-9 * s);
+        EXPECT_NEAR((elbow - base).norm(), kL1 * s, 1e-9 * s);
+        EXPECT_LT((distal_start - elbow).norm(), 1e-9 * s);
+        EXPECT_NEAR((distal_end - distal_start).norm(), kL2 * s, 1e-9 * s);
+        EXPECT_LT((piece_start - distal_end).norm(), 1e-9 * s);
+        // The fingertip piece ends at the fingertip ForwardKinematics gives, (dx, dz) from the distal link's end.
+        EXPECT_LT((piece_end - tip).norm(), 1e-9 * s) << type << " finger " << f;
+        EXPECT_NEAR((piece_end - piece_start).norm(), std::hypot(kDx, kDz) * s, 1e-9 * s);
+        for (const Vector3& p : {base, elbow, distal_end}) EXPECT_NEAR(hand.Inverse().TransformPoint(p).y(), 0.0, 1e-9 * s);
+        // The rod: along the hand's y axis through the fingertip, or up its z axis from it; of the rod's size.
+        const auto [rod_a, rod_b] = Ends(rod);
+        const Vector3 axis = hand.RotateVector(type == "horizontal" ? Vector3::UnitY() : Vector3::UnitZ());
+        EXPECT_NEAR(std::abs((rod_b - rod_a).normalized().dot(axis)), 1.0, 1e-9);
+        EXPECT_NEAR((rod_b - rod_a).norm(), kRodLength * s, 1e-9 * s);
+        EXPECT_LT(((type == "horizontal" ? rod.pose.position : rod_a) - tip).norm(), 1e-9 * s);
+        EXPECT_NEAR(rod.shape.size.x(), kRadius * s, 1e-12 * s);
+      }
+    }
+  }
+  auto robot = Make(Config());
+  EXPECT_THROW(robot->VisualGeometry(VectorX::Zero(3)), ContractError);
+  EXPECT_THROW(robot->VisualGeometry(VectorX::Constant(4, std::nan(""))), ContractError);
 }
 
 TEST(DdHand, WrongSizesAreContractErrors) {

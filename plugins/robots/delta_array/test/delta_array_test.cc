@@ -1,5 +1,5 @@
 // delta_array through the real loader: delta kinematics, cylinder workspaces, world-frame spacing, force models,
-// collision, reachable surface points, the relocation planner and the joint-trajectory export.
+// collision, reachable surface points, the relocation planner, the joint-trajectory export and the visual geometry.
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -191,6 +191,89 @@ TEST(DeltaArray, InverseAndForwardKinematicsRoundTripInEveryWorkspace) {
       }
     }
   }
+}
+
+// The two ends of a cylinder's axis, world frame.
+std::pair<Vector3, Vector3> Ends(const VisualElement& e) {
+  const Vector3 half = 0.5 * e.shape.size.z() * e.pose.RotateVector(Vector3::UnitZ());
+  return {e.pose.position - half, e.pose.position + half};
+}
+
+TEST(DeltaArray, VisualGeometryDrawsEachRobotsLinkage) {
+  const std::vector<Vector3> bases = {{0, 0, 0}, {7.5, -2, 1.5}};
+  const double base_radius = 6.5, effector_radius = 1.5, link = 9.0, offset = -1.25;
+  auto robot = Make(With({{"locations", Locations(bases)},
+                          {"base_radius", Config::Double(base_radius)},
+                          {"effector_radius", Config::Double(effector_radius)},
+                          {"link_length", Config::Double(link)},
+                          {"tip_offset", Config::Double(offset)},
+                          {"actuator_range", Config::Vector(Eigen::Vector2d(0.5, 25))}}));
+  ASSERT_TRUE(robot->GetCapabilities().visual_geometry);
+  const Pose object_pose(Vector3(0.3, -0.2, 1.0), Eigen::Quaterniond::Identity());
+  std::vector<std::string> first;
+  for (const Vector3& target : {Vector3(0.5, -0.4, 2.0), Vector3(-1.2, 0.8, 4.5)}) {
+    RobotContacts contacts(2);
+    contacts.fingers[0] = ContactAt(object_pose, target, Vector3::UnitZ());
+    const auto q = robot->InverseKinematics(contacts, object_pose);
+    ASSERT_TRUE(q.has_value());
+    const auto tips = robot->ForwardKinematics(*q);
+    const auto elements = robot->VisualGeometry(*q);
+    std::vector<std::string> names;
+    for (const auto& e : elements) names.push_back(e.link);
+    if (first.empty()) first = names;
+    EXPECT_EQ(names, first) << "the same elements, in the same order, for any joints";
+    auto find = [&](const std::string& wanted) -> const VisualElement& {
+      const auto it = std::find_if(elements.begin(), elements.end(), [&](const VisualElement& e) { return e.link == wanted; });
+      EXPECT_NE(it, elements.end()) << wanted;
+      return it == elements.end() ? elements.front() : *it;
+    };
+    for (std::size_t i = 0; i < bases.size(); ++i) {
+      const std::string name = "robot" + std::to_string(i);
+      const Vector3 effector = tips[i] - Vector3(0, 0, offset);
+      for (const auto& e : elements) {
+        if (e.link.rfind(name + "_", 0) == 0) {
+          EXPECT_EQ(e.finger, static_cast<int>(i)) << e.link;
+        }
+      }
+      const VisualElement& base = find(name + "_base");
+      EXPECT_NEAR(Ends(base).second.z(), bases[i].z(), 1e-12);
+      EXPECT_LT((Ends(base).second - bases[i]).norm(), 1e-12);
+      for (int j = 0; j < 3; ++j) {
+        const std::string leg = name + "_" + std::to_string(j);
+        const double angle = kPi / 2 + 2 * kPi * j / 3;
+        const Vector3 out(std::cos(angle), std::sin(angle), 0);
+        const double h = (*q)[3 * static_cast<int>(i) + j];
+        // The rail spans the actuator range at the base radius; the carriage sits on it at its height.
+        const auto [rail_low, rail_high] = Ends(find(leg + "_rail"));
+        EXPECT_LT((rail_low - (bases[i] + base_radius * out + Vector3(0, 0, 0.5))).norm(), 1e-9);
+        EXPECT_LT((rail_high - (bases[i] + base_radius * out + Vector3(0, 0, 25))).norm(), 1e-9);
+        const Vector3 carriage = bases[i] + base_radius * out + Vector3(0, 0, h);
+        EXPECT_LT((find(leg + "_carriage").pose.position - carriage).norm(), 1e-9);
+        // The rod runs from the carriage to its joint on the effector and has the link length.
+        const auto [rod_top, rod_bottom] = Ends(find(leg + "_rod"));
+        EXPECT_LT((rod_top - carriage).norm(), 1e-9);
+        EXPECT_LT((rod_bottom - (effector + effector_radius * out)).norm(), 1e-9);
+        EXPECT_NEAR((rod_top - rod_bottom).norm(), link, 1e-9);
+      }
+      EXPECT_LT((find(name + "_effector").pose.position - effector).norm(), 1e-9);
+      const auto [stem_top, stem_tip] = Ends(find(name + "_stem"));
+      EXPECT_LT((stem_top - effector).norm(), 1e-9);
+      EXPECT_LT((stem_tip - tips[i]).norm(), 1e-9) << "the stem ends at the fingertip ForwardKinematics gives";
+      const VisualElement& workspace = find(name + "_workspace");
+      EXPECT_NEAR(workspace.shape.size.x(), kWorkspaceRadius, 1e-12);
+      EXPECT_NEAR(workspace.shape.size.z(), kWorkspaceHeight, 1e-12);
+      EXPECT_LT((Ends(workspace).first - bases[i]).norm(), 1e-9);
+      EXPECT_LT(workspace.opacity, 0.2) << "the workspace is faint";
+    }
+  }
+  // Carriage heights that do not assemble leave the base, rails and workspace.
+  const auto apart = robot->VisualGeometry((VectorX(6) << 0, 0, 24, 14, 14, 14).finished());
+  EXPECT_EQ(std::count_if(apart.begin(), apart.end(), [](const VisualElement& e) { return e.finger == 0; }), 5);
+  EXPECT_THROW(robot->VisualGeometry(VectorX::Zero(5)), ContractError);
+  auto plain = Make(Config());
+  const auto tip_free = plain->VisualGeometry(*plain->InverseKinematics(RobotContacts(1), Pose()));
+  EXPECT_TRUE(std::none_of(tip_free.begin(), tip_free.end(), [](const VisualElement& e) { return e.link == "robot0_stem"; }))
+      << "no stem without a tip offset";
 }
 
 TEST(DeltaArray, WorkspaceIsACylinderAboveEachBase) {
