@@ -1,5 +1,7 @@
 #include "dexplan/plan/plan.h"
 
+#include <algorithm>
+
 #include "dexplan/sdk/math.h"
 
 namespace dexplan {
@@ -63,6 +65,65 @@ ExecutionTrajectory ExportExecution(const Robot& robot, const Plan& plan) {
   }
   out.joints = robot.ExportJointTrajectory(rows);
   return out;
+}
+
+bool VisualMesh::operator==(const VisualMesh& other) const {
+  return vertices == other.vertices && triangles == other.triangles && file == other.file && scale == other.scale;
+}
+
+bool VisualPart::Matches(const VisualPart& other) const {
+  // Sizes that differ by rounding (a link's length computed from its ends) are the same part.
+  const double tolerance = 1e-7 * std::max(1.0, shape.size.cwiseAbs().maxCoeff());
+  return link == other.link && finger == other.finger && is_mesh == other.is_mesh &&
+         (is_mesh ? mesh == other.mesh
+                  : shape.kind == other.shape.kind && (shape.size - other.shape.size).cwiseAbs().maxCoeff() <= tolerance) &&
+         color == other.color && opacity == other.opacity;
+}
+
+void RobotVisual::AddStep(const std::vector<VisualElement>& elements) {
+  std::vector<std::optional<Pose>> step(parts.size());
+  for (const VisualElement& e : elements) {
+    VisualPart part;
+    part.link = e.link;
+    part.finger = e.finger;
+    part.color = e.color;
+    part.opacity = e.opacity;
+    part.is_mesh = e.kind != VisualElement::Kind::kShape;
+    if (part.is_mesh) {
+      VisualMesh mesh;
+      if (e.kind == VisualElement::Kind::kMesh) {
+        mesh.vertices = e.vertices;
+        mesh.triangles = e.triangles;
+      } else {
+        mesh.file = e.mesh_file;
+        mesh.scale = e.mesh_scale;
+      }
+      const auto known = std::find(meshes.begin(), meshes.end(), mesh);
+      part.mesh = static_cast<int>(known - meshes.begin());
+      if (known == meshes.end()) meshes.push_back(std::move(mesh));
+    } else {
+      part.shape = e.shape;
+    }
+    std::size_t p = 0;
+    while (p < parts.size() && (step[p] || !parts[p].Matches(part))) ++p;
+    if (p == parts.size()) {
+      parts.push_back(std::move(part));
+      step.emplace_back();
+      for (auto& earlier : poses) earlier.emplace_back();
+    }
+    step[p] = e.pose;
+  }
+  poses.push_back(std::move(step));
+}
+
+RobotVisual ExportVisual(const Robot& robot, const Plan& plan) {
+  RobotVisual visual;
+  if (!robot.GetCapabilities().visual_geometry || plan.steps.empty() ||
+      plan.joints.positions.size() != plan.steps.size()) {
+    return visual;
+  }
+  for (const VectorX& joints : plan.joints.positions) visual.AddStep(robot.VisualGeometry(joints));
+  return visual;
 }
 
 }  // namespace dexplan

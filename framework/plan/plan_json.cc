@@ -1,5 +1,8 @@
 #include "dexplan/plan/plan_json.h"
 
+#include <cstdio>
+#include <cstdlib>
+
 #include <nlohmann/json.hpp>
 
 namespace dexplan {
@@ -37,6 +40,83 @@ json RelocationPathToJson(const RelocationPath& path) {
   if (!path.order.empty()) j["order"] = path.order;
   if (!path.found()) j["failure"] = path.failure;
   return j;
+}
+
+// 7 significant digits (what the page draws with, single precision): the visual geometry stays compact.
+double Rounded(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.7g", v);
+  return std::strtod(text, nullptr);
+}
+
+const char* ShapeName(Shape::Kind kind) {
+  switch (kind) {
+    case Shape::Kind::kSphere: return "sphere";
+    case Shape::Kind::kBox: return "box";
+    case Shape::Kind::kCylinder: return "cylinder";
+    case Shape::Kind::kCapsule: return "capsule";
+    case Shape::Kind::kEllipsoid: return "ellipsoid";
+  }
+  return "?";
+}
+
+std::string ColorText(std::uint32_t color) {
+  char text[8];
+  std::snprintf(text, sizeof text, "#%06x", static_cast<unsigned>(color & 0xffffffu));
+  return text;
+}
+
+// {meshes, parts, steps}: each mesh and part once; step 0 gives the pose of every part drawn there, each later
+// step [part, x, y, z, qx, qy, qz, qw] for a part that moved or appeared and [part] for one no longer drawn.
+json VisualToJson(const RobotVisual& visual) {
+  json meshes = json::array();
+  for (const VisualMesh& m : visual.meshes) {
+    if (!m.file.empty()) {
+      meshes.push_back({{"file", m.file}, {"scale", Vec(m.scale)}});
+      continue;
+    }
+    json vertices = json::array(), triangles = json::array();
+    for (const Vector3& v : m.vertices) {
+      for (int k = 0; k < 3; ++k) vertices.push_back(Rounded(v[k]));
+    }
+    for (const auto& t : m.triangles) {
+      for (int k : t) triangles.push_back(k);
+    }
+    meshes.push_back({{"vertices", vertices}, {"triangles", triangles}});
+  }
+  json parts = json::array();
+  for (const VisualPart& p : visual.parts) {
+    json part = {{"link", p.link}, {"finger", p.finger}};
+    if (p.is_mesh) {
+      part["mesh"] = p.mesh;
+    } else {
+      part["shape"] = ShapeName(p.shape.kind);
+      json size = json::array();
+      for (int k = 0; k < 3; ++k) size.push_back(Rounded(p.shape.size[k]));
+      part["size"] = size;
+    }
+    part["color"] = ColorText(p.color);
+    part["opacity"] = Rounded(p.opacity);
+    parts.push_back(part);
+  }
+  json steps = json::array();
+  std::vector<json> shown(visual.parts.size());  // what the page shows of each part so far (null: nothing)
+  for (const auto& step : visual.poses) {
+    json changes = json::array();
+    for (std::size_t p = 0; p < step.size() && p < shown.size(); ++p) {
+      json now = nullptr;
+      if (step[p]) {
+        now = json::array({p});
+        const Vector7 v = step[p]->ToVector();
+        for (int k = 0; k < 7; ++k) now.push_back(Rounded(v[k]));
+      }
+      if (now == shown[p]) continue;
+      changes.push_back(now.is_null() ? json::array({p}) : now);
+      shown[p] = std::move(now);
+    }
+    steps.push_back(std::move(changes));
+  }
+  return {{"meshes", meshes}, {"parts", parts}, {"steps", steps}};
 }
 
 }  // namespace
@@ -128,6 +208,7 @@ json PlanToJson(const Plan& plan, bool include_timings) {
     }
     j["execution"] = {{"joint_names", plan.execution.joints.joint_names}, {"rows", rows}};
   }
+  if (!plan.visual.empty()) j["robot_visual"] = VisualToJson(plan.visual);
   j["features"] = {{"level1", FeaturesToJson(plan.level1_features)}, {"level2", FeaturesToJson(plan.level2_features)}};
   j["rewards"] = {{"level1", plan.level1_reward}, {"level2", plan.level2_reward}};
   j["summary"] = {{"steps", plan.steps.size()},

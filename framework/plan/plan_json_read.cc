@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -339,6 +340,132 @@ PlanStep StepFrom(const Node& s, Plan& plan, std::size_t i) {
   return step;
 }
 
+/// The most vertices and triangles a visual mesh, and parts a robot's visual geometry, may have.
+constexpr std::size_t kMaxVisualMeshSize = 10'000'000;
+constexpr std::int64_t kMaxVisualParts = 1'000'000;
+
+Vector3 PositiveVector(const Node& n, const char* what) {
+  const Vector3 v = n.Fixed<3>(what);
+  for (int k = 0; k < 3; ++k) {
+    if (!(v[k] > 0.0)) n.Item(static_cast<std::size_t>(k)).Fail("= " + NumberText(v[k]) + " must be positive");
+  }
+  return v;
+}
+
+VisualMesh VisualMeshFrom(const Node& n) {
+  n.RequireObject();
+  VisualMesh mesh;
+  if (const auto file = n.Find("file")) {
+    if (n.Has("vertices") || n.Has("triangles")) n.Fail("has both a file and vertices or triangles; give one");
+    mesh.file = file->String();
+    if (mesh.file.empty()) file->Fail("is empty; give the mesh file's path");
+    if (const auto scale = n.Find("scale")) mesh.scale = PositiveVector(*scale, "[sx, sy, sz]");
+    return mesh;
+  }
+  const Node vertices = n.At("vertices");
+  const Node triangles = n.At("triangles");
+  const std::size_t nv = vertices.Size();
+  const std::size_t nt = triangles.Size();
+  if (nv == 0 || nv % 3 != 0 || nv > 3 * kMaxVisualMeshSize) {
+    vertices.Fail("has " + std::to_string(nv) + " numbers; give x, y, z per vertex, at least one vertex");
+  }
+  if (nt == 0 || nt % 3 != 0 || nt > 3 * kMaxVisualMeshSize) {
+    triangles.Fail("has " + std::to_string(nt) + " numbers; give three vertex indices per triangle, at least one");
+  }
+  for (std::size_t k = 0; k < nv; k += 3) {
+    mesh.vertices.emplace_back(vertices.Item(k).Number(), vertices.Item(k + 1).Number(), vertices.Item(k + 2).Number());
+  }
+  const int last = static_cast<int>(nv / 3) - 1;
+  for (std::size_t k = 0; k < nt; k += 3) {
+    mesh.triangles.push_back({triangles.Item(k).Int(0, last), triangles.Item(k + 1).Int(0, last),
+                              triangles.Item(k + 2).Int(0, last)});
+  }
+  return mesh;
+}
+
+VisualPart VisualPartFrom(const Node& n, int num_fingers, std::size_t meshes) {
+  n.RequireObject();
+  VisualPart part;
+  part.link = n.At("link").String();
+  if (part.link.empty()) n.At("link").Fail("is empty; a part names the link it draws");
+  part.finger = n.At("finger").Int(-1, num_fingers - 1);
+  const auto shape = n.Find("shape");
+  const auto mesh = n.Find("mesh");
+  if (shape.has_value() == mesh.has_value()) n.Fail("must have either a 'shape' (with a 'size') or a 'mesh'");
+  if (mesh) {
+    if (meshes == 0) mesh->Fail("names a mesh, but robot_visual.meshes is empty");
+    part.is_mesh = true;
+    part.mesh = mesh->Int(0, static_cast<int>(meshes) - 1);
+  } else {
+    const std::string name = shape->String();
+    const std::vector<std::pair<std::string, Shape::Kind>> kinds = {{"sphere", Shape::Kind::kSphere},
+                                                                    {"box", Shape::Kind::kBox},
+                                                                    {"cylinder", Shape::Kind::kCylinder},
+                                                                    {"capsule", Shape::Kind::kCapsule},
+                                                                    {"ellipsoid", Shape::Kind::kEllipsoid}};
+    const auto kind = std::find_if(kinds.begin(), kinds.end(), [&](const auto& k) { return k.first == name; });
+    if (kind == kinds.end()) shape->Fail("is '" + name + "'; a shape is one of sphere, box, cylinder, capsule, ellipsoid");
+    part.shape.kind = kind->second;
+    part.shape.size = PositiveVector(n.At("size"), "[x, y, z]");
+  }
+  const Node color = n.At("color");
+  const std::string text = color.String();
+  const bool hex = text.size() == 7 && text[0] == '#' &&
+                   std::all_of(text.begin() + 1, text.end(), [](char c) { return std::isxdigit(static_cast<unsigned char>(c)) != 0; });
+  if (!hex) color.Fail("is '" + text + "'; a colour is \"#rrggbb\"");
+  part.color = static_cast<std::uint32_t>(std::stoul(text.substr(1), nullptr, 16));
+  const Node opacity = n.At("opacity");
+  part.opacity = opacity.Number(0.0, 1.0);
+  if (!(part.opacity > 0.0)) opacity.Fail("is 0; an opacity is in (0, 1]");
+  return part;
+}
+
+RobotVisual VisualFrom(const Node& n, const Plan& plan) {
+  n.RequireObject();
+  RobotVisual visual;
+  for (const Node& m : n.At("meshes").Items()) visual.meshes.push_back(VisualMeshFrom(m));
+  const Node parts = n.At("parts");
+  if (parts.Size() > static_cast<std::size_t>(kMaxVisualParts)) parts.Fail("has more than " + std::to_string(kMaxVisualParts) + " parts");
+  for (const Node& p : parts.Items()) visual.parts.push_back(VisualPartFrom(p, plan.num_fingers, visual.meshes.size()));
+  const Node steps = n.At("steps");
+  if (steps.Size() != plan.steps.size()) {
+    steps.Fail("has " + std::to_string(steps.Size()) + " entries for the plan's " + std::to_string(plan.steps.size()) +
+               " steps; give one per step");
+  }
+  const int last_part = static_cast<int>(visual.parts.size()) - 1;
+  std::vector<std::optional<Pose>> shown(visual.parts.size());
+  for (const Node& step : steps.Items()) {
+    std::vector<bool> seen(visual.parts.size(), false);
+    for (const Node& change : step.Items()) {
+      const std::size_t size = change.Size();
+      if (size != 1 && size != 8) {
+        change.Fail("has " + std::to_string(size) + " values; give [part, x, y, z, qx, qy, qz, qw] for a part drawn "
+                    "at a new pose, or [part] for one no longer drawn");
+      }
+      if (last_part < 0) change.Fail("changes a part, but robot_visual.parts is empty");
+      const auto p = static_cast<std::size_t>(change.Item(0).Int(0, last_part));
+      if (seen[p]) change.Item(0).Fail("= " + std::to_string(p) + " is given twice in this step");
+      seen[p] = true;
+      if (size == 1) {
+        if (!shown[p]) change.Item(0).Fail("= " + std::to_string(p) + " is removed, but it is not drawn");
+        shown[p].reset();
+        continue;
+      }
+      Vector7 v;
+      for (int k = 0; k < 7; ++k) v[k] = change.Item(static_cast<std::size_t>(k + 1)).Number();
+      const double norm = v.tail<4>().norm();
+      if (std::abs(norm - 1.0) > kQuaternionTolerance) {
+        change.Fail("has a quaternion of norm " + NumberText(norm) + "; [qx, qy, qz, qw] must be a unit quaternion");
+      }
+      // Kept as written where it is unit up to the writer's 7 digits, so that the plan writes back the same text.
+      const Eigen::Quaterniond q(v[6], v[3], v[4], v[5]);
+      shown[p] = Pose(v.head<3>(), std::abs(norm - 1.0) > 1e-6 ? q.normalized() : q);
+    }
+    visual.poses.push_back(shown);
+  }
+  return visual;
+}
+
 std::vector<std::string> Strings(const Node& n) {
   std::vector<std::string> strings;
   for (const Node& item : n.Items()) strings.push_back(item.String());
@@ -396,6 +523,7 @@ Plan ReadPlan(const Node& root) {
       plan.execution.joints.positions.push_back(row.At("joints").Numbers());
     }
   }
+  if (const auto v = root.Find("robot_visual")) plan.visual = VisualFrom(*v, plan);
   const Node summary = root.At("summary");
   if (const auto v = summary.Find("relocations")) plan.relocations = v->Int();
   if (const auto v = summary.Find("environment_contact_changes")) plan.environment_contact_changes = v->Int();

@@ -96,6 +96,7 @@ Plan BuildPlan(const FeasibilityChecker& checker, const SearchOutcome& outcome, 
   }
   plan.relocation_motions = PlanRelocationMotions(checker.robot(), checker.world(), plan);
   plan.execution = ExportExecution(checker.robot(), plan);
+  plan.visual = ExportVisual(checker.robot(), plan);
   return plan;
 }
 

@@ -82,7 +82,10 @@ Plan PlanningSetup::MakePlan(const TaskSpec& task, const ProgressCallback& progr
     optimised.steps[i].robot_forces = result.steps[i].robot_forces;
     optimised.steps[i].object_pose = result.steps[i].object_pose;
   }
-  if (!result.joints.positions.empty()) optimised.joints = result.joints;
+  if (!result.joints.positions.empty()) {
+    optimised.joints = result.joints;
+    optimised.visual = ExportVisual(*plugins_->robot, optimised);
+  }
   optimised.step_times = result.times;
   const VerifyReport report = Verify(optimised);
   if (!report.ok) {

@@ -62,6 +62,14 @@ json ViewData(const Plan& plan, const World& world, const std::string& title) {
   json history = json::array();
   for (const RewardSample& r : plan.stats.reward_history) history.push_back({r.iteration, r.seconds, r.reward, r.best_reward});
   j["plan"]["search"]["reward_history"] = std::move(history);
+  // Mesh files of the robot's visual geometry are embedded, so that the page needs no other file.
+  for (std::size_t k = 0; k < plan.visual.meshes.size(); ++k) {
+    const VisualMesh& m = plan.visual.meshes[k];
+    if (m.file.empty()) continue;
+    TriangleMesh mesh = LoadMesh(m.file, 1.0);
+    for (Vector3& v : mesh.vertices) v = v.cwiseProduct(m.scale);
+    j["plan"]["robot_visual"]["meshes"][k] = MeshJson(mesh);
+  }
   j["scene"] = std::move(scene);
   return j;
 }

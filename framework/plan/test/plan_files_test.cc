@@ -2,6 +2,7 @@
 // and sets of files written whole or not at all, and output folders checked with messages that say what is wrong.
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <fstream>
@@ -76,6 +77,39 @@ Plan SmallPlan() {
   return plan;
 }
 
+// SmallPlan with the robot's visual geometry: a shared mesh drawn twice, a mesh file, a capsule that moves and a
+// box that disappears at the last step.
+Plan VisualPlan() {
+  Plan plan = SmallPlan();
+  VisualElement mesh;
+  mesh.kind = VisualElement::Kind::kMesh;
+  mesh.vertices = {Vector3(0, 0, 0), Vector3(1, 0, 0), Vector3(0, 1, 0)};
+  mesh.triangles = {{0, 1, 2}};
+  mesh.color = 0x112233;
+  VisualElement file;
+  file.kind = VisualElement::Kind::kMeshFile;
+  file.link = "palm_shell";
+  file.mesh_file = "/hands/palm.stl";
+  file.mesh_scale = Vector3(0.001, 0.001, 0.002);
+  for (int i = 0; i < 3; ++i) {
+    std::vector<VisualElement> elements;
+    mesh.link = "plate";
+    mesh.pose = Pose(Vector3(0, 0, -1), Eigen::Quaterniond::Identity());
+    elements.push_back(mesh);
+    mesh.link = "plate";
+    mesh.pose = Pose(Vector3(2, 0, -1), Eigen::Quaterniond(Eigen::AngleAxisd(0.5, Vector3::UnitZ())));
+    elements.push_back(mesh);
+    elements.push_back(file);
+    const Vector3 end = Vector3(-1, 0, 1) + 0.5 * Vector3(std::cos(0.3 * i), 0, -std::sin(0.3 * i));
+    elements.push_back(VisualElement::Segment("finger0_link", 0, Vector3(-1, 0, 1), end, 0.05, 0x4a6fa5, 1.0, true));
+    if (i < 2) {
+      elements.push_back(VisualElement::Primitive("workspace", 1, Shape::Box(Vector3(1, 2, 3)), Pose(), 0xabcdef, 0.1));
+    }
+    plan.visual.AddStep(elements);
+  }
+  return plan;
+}
+
 class PlanFiles : public testing::Test {
  protected:
   void SetUp() override {
@@ -134,6 +168,93 @@ TEST_F(PlanFiles, PlanJsonReadsBackByteForByte) {
   EXPECT_EQ(PlanJsonText(back), text);
   EXPECT_EQ(back.relocation_motions.size(), 1u);
   EXPECT_EQ(back.execution.steps.size(), 3u);
+}
+
+TEST_F(PlanFiles, TheRobotsVisualGeometryReadsBack) {
+  const Plan plan = VisualPlan();
+  ASSERT_EQ(plan.visual.meshes.size(), 2u) << "the plate's mesh once, the mesh file once";
+  ASSERT_EQ(plan.visual.parts.size(), 5u);
+  const std::string text = PlanJsonText(plan);
+  const Plan back = ReadPlanFile(Write("plan.json", text));
+  EXPECT_EQ(PlanJsonText(back), text);
+  ASSERT_EQ(back.visual.parts.size(), 5u);
+  ASSERT_EQ(back.visual.poses.size(), 3u);
+  EXPECT_EQ(back.visual.meshes[1].file, "/hands/palm.stl");
+  EXPECT_EQ(back.visual.meshes[1].scale, Vector3(0.001, 0.001, 0.002));
+  EXPECT_EQ(back.visual.parts[0].mesh, 0);
+  EXPECT_EQ(back.visual.parts[1].mesh, 0);
+  EXPECT_EQ(back.visual.parts[0].color, 0x112233u);
+  EXPECT_EQ(back.visual.parts[3].shape.kind, Shape::Kind::kCapsule);
+  EXPECT_EQ(back.visual.parts[3].finger, 0);
+  EXPECT_EQ(back.visual.parts[4].opacity, 0.1);
+  for (std::size_t s = 0; s < 3; ++s) {
+    for (std::size_t p = 0; p < 5; ++p) {
+      const auto& before = plan.visual.poses[s][p];
+      const auto& after = back.visual.poses[s][p];
+      ASSERT_EQ(before.has_value(), after.has_value()) << "step " << s << " part " << p;
+      if (!before) continue;
+      EXPECT_LT((before->position - after->position).norm(), 1e-6);
+      EXPECT_LT(before->orientation.angularDistance(after->orientation), 1e-6);
+    }
+  }
+  EXPECT_FALSE(back.visual.poses[2][4].has_value()) << "the box is gone at the last step";
+  // Compact: parts that stay put are not repeated; the capsule moves, the box is removed at the last step.
+  const json j = PlanToJson(plan);
+  EXPECT_EQ(j["robot_visual"]["steps"][0].size(), 5u);
+  EXPECT_EQ(j["robot_visual"]["steps"][1].size(), 1u);
+  EXPECT_EQ(j["robot_visual"]["steps"][2].size(), 2u);
+  EXPECT_EQ(j["robot_visual"]["steps"][2][1], json::array({4}));
+  // A plan without it still reads, and has none.
+  EXPECT_TRUE(ReadPlanFile(Write("plan.json", PlanJsonText(SmallPlan()))).visual.empty());
+}
+
+TEST_F(PlanFiles, MalformedVisualGeometryIsRefused) {
+  const json good = PlanToJson(VisualPlan());
+  auto error_of = [&](const std::function<void(json&)>& change) {
+    json j = good;
+    change(j);
+    return ReadError(j.dump(1));
+  };
+  auto refused = [&](const std::function<void(json&)>& change, const std::string& expected) {
+    const std::string error = error_of(change);
+    EXPECT_NE(error.find(expected), std::string::npos) << error;
+  };
+  refused([](json& j) { j["robot_visual"]["steps"].erase(2); },
+          "robot_visual.steps has 2 entries for the plan's 3 steps; give one per step");
+  refused([](json& j) { j["robot_visual"]["steps"][1][0][0] = 9; },
+          "robot_visual.steps[1][0][0] = 9 is out of range: it must be a whole number in [0, 4]");
+  refused([](json& j) { j["robot_visual"]["steps"][1][0] = {3, 1, 2}; }, "robot_visual.steps[1][0] has 3 values");
+  refused([](json& j) { j["robot_visual"]["steps"][0][3][7] = 3; },
+          "robot_visual.steps[0][3] has a quaternion of norm");
+  refused([](json& j) {
+            const json again = j["robot_visual"]["steps"][1][0];
+            j["robot_visual"]["steps"][1].push_back(again);
+          },
+          "robot_visual.steps[1][1][0] = 3 is given twice in this step");
+  refused([](json& j) { j["robot_visual"]["steps"][1].push_back(json::array({4})); },
+          "robot_visual.steps[2][1][0] = 4 is removed, but it is not drawn");
+  refused([](json& j) { j["robot_visual"]["parts"][3]["shape"] = "cone"; },
+          "robot_visual.parts[3].shape is 'cone'; a shape is one of sphere, box, cylinder, capsule, ellipsoid");
+  refused([](json& j) { j["robot_visual"]["parts"][3]["size"][2] = 0; },
+          "robot_visual.parts[3].size[2] = 0 must be positive");
+  refused([](json& j) { j["robot_visual"]["parts"][3]["mesh"] = 0; }, "must have either a 'shape'");
+  refused([](json& j) { j["robot_visual"]["parts"][0]["mesh"] = 2; },
+          "robot_visual.parts[0].mesh = 2 is out of range: it must be a whole number in [0, 1]");
+  refused([](json& j) { j["robot_visual"]["parts"][0]["finger"] = 2; },
+          "robot_visual.parts[0].finger = 2 is out of range: it must be a whole number in [-1, 1]");
+  refused([](json& j) { j["robot_visual"]["parts"][0]["color"] = "red"; },
+          "robot_visual.parts[0].color is 'red'; a colour is \"#rrggbb\"");
+  refused([](json& j) { j["robot_visual"]["parts"][0]["opacity"] = 0; }, "robot_visual.parts[0].opacity is 0");
+  refused([](json& j) { j["robot_visual"]["parts"][0]["link"] = ""; }, "robot_visual.parts[0].link is empty");
+  refused([](json& j) { j["robot_visual"]["meshes"][0]["triangles"][2] = 3; },
+          "robot_visual.meshes[0].triangles[2] = 3 is out of range: it must be a whole number in [0, 2]");
+  refused([](json& j) { j["robot_visual"]["meshes"][0]["vertices"].erase(0); },
+          "robot_visual.meshes[0].vertices has 8 numbers");
+  refused([](json& j) { j["robot_visual"]["meshes"][1]["scale"] = {1, -1, 1}; },
+          "robot_visual.meshes[1].scale[1] = -1 must be positive");
+  refused([](json& j) { j["robot_visual"]["meshes"][1]["file"] = ""; }, "robot_visual.meshes[1].file is empty");
+  refused([](json& j) { j["robot_visual"].erase("parts"); }, "robot_visual has no 'parts'");
+  refused([](json& j) { j["robot_visual"] = 3; }, "robot_visual must be an object, not a number");
 }
 
 TEST_F(PlanFiles, ANegativeFingerCountIsNamedAtItsLineAndColumn) {

@@ -4,7 +4,9 @@
 /// mode, where the fingers are, when they relocate, the contact forces, the robot's joints, and how the plan was
 /// found.
 
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -62,6 +64,41 @@ struct ExecutionTrajectory {
   bool empty() const { return joints.positions.empty(); }
 };
 
+/// A triangle mesh of the robot's visual geometry, shared by the parts that draw it: its vertices and triangles,
+/// or a mesh file (absolute path) scaled per axis, which the page that draws it embeds.
+struct VisualMesh {
+  std::vector<Vector3> vertices;
+  std::vector<std::array<int, 3>> triangles;
+  std::string file;
+  Vector3 scale = Vector3::Ones();
+  bool operator==(const VisualMesh& other) const;
+};
+
+/// One part the viewer draws for the robot: what a VisualElement is, without its pose.
+struct VisualPart {
+  std::string link;
+  int finger = -1;
+  bool is_mesh = false;  ///< a mesh (meshes[mesh]) rather than a primitive (shape)
+  Shape shape;
+  int mesh = -1;
+  std::uint32_t color = 0x8c96a0;
+  double opacity = 1.0;
+  /// The same link, finger, mesh or shape (sizes within 1e-7 relative, against rounding), colour and opacity.
+  bool Matches(const VisualPart& other) const;
+};
+
+/// The robot's visual geometry over a plan (robots with Capabilities::visual_geometry), for the plan viewer:
+/// every mesh once, every part once, and each part's world pose per step (nothing where it is not drawn).
+struct RobotVisual {
+  std::vector<VisualMesh> meshes;
+  std::vector<VisualPart> parts;
+  std::vector<std::vector<std::optional<Pose>>> poses;  ///< per step, one per part
+  bool empty() const { return poses.empty(); }
+  /// Adds one step drawn with these elements: each is matched to the first part it Matches not yet used in the
+  /// step, or becomes a new part; meshes are shared.
+  void AddStep(const std::vector<VisualElement>& elements);
+};
+
 struct Plan {
   // How it was made.
   std::string dexplan_version;
@@ -89,6 +126,7 @@ struct Plan {
   std::vector<double> step_times;     ///< seconds from the start per step, where a Level-3 optimizer timed the plan
   std::vector<RelocationMotion> relocation_motions;  ///< per relocation step, for robots with a relocation planner
   ExecutionTrajectory execution;      ///< for robots with a joint export
+  RobotVisual visual;                 ///< per step, from `joints`, for robots with visual geometry
 
   // How good it is.
   Features level1_features;
@@ -114,5 +152,9 @@ std::vector<RelocationMotion> PlanRelocationMotions(const Robot& robot, const Wo
 /// The execution trajectory of `plan` with its relocation motions, from the robot's joint export (empty when it
 /// has none).
 ExecutionTrajectory ExportExecution(const Robot& robot, const Plan& plan);
+
+/// The robot's visual geometry at every step of `plan`, from its joints (`plan.joints`, one row per step); empty
+/// when the robot has none or the plan has no joints per step.
+RobotVisual ExportVisual(const Robot& robot, const Plan& plan);
 
 }  // namespace dexplan

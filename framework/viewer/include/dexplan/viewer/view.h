@@ -16,7 +16,8 @@ namespace dexplan {
 
 /// The data the page reads: {"title", "plan" (plan.json), "scene": {"object": {vertices, triangles},
 /// "environment": [{vertices, triangles, pose}], "finger_radius"}}. The finger radius is the robot config's
-/// `radius` where the robot has one (null otherwise).
+/// `radius` where the robot has one (null otherwise). The mesh files of the plan's robot_visual are loaded and
+/// embedded as vertices and triangles (a file that cannot be read is an InputError).
 nlohmann::json ViewData(const Plan& plan, const World& world, const std::string& title);
 
 /// The whole page.
