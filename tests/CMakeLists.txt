@@ -145,6 +145,12 @@ if(DEXPLAN_BUILD_PLUGINS)
                    ${PROJECT_SOURCE_DIR}/configs/pick_card.yaml ${CMAKE_CURRENT_BINARY_DIR}/viewer-test
                    ${CMAKE_CURRENT_BINARY_DIR}/viewer-test.png)
   set_tests_properties(viewer.browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS "e2e;browser")
+  # The robot drawn: a DDHand plan and a 64-robot delta-array plan, their links on screen, the camera and legend.
+  add_test(NAME viewer.browser_robots
+           COMMAND ${DEXPLAN_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/robots_browser_test.mjs $<TARGET_FILE:dexplan>
+                   ${PROJECT_SOURCE_DIR}/configs/ddhand_push_reorient.yaml
+                   ${CMAKE_CURRENT_SOURCE_DIR}/viewer/delta_array_64.yaml ${CMAKE_CURRENT_BINARY_DIR}/viewer-robots-test)
+  set_tests_properties(viewer.browser_robots PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS "e2e;browser")
   endif()
 endif()
 

@@ -227,7 +227,25 @@ function boot() {
     legendItem(COLORS.envContact, 'env. contact + normal', 'dot'),
     legendItem(COLORS.envForce, 'env. force', 'line'),
   );
-  for (let i = 0; i < Math.min(model.numFingers, 8); i++) legend.append(legendItem(fingerColor(i), 'F' + i, 'dot'));
+  if (model.robot) {
+    const solid = model.robot.parts.find((p) => p.opacity >= 0.5);
+    legend.append(legendItem(solid ? solid.color : COLORS.robot, 'robot', 'box'));
+  }
+  if (model.numFingers <= 8) {
+    for (let i = 0; i < model.numFingers; i++) legend.append(legendItem(fingerColor(i), 'F' + i, 'dot'));
+  } else {
+    // Many fingers (a 64-robot delta array): one small numbered chip each, in a grid, in the fingers' colours.
+    const grid = el('div', 'dx-finger-grid');
+    grid.title = `fingers F0 to F${model.numFingers - 1}`;
+    for (let i = 0; i < model.numFingers; i++) {
+      const c = el('span', 'dx-finger-cell', String(i));
+      c.style.setProperty('--chip', fingerColor(i));
+      grid.appendChild(c);
+    }
+    const item = el('span', 'dx-legend-item dx-legend-fingers');
+    item.append(el('span', 'dx-legend-label', `fingers F0\u2013F${model.numFingers - 1}`), grid);
+    legend.append(item);
+  }
   legend.append(legendItem(COLORS.relocating, 'relocating', 'dot'));
   info.append(stepInfo, planInfo);
   left.appendChild(info);
@@ -421,6 +439,12 @@ function boot() {
     },
     setFrame,
     objectScreenPosition: () => view3d.objectScreenPosition(),
+    objectScreenBox: () => view3d.objectScreenBox(),
+    robotScreenParts: () => view3d.robotScreenParts(),
+    setRobotVisible: (visible) => {
+      view3d.setRobotVisible(visible);
+      view3d.render();
+    },
     play,
     pause,
   };

@@ -168,10 +168,80 @@ export function fmtNum(v, digits) {
   return isNum(v) ? Number(v.toPrecision(digits)).toString() : null;
 }
 
+// ---- the robot's visual geometry (plan.robot_visual) ----
+
+const SHAPES = ['sphere', 'box', 'cylinder', 'capsule', 'ellipsoid'];
+
+function colorText(c) {
+  return typeof c === 'string' && /^#[0-9a-fA-F]{6}$/.test(c) ? c : '#8c96a0';
+}
+
+/** How far a part reaches from its frame's origin (for the camera's bounds). */
+function partRadius(part, meshes) {
+  const s = part.size;
+  switch (part.shape) {
+    case 'sphere': return s[0];
+    case 'box': return 0.5 * norm(s);
+    case 'cylinder': return Math.hypot(s[0], 0.5 * s[2]);
+    case 'capsule': return s[0] + 0.5 * s[2];
+    case 'ellipsoid': return Math.max(s[0], s[1], s[2]);
+    default: {
+      const m = meshes[part.mesh];
+      let r = 0;
+      if (m) for (let i = 0; i < m.vertices.length; i += 3) r = Math.max(r, Math.hypot(m.vertices[i], m.vertices[i + 1], m.vertices[i + 2]));
+      return r;
+    }
+  }
+}
+
+/**
+ * plan.robot_visual as {meshes: [mesh|null], parts: [{link, finger, shape|null, size, mesh, color, opacity,
+ * radius}], states: per step an array of pose|null per part}, or null when the plan has none. Step 0 gives every
+ * part drawn there; later steps [part, pose...] for parts that moved or appeared and [part] for parts removed.
+ */
+export function readRobotVisual(rv, stepCount) {
+  if (!rv || typeof rv !== 'object' || !Array.isArray(rv.parts) || !Array.isArray(rv.steps)) return null;
+  const meshes = (Array.isArray(rv.meshes) ? rv.meshes : []).map(readMesh);
+  const parts = [];
+  for (const p of rv.parts) {
+    if (!p || typeof p !== 'object') continue;
+    const shape = SHAPES.includes(p.shape) ? p.shape : null;
+    const size = vec3(p.size) || [1, 1, 1];
+    const mesh = Number.isInteger(p.mesh) && meshes[p.mesh] ? p.mesh : -1;
+    const part = {
+      link: typeof p.link === 'string' ? p.link : '',
+      finger: Number.isInteger(p.finger) ? p.finger : -1,
+      shape: mesh >= 0 ? null : shape || 'sphere',
+      size,
+      mesh,
+      color: colorText(p.color),
+      opacity: isNum(p.opacity) && p.opacity > 0 ? Math.min(1, p.opacity) : 1,
+    };
+    part.radius = partRadius(part, meshes);
+    parts.push(part);
+  }
+  if (parts.length === 0) return null;
+  const states = [];
+  let current = new Array(parts.length).fill(null);
+  for (let k = 0; k < stepCount; k++) {
+    const changes = Array.isArray(rv.steps[k]) ? rv.steps[k] : [];
+    if (changes.length) {
+      current = current.slice();
+      for (const c of changes) {
+        if (!Array.isArray(c) || !Number.isInteger(c[0]) || c[0] < 0 || c[0] >= parts.length) continue;
+        current[c[0]] = c.length >= 8 ? toPose(c.slice(1, 8)) : null;
+      }
+    }
+    states.push(current);
+  }
+  return { meshes, parts, states };
+}
+
 /**
  * The model of a VIEW JSON:
  *   title, plan (raw), found, message (why there is nothing to play, or null), numFingers,
- *   object {mesh, centroid, size}, environment [{mesh, pose}], fingerRadius, start, goal,
+ *   object {mesh, centroid, size}, environment [{mesh, pose}], robot (readRobotVisual, or null), fingerRadius,
+ *   start, goal,
  *   steps [{pose, timestep, relocation, mode, env: [{position, normal, force}], fingers: [contact|null],
  *           fingerForces: [vec|null], active: [i], relocating: [i], lifted: [contact|null]}],
  *   series (per step arrays for the plots), rewardHistory ({iteration, seconds, reward, best} arrays or null),
@@ -338,17 +408,45 @@ export function buildModel(view) {
     }
   }
 
-  // What the camera frames: the object along its path (and at the start and goal), and the environment near it
-  // (bodies far from the path, such as a placeholder floor 1000 m below, would leave the object a dot).
+  const robot = readRobotVisual(plan.robot_visual, steps.length);
+
+  // What the camera frames: the object along its path (and at the start and goal), the fingers that touch it and
+  // the solid parts of the robot that belong to them (or to no finger) within three object sizes of the path, over
+  // every step; of the environment only
+  // what is just around the path (a 200 x 200 plate, or a placeholder floor 1000 m below, would leave the object a
+  // dot), and nothing of robots' faint context parts (workspaces, rails) or of fingers that never touch.
   const pathBox = new Box3();
   const objCorners = objBox.empty ? [[0, 0, 0]] : objBox.corners();
   const poses = [start, ...steps.map((s) => s.pose)];
   if (goal) poses.push(goal);
   for (const pose of poses) for (const c of objCorners) pathBox.addPoint(transformPoint(pose, c));
+  const bounds = new Box3().addBox(pathBox);
+  const touching = new Set();
+  for (const s of steps) {
+    s.fingers.forEach((c, i) => {
+      if (!c) return;
+      touching.add(i);
+      bounds.addPoint(transformPoint(s.pose, c.position));
+    });
+  }
+  if (robot) {
+    // Within a few object sizes of the path: a large robot (an array of deltas, a long arm) is framed where it
+    // works on the object.
+    const near = pathBox.expanded(3 * objectSize);
+    const robotBox = new Box3();
+    robot.parts.forEach((part, p) => {
+      if (part.opacity < 0.5 || (part.finger >= 0 && !touching.has(part.finger))) return;
+      for (const state of robot.states) {
+        const pose = state[p];
+        if (!pose) continue;
+        robotBox.addBox(new Box3().addPoint(pose.p).expanded(part.radius));
+      }
+    });
+    bounds.addBox(robotBox.intersect(near));
+  }
   const envBox = new Box3();
   for (const b of environment) meshBox(b.mesh, b.pose, envBox);
-  const margin = 2 * Math.max(objectSize, Math.max(...pathBox.size()));
-  const bounds = new Box3().addBox(pathBox).addBox(envBox.intersect(pathBox.expanded(margin)));
+  bounds.addBox(envBox.intersect(pathBox.expanded(0.5 * objectSize)));
   const sceneSize = Math.max(bounds.diagonal(), objectSize);
 
   const fr = scene.finger_radius;
@@ -374,6 +472,7 @@ export function buildModel(view) {
     numFingers,
     object: { mesh: objectMesh, centroid, size: objectSize, box: objBox },
     environment,
+    robot,
     fingerRadius,
     start,
     goal,

@@ -1,6 +1,9 @@
-// The 3D view: environment, object, goal ghost, path, fingertips, contacts and force arrows (three.js).
+// The 3D view: environment, object, goal ghost, path, the robot's links, fingertips, contacts and force arrows
+// (three.js).
 import {
+  BoxGeometry,
   BufferGeometry,
+  CapsuleGeometry,
   Color,
   ConeGeometry,
   CylinderGeometry,
@@ -40,6 +43,7 @@ export const COLORS = {
   envContact: '#263238',
   envForce: '#00796b',
   relocating: '#e6194b',
+  robot: '#4a6fa5',
   fingers: ['#1f77b4', '#9467bd', '#17becf', '#8c564b', '#7f7f7f', '#bcbd22', '#393b79', '#637939'],
 };
 
@@ -255,6 +259,68 @@ export function createView3D(container, model) {
     scene.add(path);
   }
 
+  // The robot's links (plan.robot_visual): one three.js mesh per part, moved per step. Shared unit geometries are
+  // scaled per part (a cylinder and a capsule along their local z, as in dexplan), capsules are built per size
+  // (their caps must stay round). Solid parts are opaque; faint ones (workspaces, rails) are drawn with the
+  // translucent environment and write no depth.
+  const robotMeshes = [];
+  const robotGroup = new Group();
+  if (model.robot) {
+    const unit = {
+      sphere: new SphereGeometry(1, 24, 12),
+      box: new BoxGeometry(1, 1, 1),
+      cylinder: new CylinderGeometry(1, 1, 1, 24).rotateX(Math.PI / 2),
+    };
+    const meshGeoms = model.robot.meshes.map((m) => (m ? creasedGeometry(m) : null));
+    const capsules = new Map();
+    const materials = new Map();
+    const material = (color, opacity) => {
+      const key = color + '/' + opacity;
+      if (!materials.has(key)) {
+        const faint = opacity < 1;
+        materials.set(key, new MeshStandardMaterial({ color, roughness: 0.55, metalness: 0.1, transparent: faint, opacity, depthWrite: !faint }));
+      }
+      return materials.get(key);
+    };
+    // Parts of fingers that never touch the object (most robots of a large delta array) are drawn faded, so that
+    // the ones at work and the object stand out.
+    const touching = new Set();
+    for (const st of model.steps) st.active.forEach((i) => touching.add(i));
+    for (const part of model.robot.parts) {
+      let geom = null;
+      const idle = part.finger >= 0 && !touching.has(part.finger);
+      const opacity = idle ? Math.min(part.opacity, 0.3 * part.opacity + 0.05) : part.opacity;
+      const m = new Mesh(undefined, material(part.color, Number(opacity.toFixed(3))));
+      const s = part.size;
+      if (part.mesh >= 0) {
+        geom = meshGeoms[part.mesh];
+      } else if (part.shape === 'capsule') {
+        const key = s[0] + '/' + s[2];
+        if (!capsules.has(key)) capsules.set(key, new CapsuleGeometry(s[0], s[2], 6, 16).rotateX(Math.PI / 2));
+        geom = capsules.get(key);
+      } else if (part.shape === 'box') {
+        geom = unit.box;
+        m.scale.set(s[0], s[1], s[2]);
+      } else if (part.shape === 'cylinder') {
+        geom = unit.cylinder;
+        m.scale.set(s[0], s[1], s[2]);
+      } else if (part.shape === 'ellipsoid') {
+        geom = unit.sphere;
+        m.scale.set(s[0], s[1], s[2]);
+      } else {
+        geom = unit.sphere;
+        m.scale.setScalar(s[0]);
+      }
+      if (!geom) geom = unit.sphere;
+      m.geometry = geom;
+      m.visible = false;
+      m.renderOrder = opacity < 1 ? 0 : 1;
+      robotMeshes.push(m);
+      robotGroup.add(m);
+    }
+  }
+  scene.add(robotGroup);
+
   // Fingertips.
   const sphereGeom = new SphereGeometry(1, 32, 16);
   const fingerMats = [];
@@ -337,6 +403,12 @@ export function createView3D(container, model) {
     frame = k;
     const step = model.steps[k];
     setPose(objectGroup, currentPose());
+    const state = model.robot && model.robot.states.length ? model.robot.states[Math.min(k, model.robot.states.length - 1)] : null;
+    for (let p = 0; p < robotMeshes.length; p++) {
+      const pose = state ? state[p] : null;
+      robotMeshes[p].visible = !!pose;
+      if (pose) setPose(robotMeshes[p], pose);
+    }
     let na = 0;
     const drawForce = (pose, at, f, mat) => {
       if (!f || forceScale <= 0) return;
@@ -460,11 +532,66 @@ export function createView3D(container, model) {
     };
   }
 
+  function toScreen(p) {
+    tmp.fromArray(p).project(camera);
+    const rect = (renderer ? renderer.domElement : container).getBoundingClientRect();
+    return {
+      x: rect.left + window.scrollX + ((tmp.x + 1) / 2) * rect.width,
+      y: rect.top + window.scrollY + ((1 - tmp.y) / 2) * rect.height,
+      inFront: tmp.z > -1 && tmp.z < 1,
+    };
+  }
+
+  /** The screen rectangle of the object's bounding box at the current step, and the canvas's size (page pixels). */
+  function objectScreenBox() {
+    const corners = model.object.box.empty ? [model.object.centroid] : model.object.box.corners();
+    let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+    for (const c of corners) {
+      const q = toScreen(transformPoint(currentPose(), c));
+      x0 = Math.min(x0, q.x);
+      y0 = Math.min(y0, q.y);
+      x1 = Math.max(x1, q.x);
+      y1 = Math.max(y1, q.y);
+    }
+    const rect = (renderer ? renderer.domElement : container).getBoundingClientRect();
+    return { x0, y0, x1, y1, width: rect.width, height: rect.height };
+  }
+
+  /** The robot's parts drawn at the current step: {link, finger, color, opacity, x, y} of each one's centre on screen. */
+  function robotScreenParts() {
+    const out = [];
+    if (!model.robot) return out;
+    model.robot.parts.forEach((part, p) => {
+      const m = robotMeshes[p];
+      if (!m.visible) return;
+      const q = toScreen([m.position.x, m.position.y, m.position.z]);
+      out.push({ link: part.link, finger: part.finger, color: part.color, opacity: part.opacity, x: q.x, y: q.y, inFront: q.inFront });
+    });
+    return out;
+  }
+
+  function setRobotVisible(visible) {
+    robotGroup.visible = !!visible;
+  }
+
   /** Arrow lengths times `m` (1: the largest force in the plan is 25% of the object's size). */
   function setForceMultiplier(m) {
     forceScale = baseForceScale * m;
     setFrame(frame);
   }
 
-  return { setFrame, render, resize, resetCamera, setForceMultiplier, objectScreenPosition, ok: !!renderer, error, hasObject: !!objectMesh };
+  return {
+    setFrame,
+    render,
+    resize,
+    resetCamera,
+    setForceMultiplier,
+    objectScreenPosition,
+    objectScreenBox,
+    robotScreenParts,
+    setRobotVisible,
+    ok: !!renderer,
+    error,
+    hasObject: !!objectMesh,
+  };
 }
