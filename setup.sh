@@ -23,6 +23,7 @@ packages=(
   liburdfdom-dev                          # URDF robot models
   libboost1.74-dev libboost-filesystem1.74-dev libboost-system1.74-dev   # Boost.DLL plugin loading
   libceres-dev                            # Level-3 optimiser
+  libompl-dev libboost-serialization1.74-dev   # joint-space relocation paths of URDF hands
   libyaml-cpp-dev                         # task files
   libgtest-dev                            # tests and the plugin conformance checker
   libcli11-dev                            # command line

@@ -1,12 +1,18 @@
-# dexplan_robot_plugin_tests(<plugin target> <test source> [TEST_PREFIX <prefix>]): the conformance check of a robot
-# plugin's library and its own GoogleTest executable, which loads the library (DEXPLAN_ROBOT_LIBRARY) through the
-# real loader with the helpers of test_support/robot_test_support.h.
+# dexplan_robot_plugin_tests(<plugin target> <test source> [TEST_PREFIX <prefix>] [CONFIG <file>]): the conformance
+# check of a robot plugin's library (with its defaults, or with the config in CONFIG for a plugin whose parameters
+# need values, such as a file to read) and its own GoogleTest executable, which loads the library
+# (DEXPLAN_ROBOT_LIBRARY) through the real loader with the helpers of test_support/robot_test_support.h.
 function(dexplan_robot_plugin_tests target source)
-  cmake_parse_arguments(ARG "" "TEST_PREFIX" "" ${ARGN})
+  cmake_parse_arguments(ARG "" "TEST_PREFIX;CONFIG" "" ${ARGN})
   if(NOT DEXPLAN_BUILD_TESTS)
     return()
   endif()
-  add_test(NAME conformance.${target} COMMAND dexplan_plugin_check $<TARGET_FILE:${target}> --kind robot)
+  if(ARG_CONFIG)
+    add_test(NAME conformance.${target}
+             COMMAND dexplan_plugin_check $<TARGET_FILE:${target}> --kind robot --config ${ARG_CONFIG})
+  else()
+    add_test(NAME conformance.${target} COMMAND dexplan_plugin_check $<TARGET_FILE:${target}> --kind robot)
+  endif()
   set_tests_properties(conformance.${target} PROPERTIES LABELS unit)
   string(REPLACE "robot_" "dexplan_" tests ${target})
   set(tests ${tests}_tests)
@@ -26,3 +32,4 @@ endfunction()
 add_subdirectory(free_spheres)
 add_subdirectory(ddhand)
 add_subdirectory(delta_array)
+add_subdirectory(urdf_hand)

@@ -1,0 +1,299 @@
+// urdf_hand through the real loader: configuring from a URDF and YAML (and every bad input named), kinematics,
+// force models, collision, relocation paths and the joint export.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include <dexplan/sdk/plugin_library.h>
+#include <dexplan/sdk/robot.h>
+
+#include "robot_test_support.h"
+
+namespace dexplan {
+namespace {
+
+using robot_test::FloorWorld;
+using robot_test::Make;
+
+const std::string kFixtures = URDF_HAND_TEST_FIXTURES;
+// Values as a task file in the fixture folder would give them: relative paths resolve against it.
+SourceLocation At(int line) { return SourceLocation{kFixtures + "/task.yaml", line, 7}; }
+
+Config Tip(const std::string& link, double radius, const std::string& model, int line) {
+  Config t = Config::Map({}, At(line));
+  t.Set("link", Config::String(link, At(line)));
+  t.Set("radius", Config::Double(radius, At(line)));
+  t.Set("model", Config::String(model, At(line)));
+  return t;
+}
+
+Config HandConfig() {
+  Config c = Config::Map({}, At(1));
+  c.Set("urdf", Config::String("two_finger.urdf", At(2)));
+  c.Set("base_pose", Config::Vector((Eigen::VectorXd(7) << 0, 0, -0.08, 0, 0, 0, 1).finished(), At(3)));
+  c.Set("fingertips", Config::List({Tip("index_tip", 0.008, "point", 4), Tip("thumb_tip", 0.008, "patch", 5)}, At(4)));
+  c.Set("reach_samples", Config::Int(5000, At(6)));
+  return c;
+}
+
+std::string ConfigErrorOf(const Config& config) {
+  try {
+    Make("urdf_hand", config);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A world with nothing in it.
+class EmptyWorld : public FloorWorld {
+ public:
+  bool ShapeCollidesWithEnvironment(const Shape&, const Pose&) const override { return false; }
+};
+
+// A world whose environment is a sphere: a shape collides when its centre is within the sum of radii (shapes
+// are bounded by their largest size).
+class SphereWorld : public FloorWorld {
+ public:
+  Vector3 centre = Vector3::Zero();
+  double radius = 0.01;
+  bool spheres_only = false;  // only spheres (the fingertips) meet it
+  bool ShapeCollidesWithEnvironment(const Shape& s, const Pose& p) const override {
+    if (spheres_only && s.kind != Shape::Kind::kSphere) return false;
+    return (p.position - centre).norm() < radius + s.size.maxCoeff();
+  }
+};
+
+RobotContacts Contacts(std::initializer_list<std::optional<ContactPoint>> fingers) {
+  RobotContacts c;
+  c.fingers = fingers;
+  return c;
+}
+
+TEST(UrdfHand, ConfiguresFromUrdfAndYaml) {
+  const auto robot = Make("urdf_hand", HandConfig());
+  EXPECT_EQ(robot->NumFingers(), 2);
+  EXPECT_EQ(robot->NumJoints(), 7);
+  EXPECT_EQ(robot->JointNames().front(), "index_yaw");
+  EXPECT_EQ(robot->JointNames().back(), "thumb_middle");
+  EXPECT_EQ(robot->FingerContactModel(0), ContactModel::kPoint);
+  EXPECT_EQ(robot->FingerContactModel(1), ContactModel::kPatch);
+  const auto tips = robot->ForwardKinematics(VectorX::Zero(7));
+  ASSERT_EQ(tips.size(), 2u);
+  EXPECT_TRUE(tips[0].isApprox(Vector3(0.02, 0, 0.025), 1e-12)) << tips[0].transpose();
+}
+
+TEST(UrdfHand, ScaleAndBasePoseMapTheUrdfIntoTheWorld) {
+  Config c = HandConfig();
+  c.Set("scale", Config::Double(100.0, At(7)));
+  c.Set("base_pose", Config::Vector((Eigen::VectorXd(7) << 1, 2, 3, 0, 0, std::sqrt(0.5), std::sqrt(0.5)).finished(), At(3)));
+  const auto robot = Make("urdf_hand", c);
+  const auto tips = robot->ForwardKinematics(VectorX::Zero(7));
+  // (0.02, 0, 0.105) m, turned 90 degrees about z, in centimetres, from (1, 2, 3).
+  EXPECT_TRUE(tips[0].isApprox(Vector3(1, 2 + 2, 3 + 10.5), 1e-9)) << tips[0].transpose();
+}
+
+TEST(UrdfHand, InverseKinematicsPutsTheTipOnTheContact) {
+  const auto robot = Make("urdf_hand", HandConfig());
+  const Pose object(Vector3(0, 0, 0.0), Eigen::Quaterniond::Identity());
+  VectorX q = VectorX::Zero(7);
+  q << 0.1, 0.3, 0.4, 0.3, 0.2, 0.01, 0.5;
+  const auto tips = robot->ForwardKinematics(q);
+  const RobotContacts both = Contacts({ContactPoint(tips[0], Vector3::UnitX()), ContactPoint(tips[1], -Vector3::UnitX())});
+  ASSERT_TRUE(robot->IsReachable(both, object));
+  const auto solved = robot->InverseKinematics(both, object);
+  ASSERT_TRUE(solved);
+  const auto again = robot->ForwardKinematics(*solved);
+  EXPECT_LT((again[0] - tips[0]).norm(), 1e-8);
+  EXPECT_LT((again[1] - tips[1]).norm(), 1e-8);
+  const RobotContacts far = Contacts({ContactPoint(Vector3(0.5, 0, 0), Vector3::UnitX()), std::nullopt});
+  EXPECT_FALSE(robot->IsReachable(far, object));
+  EXPECT_FALSE(robot->InverseKinematics(far, object));
+  // Reachable surface points: the tips' points, not the far one.
+  const std::vector<ContactPoint> surface = {ContactPoint(tips[0], Vector3::UnitX()), ContactPoint(Vector3(0.5, 0, 0), Vector3::UnitX())};
+  EXPECT_EQ(robot->ReachableSurfacePoints(0, object, surface), std::vector<int>{0});
+}
+
+TEST(UrdfHand, PatchFingersGiveThreePointsOnTheTipRadius) {
+  const auto robot = Make("urdf_hand", HandConfig());
+  const ContactPoint c(Vector3(0, 0, 0), Vector3::UnitX());
+  const auto points = robot->PointContacts(Contacts({c, c}), Pose());
+  ASSERT_EQ(points.size(), 4u);  // the point finger's one and the patch finger's three
+  for (std::size_t i = 1; i < 4; ++i) EXPECT_NEAR((points[i].position - c.position).norm(), 0.008, 1e-12);
+}
+
+TEST(UrdfHand, CollidesWithTheEnvironmentButNotWithNothing) {
+  const auto robot = Make("urdf_hand", HandConfig());
+  const RobotContacts none = Contacts({std::nullopt, std::nullopt});
+  EXPECT_FALSE(robot->InCollision(none, Pose(), EmptyWorld()));
+  // The palm is 8 cm below the floor at z = 0.
+  EXPECT_TRUE(robot->InCollision(none, Pose(), FloorWorld()));
+  SphereWorld ball;
+  ball.centre = robot->ForwardKinematics(VectorX::Zero(7))[0];
+  EXPECT_TRUE(robot->InCollision(none, Pose(), ball));
+  ball.centre = Vector3(1, 1, 1);
+  EXPECT_FALSE(robot->InCollision(none, Pose(), ball));
+}
+
+TEST(UrdfHand, FingersCollideWithEachOther) {
+  const auto robot = Make("urdf_hand", HandConfig());
+  // A point both fingers reach: both tips there collide.
+  std::vector<ContactPoint> candidates;
+  for (double x = -0.03; x <= 0.03; x += 0.004) {
+    for (double z = -0.06; z <= 0.03; z += 0.004) candidates.emplace_back(Vector3(x, 0, z), Vector3::UnitX());
+  }
+  const auto index = robot->ReachableSurfacePoints(0, Pose(), candidates);
+  const auto thumb = robot->ReachableSurfacePoints(1, Pose(), candidates);
+  std::optional<ContactPoint> common;
+  for (const int i : index) {
+    if (std::find(thumb.begin(), thumb.end(), i) != thumb.end()) common = candidates[static_cast<std::size_t>(i)];
+  }
+  ASSERT_TRUE(common) << "no point both fingers reach";
+  EXPECT_TRUE(robot->InCollision(Contacts({common, common}), Pose(), EmptyWorld()));
+  EXPECT_FALSE(robot->InCollision(Contacts({common, std::nullopt}), Pose(), EmptyWorld()));
+}
+
+TEST(UrdfHand, SelfCollisionAtRestIsAConfigErrorNamingThePair) {
+  std::ifstream in(kFixtures + "/two_finger.urdf");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string urdf = text.str();
+  urdf.replace(urdf.find("tip.stl"), 7, kFixtures + "/tip.stl");
+  urdf.replace(urdf.find(R"(<box size="0.01 0.01 0.01"/>)"), 28, R"(<box size="0.2 0.2 0.2"/>)");
+  const std::string path = ::testing::TempDir() + "/urdf_hand_overlap.urdf";
+  {
+    std::ofstream out(path);
+    out << urdf;
+  }
+  Config c = HandConfig();
+  c.Set("urdf", Config::String(path, At(2)));
+  const std::string e = ConfigErrorOf(c);
+  EXPECT_NE(e.find("collide at the rest joints; add {a: "), std::string::npos) << e;
+  EXPECT_NE(e.find("aux_link"), std::string::npos) << e;
+  std::remove(path.c_str());
+}
+
+TEST(UrdfHand, JointValuesSetJointsNoFingerMoves) {
+  Config c = HandConfig();
+  Config value = Config::Map({}, At(8));
+  value.Set("joint", Config::String("aux", At(8)));
+  value.Set("value", Config::Double(0.0, At(8)));
+  c.Set("joint_values", Config::List({value}, At(8)));
+  EXPECT_EQ(ConfigErrorOf(c), "");
+}
+
+TEST(UrdfHand, BadInputsAreConfigErrorsBeforeAnySearch) {
+  Config c = HandConfig();
+  c.Set("fingertips", Config::List({Tip("index_tp", 0.008, "point", 4)}, At(4)));
+  EXPECT_NE(ConfigErrorOf(c).find("fingertip link 'index_tp' is not in"), std::string::npos) << ConfigErrorOf(c);
+  EXPECT_NE(ConfigErrorOf(c).find("did you mean 'index_tip'?"), std::string::npos);
+  c = HandConfig();
+  c.Set("fingertips", Config::List({Tip("index_tip", 0.0, "point", 4)}, At(4)));
+  EXPECT_NE(ConfigErrorOf(c).find("'radius' in 'fingertips[0]'"), std::string::npos) << ConfigErrorOf(c);
+  c = HandConfig();
+  c.Set("urdf", Config::String("missing.urdf", At(2)));
+  EXPECT_NE(ConfigErrorOf(c).find("cannot read the URDF file " + kFixtures + "/missing.urdf"), std::string::npos)
+      << ConfigErrorOf(c);
+  Config required = HandConfig();
+  Config without = Config::Map({}, At(1));
+  for (const auto& [k, v] : required.Entries()) {
+    if (k != "urdf") without.Set(k, v);
+  }
+  EXPECT_NE(ConfigErrorOf(without).find("missing required parameter 'urdf'"), std::string::npos);
+  c = HandConfig();
+  Config pair = Config::Map({}, At(9));
+  pair.Set("a", Config::String("palm", At(9)));
+  pair.Set("b", Config::String("thumb_bse", At(9)));
+  c.Set("allowed_collisions", Config::List({pair}, At(9)));
+  EXPECT_NE(ConfigErrorOf(c).find("did you mean 'thumb_base'?"), std::string::npos) << ConfigErrorOf(c);
+}
+
+TEST(UrdfHand, RelocationLiftsTravelsAndApproaches) {
+  const auto robot = Make("urdf_hand", HandConfig());
+  ASSERT_TRUE(robot->GetCapabilities().relocation_planner);
+  VectorX qa = VectorX::Zero(7), qb = VectorX::Zero(7);
+  // The fingers bend away from each other (the index towards -x, the thumb's flexion below zero).
+  qa << 0.1, 0.1, 0.3, 0.2, 0.2, 0.01, -0.1;
+  qb << -0.2, 0.3, 0.4, 0.3, 0.2, 0.01, -0.1;
+  const auto a = robot->ForwardKinematics(qa), b = robot->ForwardKinematics(qb);
+  RelocationRequest request;
+  request.from = Contacts({ContactPoint(a[0], Vector3::UnitX()), ContactPoint(a[1], -Vector3::UnitX())});
+  request.to = Contacts({ContactPoint(b[0], Vector3::UnitX()), ContactPoint(a[1], -Vector3::UnitX())});
+  const EmptyWorld world;
+  EXPECT_FALSE(robot->InCollision(request.from, Pose(), world));
+  EXPECT_FALSE(robot->InCollision(request.to, Pose(), world));
+  const RelocationPath path = robot->PlanRelocation(request, world, Deadline::After(5));
+  ASSERT_TRUE(path.found()) << path.failure;
+  ASSERT_EQ(path.fingertip_waypoints.size(), 2u);
+  EXPECT_TRUE(path.fingertip_waypoints[1].empty());
+  ASSERT_GE(path.fingertip_waypoints[0].size(), 3u);  // lift, travel, approach, contact
+  EXPECT_EQ(path.joint_waypoints.size(), path.fingertip_waypoints[0].size());
+  // It lifts off along the outward normal (-x), by at most relocation_lift, and ends on the new contact.
+  const Vector3 off = path.fingertip_waypoints[0].front() - a[0];
+  EXPECT_LT(off.x(), -0.004);
+  EXPECT_GE(off.x(), -0.02 - 1e-9);
+  EXPECT_NEAR(off.tail<2>().norm(), 0, 1e-8);
+  EXPECT_NEAR((path.fingertip_waypoints[0].back() - b[0]).norm(), 0, 1e-8);
+  // The same request gives the same path.
+  const RelocationPath again = robot->PlanRelocation(request, world, Deadline::After(5));
+  EXPECT_EQ(again.joint_waypoints, path.joint_waypoints);
+  // A deadline already passed.
+  EXPECT_EQ(robot->PlanRelocation(request, world, Deadline::After(0)).status, RelocationStatus::kDeadline);
+}
+
+TEST(UrdfHand, RelocationGoesAroundAnObstacleOnTheLine) {
+  // The index finger alone, the thumb (no fingertip now) turned out of its way.
+  Config c = HandConfig();
+  c.Set("fingertips", Config::List({Tip("index_tip", 0.008, "point", 4)}, At(4)));
+  Config thumb = Config::Map({}, At(8));
+  thumb.Set("joint", Config::String("thumb_rotation", At(8)));
+  thumb.Set("value", Config::Double(-0.8, At(8)));
+  c.Set("joint_values", Config::List({thumb}, At(8)));
+  const auto robot = Make("urdf_hand", c);
+  VectorX qa(4), qb(4);
+  qa << 0.35, 0.2, 0.3, 0.3;
+  qb << -0.35, 0.2, 0.3, 0.3;
+  const auto a = robot->ForwardKinematics(qa), b = robot->ForwardKinematics(qb);
+  RelocationRequest request;
+  request.from = Contacts({ContactPoint(a[0], Vector3::UnitX())});
+  request.to = Contacts({ContactPoint(b[0], Vector3::UnitX())});
+  SphereWorld world;  // a small ball where the straight line in joint space takes the tip
+  world.spheres_only = true;
+  world.radius = 0.004;
+  world.centre = Vector3(1, 1, 1);
+  const RelocationPath free = robot->PlanRelocation(request, world, Deadline::After(5));
+  ASSERT_TRUE(free.found()) << free.failure;
+  ASSERT_EQ(free.joint_waypoints.size(), 3u);  // lift, the straight line's end, the new contact
+  world.centre = 0.5 * (free.fingertip_waypoints[0][0] + free.fingertip_waypoints[0][1]);
+  const RelocationPath path = robot->PlanRelocation(request, world, Deadline::After(5));
+  ASSERT_TRUE(path.found()) << path.failure;
+  EXPECT_GT(path.joint_waypoints.size(), 3u) << "the search did not go around the ball";
+  for (const auto& q : path.joint_waypoints) EXPECT_EQ(q.size(), 4);
+  for (const auto& tip : path.fingertip_waypoints[0]) EXPECT_GT((tip - world.centre).norm(), world.radius);
+  EXPECT_EQ(robot->PlanRelocation(request, world, Deadline::After(5)).joint_waypoints, path.joint_waypoints)
+      << "the search is not deterministic";
+}
+
+TEST(UrdfHand, ExportsJointsWithTheContactForceOffset) {
+  const auto robot = Make("urdf_hand", HandConfig());
+  ASSERT_TRUE(robot->GetCapabilities().joint_export);
+  VectorX q = VectorX::Zero(7);
+  q << 0.1, 0.3, 0.4, 0.3, 0.2, 0.01, 0.5;
+  const auto tips = robot->ForwardKinematics(q);
+  ExecutionStep step;
+  step.contacts = Contacts({ContactPoint(tips[0], Vector3::UnitX()), std::nullopt});
+  const JointTrajectory t = robot->ExportJointTrajectory({step});
+  ASSERT_EQ(t.positions.size(), 1u);
+  ASSERT_EQ(t.joint_names, robot->JointNames());
+  // Finger 0 aims 1 mm (1 N / 1000 N/m) inside the object along +x; finger 1 rests.
+  const auto at = robot->ForwardKinematics(t.positions[0]);
+  EXPECT_NEAR((at[0] - (tips[0] + 0.001 * Vector3::UnitX())).norm(), 0, 1e-8);
+  EXPECT_TRUE(t.positions[0].tail(3).isZero());
+}
+
+}  // namespace
+}  // namespace dexplan

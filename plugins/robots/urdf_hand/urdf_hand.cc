@@ -1,0 +1,418 @@
+// urdf_hand: any hand described by a URDF file plus a few lines of YAML, with no C++.
+//
+// The URDF (read with urdfdom, model.h) gives the links, joints, limits, mimic joints and collision elements; the
+// config names the fingertips (a link, the tip point in that link's frame, the tip radius and the contact model),
+// the world pose of the URDF root link, the scale (task units per URDF metre), the values of joints no finger moves
+// and the link pairs exempt from self-collision. Each fingertip's chain from the root is a finger (kinematics.h);
+// the joints are the fingers' joints, finger by finger, in chain order, named as in the URDF.
+//
+// Kinematic convention (as the other robots and the conformance checker): a fingertip's point is the point of the
+// tip that touches the object. Inverse kinematics puts it on the contact; forward kinematics returns it. The tip
+// radius is that of the tip's contact patch (3 point contacts on it for the patch model, dexplan/sdk/contact.h)
+// and of the tip sphere tested against the environment: with the normal into the object, the sphere's centre is
+// the contact point minus radius times the normal (outside the object), so the sphere's surface touches the contact.
+//
+// Reachability is each finger's inverse kinematics under its joint limits (damped least squares from the nearest
+// sampled configurations, then Ceres), behind a reach grid sampled at Configure that rejects most points first.
+// Collision: every link's collision elements against the environment, every link but the fingertips in contact
+// against the object, and links of different fingers (and the palm) against each other (collision.h).
+// Relocation: each moving finger lifts off along the contact normal, travels in joint space with the other fingers
+// holding (straight line, else OMPL RRTConnect + simplification, relocation.h) and approaches along the new normal.
+// The joint export pushes contacts in by contact_force / contact_stiffness (equation 7).
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <dexplan/sdk/contact.h>
+#include <dexplan/sdk/robot.h>
+
+#include "collision.h"
+#include "kinematics.h"
+#include "model.h"
+#include "relocation.h"
+
+namespace {
+
+using dexplan::ConfigError;
+using dexplan::ContactPoint;
+using dexplan::Pose;
+using dexplan::RobotContacts;
+using urdf_hand::VectorX;
+using Vector3 = Eigen::Vector3d;
+
+std::string FolderOf(const std::string& file) {
+  const auto slash = file.find_last_of('/');
+  return slash == std::string::npos ? std::string() : file.substr(0, slash + 1);
+}
+
+std::uint32_t Mix(std::uint32_t h, double v) {
+  std::uint64_t bits = 0;
+  static_assert(sizeof(bits) == sizeof(v), "double is 64 bits");
+  std::memcpy(&bits, &v, sizeof(v));
+  h ^= static_cast<std::uint32_t>(bits ^ (bits >> 32)) + 0x9e3779b9u + (h << 6) + (h >> 2);
+  return h;
+}
+
+class UrdfHand final : public dexplan::Robot {
+ protected:
+  void DoDeclareParameters(dexplan::ParameterSchema& schema) const override {
+    schema.AddString("urdf", "", "the hand's URDF file, relative to the task file; there is no default hand")
+        .Required();
+    schema.AddVector("base_pose", (Eigen::VectorXd(7) << 0, 0, 0, 0, 0, 0, 1).finished(),
+                     "world pose [x y z qx qy qz qw] of the URDF root link")
+        .Unit("task units")
+        .Size(7)
+        .Range(-1e9, 1e9);
+    schema.AddDouble("scale", 1.0, "task units per URDF metre (100 when the task is in centimetres)")
+        .Unit("task units/m")
+        .Range(1e-6, 1e9);
+    dexplan::ParameterSchema tip;
+    tip.AddString("link", "", "the URDF link of the fingertip").Required();
+    tip.AddVector("point", Eigen::Vector3d::Zero(), "the tip's contact point in the link's frame").Unit("m").Size(3).Range(-100, 100);
+    tip.AddDouble("radius", 0.01, "tip radius: its contact patch and its collision sphere").Unit("m").Range(1e-9, 100);
+    tip.AddString("model", "point", "contact force model: the point itself, or 3 points on the tip radius")
+        .Choices({"point", "patch"});
+    schema.AddMapList("fingertips", std::move(tip), "one entry per finger, finger 0 first: its tip link, point, radius, model");
+    dexplan::ParameterSchema value;
+    value.AddString("joint", "", "a URDF joint no fingertip's chain moves").Required();
+    value.AddDouble("value", 0.0, "its value (rad for revolute joints, m for prismatic ones)").Unit("rad or m").Range(-1e6, 1e6);
+    schema.AddMapList("joint_values", std::move(value),
+                      "values of the joints no finger moves (default: 0 clamped into the joint's limits)");
+    dexplan::ParameterSchema pair;
+    pair.AddString("a", "", "a URDF link").Required();
+    pair.AddString("b", "", "another URDF link").Required();
+    schema.AddMapList("allowed_collisions", std::move(pair),
+                      "link pairs exempt from self-collision (links joined by a joint always are)");
+    schema.AddDouble("contact_force", 1.0, "joint export: desired contact force (appendix equation 7)").Unit("N").Range(0.0, 1e6);
+    schema.AddDouble("contact_stiffness", 1000.0,
+                     "joint export: finger stiffness; a contact is commanded force/stiffness inside the object")
+        .Unit("N/m")
+        .Range(1e-9, 1e12);
+    schema.AddDouble("relocation_lift", 0.02, "relocation: a finger lifts off and approaches along the normal by this")
+        .Unit("m")
+        .Range(0.0, 100.0);
+    schema.AddDouble("relocation_resolution", 0.05, "relocation: joint-space spacing of the samples checked")
+        .Unit("rad")
+        .Range(1e-4, 1.0);
+    schema.AddDouble("relocation_search_time", 0.05, "relocation: most time RRTConnect takes for one finger's travel")
+        .Unit("s")
+        .Range(0.0, 60.0);
+    schema.AddInt("reach_samples", 20000, "joint samples per finger for its reach grid and IK seeds").Range(100, 10000000);
+  }
+
+  void DoConfigure(const dexplan::Config& config) override {
+    const dexplan::Config& urdf_value = config.At("urdf");
+    std::string path = urdf_value.AsString();
+    if (path.empty()) throw ConfigError(urdf_value.location(), "'urdf' is empty: name the hand's URDF file");
+    if (path.front() != '/') path = FolderOf(urdf_value.location().file) + path;
+    urdf_hand::Model model = urdf_hand::LoadModel(path, urdf_value.location());
+
+    const Eigen::VectorXd pose = config.GetVector("base_pose");
+    if (!(pose.tail<4>().norm() > 1e-9)) {
+      throw ConfigError(config.At("base_pose").location(), "'base_pose' has a zero quaternion; give [x y z qx qy qz qw]");
+    }
+    base_ = Pose::FromVector(pose);
+    base_inverse_ = base_.Inverse();
+    scale_ = config.GetDouble("scale");
+
+    std::vector<urdf_hand::FingertipSpec> tips;
+    for (const auto& entry : config.At("fingertips").AsList()) {
+      urdf_hand::FingertipSpec t;
+      t.link = entry.GetString("link");
+      t.point = entry.GetVector("point");
+      t.radius = entry.GetDouble("radius");
+      t.patch = entry.GetString("model") == "patch";
+      t.where = entry.location();
+      tips.push_back(t);
+    }
+    if (tips.empty()) {
+      throw ConfigError(config.At("fingertips").location(),
+                        "'fingertips' is empty: name each fingertip, e.g. fingertips: [{link: index_tip, radius: 0.01}]");
+    }
+    std::vector<urdf_hand::JointValueSpec> values;
+    for (const auto& entry : config.At("joint_values").AsList()) {
+      values.push_back({entry.GetString("joint"), entry.GetDouble("value"), entry.location()});
+    }
+    kinematics_ = urdf_hand::Kinematics(std::move(model), std::move(tips), values, config.location(),
+                                        static_cast<int>(config.GetInt("reach_samples")));
+    const urdf_hand::Model& m = kinematics_.model();
+    std::vector<std::pair<int, int>> allowed;
+    for (const auto& entry : config.At("allowed_collisions").AsList()) {
+      std::pair<int, int> p;
+      for (const char* key : {"a", "b"}) {
+        const std::string& name = entry.GetString(key);
+        const int link = m.FindLink(name);
+        if (link < 0) {
+          const std::string near = dexplan::SuggestNearest(name, m.LinkNames());
+          throw ConfigError(entry.At(key).location(), "allowed_collisions: link '" + name + "' is not in " + m.file +
+                                                          (near.empty() ? "" : "; did you mean '" + near + "'?"));
+        }
+        (key[0] == 'a' ? p.first : p.second) = link;
+      }
+      allowed.push_back(p);
+    }
+    collision_ = urdf_hand::HandCollision(kinematics_, allowed, base_, scale_);
+    tip_links_.clear();
+    for (int f = 0; f < kinematics_.NumFingers(); ++f) tip_links_.push_back(kinematics_.finger(f).tip_link);
+    // The rest posture must be free of self-collision, or every check would fail: name the pair to allow.
+    const auto rest = collision_.SelfCollision(collision_.Place(kinematics_, kinematics_.ModelValues(kinematics_.Rest())));
+    if (rest) {
+      throw ConfigError(config.At("allowed_collisions").location(),
+                        "links '" + m.links[static_cast<std::size_t>(rest->first)].name + "' and '" +
+                            m.links[static_cast<std::size_t>(rest->second)].name + "' of " + m.file +
+                            " collide at the rest joints; add {a: " + m.links[static_cast<std::size_t>(rest->first)].name +
+                            ", b: " + m.links[static_cast<std::size_t>(rest->second)].name + "} to allowed_collisions");
+    }
+    contact_offset_ = scale_ * config.GetDouble("contact_force") / config.GetDouble("contact_stiffness");
+    lift_ = scale_ * config.GetDouble("relocation_lift");
+    resolution_ = config.GetDouble("relocation_resolution");
+    search_time_ = config.GetDouble("relocation_search_time");
+  }
+
+  int DoNumFingers() const override { return kinematics_.NumFingers(); }
+  int DoNumJoints() const override { return kinematics_.NumJoints(); }
+  std::vector<std::string> DoJointNames() const override { return kinematics_.JointNames(); }
+
+  Capabilities DoGetCapabilities() const override {
+    Capabilities c;
+    c.relocation_planner = true;
+    c.joint_export = true;
+    return c;
+  }
+
+  dexplan::ContactModel DoFingerContactModel(int finger) const override {
+    return kinematics_.finger(finger).patch ? dexplan::ContactModel::kPatch : dexplan::ContactModel::kPoint;
+  }
+
+  std::vector<ContactPoint> DoPointContacts(const RobotContacts& contacts, const Pose&) const override {
+    std::vector<ContactPoint> points;
+    for (std::size_t f = 0; f < contacts.size(); ++f) {
+      if (!contacts.fingers[f]) continue;
+      const auto& finger = kinematics_.finger(static_cast<int>(f));
+      if (finger.patch) {
+        for (const auto& p : dexplan::PatchContactPoints(*contacts.fingers[f], scale_ * finger.radius)) points.push_back(p);
+      } else {
+        points.push_back(*contacts.fingers[f]);
+      }
+    }
+    return points;
+  }
+
+  std::optional<VectorX> DoInverseKinematics(const RobotContacts& contacts, const Pose& object_pose) const override {
+    return HandJoints(contacts, object_pose, nullptr);
+  }
+
+  std::vector<Vector3> DoForwardKinematics(const VectorX& joints) const override {
+    std::vector<Vector3> tips;
+    for (int f = 0; f < kinematics_.NumFingers(); ++f) tips.push_back(TipWorld(f, joints));
+    return tips;
+  }
+
+  bool DoIsReachable(const RobotContacts& contacts, const Pose& object_pose) const override {
+    return HandJoints(contacts, object_pose, nullptr).has_value();
+  }
+
+  bool DoInCollision(const RobotContacts& contacts, const Pose& object_pose, const dexplan::WorldView& world) const override {
+    const auto q = HandJoints(contacts, object_pose, nullptr);
+    if (!q) return true;  // the contacts cannot be held at all
+    std::vector<bool> in_contact(static_cast<std::size_t>(kinematics_.NumFingers()), false);
+    for (std::size_t f = 0; f < contacts.size(); ++f) in_contact[f] = contacts.fingers[f].has_value();
+    if (HandCollides(*q, in_contact, object_pose, world, -1)) return true;
+    // The tips in contact: their spheres, outside the object, against the environment.
+    for (std::size_t f = 0; f < contacts.size(); ++f) {
+      if (!contacts.fingers[f]) continue;
+      const double r = scale_ * kinematics_.finger(static_cast<int>(f)).radius;
+      const Vector3 p = object_pose.TransformPoint(contacts.fingers[f]->position);
+      const Vector3 n = object_pose.RotateVector(contacts.fingers[f]->normal);
+      if (world.SphereCollidesWithEnvironment(p - r * n, r)) return true;
+    }
+    return false;
+  }
+
+  std::vector<int> DoReachableSurfacePoints(int finger, const Pose& object_pose,
+                                            const std::vector<ContactPoint>& surface_points) const override {
+    std::vector<int> reachable;
+    for (std::size_t i = 0; i < surface_points.size(); ++i) {
+      if (kinematics_.Solve(finger, RootOfWorld(object_pose.TransformPoint(surface_points[i].position)))) {
+        reachable.push_back(static_cast<int>(i));
+      }
+    }
+    return reachable;
+  }
+
+  dexplan::RelocationPath DoPlanRelocation(const dexplan::RelocationRequest& request, const dexplan::WorldView& world,
+                                           const dexplan::Deadline& deadline) const override {
+    if (deadline.Expired()) return dexplan::RelocationPath::DeadlinePassed();
+    const int n = kinematics_.NumFingers();
+    const Pose& pose = request.object_pose;
+    auto current = HandJoints(request.from, pose, nullptr);
+    if (!current) return dexplan::RelocationPath::NoPath("the fingers cannot hold their current contacts");
+    VectorX q = *current;
+    std::vector<bool> in_contact(static_cast<std::size_t>(n), false);
+    for (int f = 0; f < n; ++f) in_contact[static_cast<std::size_t>(f)] = request.from.fingers[static_cast<std::size_t>(f)].has_value();
+    dexplan::RelocationPath result;
+    result.fingertip_waypoints.assign(static_cast<std::size_t>(n), {});
+    const std::vector<int> order = dexplan::RelocationOrder(request);
+    for (const int f : order) {
+      if (f < 0 || f >= n) continue;
+      const auto fi = static_cast<std::size_t>(f);
+      const auto& before = request.from.fingers[fi];
+      const auto& after = request.to.fingers[fi];
+      if (!dexplan::ContactChanged(before, after)) continue;
+      const auto& finger = kinematics_.finger(f);
+      const std::string who = "finger " + std::to_string(f) + " (" + finger.tip_name + ")";
+      const VectorX start = q.segment(finger.offset, finger.size());
+      // The contacts' lift-off and approach points, and their joints.
+      VectorX lift = start, approach = finger.rest, goal = finger.rest;
+      if (before) {
+        const auto s = OffContact(f, pose, *before, start);
+        if (!s) return dexplan::RelocationPath::NoPath(who + ": no lift-off point along the normal is within reach");
+        lift = *s;
+      }
+      if (after) {
+        const auto g = kinematics_.Solve(f, RootOfWorld(pose.TransformPoint(after->position)), &start);
+        if (!g) return dexplan::RelocationPath::NoPath(who + ": the new contact is out of reach");
+        goal = *g;
+        const auto a = OffContact(f, pose, *after, goal);
+        if (!a) return dexplan::RelocationPath::NoPath(who + ": no approach point along the normal is within reach");
+        approach = *a;
+      }
+      // Every sample: within limits, no link in collision; the tip may touch the object only while lifting off
+      // and approaching (it moves along the normal there).
+      in_contact[fi] = false;
+      auto valid_with = [&](bool tip_free) {
+        return [&, tip_free](const VectorX& qf) {
+          if (!kinematics_.WithinLimits(f, qf)) return false;
+          VectorX hand = q;
+          hand.segment(finger.offset, finger.size()) = qf;
+          if (HandCollides(hand, in_contact, pose, world, f, tip_free)) return false;
+          return true;
+        };
+      };
+      const auto near_object = valid_with(false);
+      const auto travelling = valid_with(true);
+      std::vector<VectorX> waypoints;
+      if (before) {
+        if (!urdf_hand::SegmentValid(start, lift, resolution_, near_object)) {
+          return dexplan::RelocationPath::NoPath(who + ": lifting off along the normal collides");
+        }
+        waypoints.push_back(lift);
+      }
+      std::uint32_t seed = 17u + static_cast<std::uint32_t>(f);
+      for (Eigen::Index k = 0; k < lift.size(); ++k) seed = Mix(Mix(seed, lift[k]), approach[k]);
+      const urdf_hand::JointPath travel = urdf_hand::PlanJointPath(finger.lower, finger.upper, lift, approach,
+                                                                   travelling, resolution_, deadline, search_time_, seed);
+      if (travel.status == urdf_hand::JointPath::Status::kDeadline) return dexplan::RelocationPath::DeadlinePassed();
+      if (travel.status != urdf_hand::JointPath::Status::kFound) {
+        return dexplan::RelocationPath::NoPath(who + ": " + travel.failure);
+      }
+      waypoints.insert(waypoints.end(), travel.waypoints.begin(), travel.waypoints.end());
+      if (after) {
+        if (!urdf_hand::SegmentValid(approach, goal, resolution_, near_object)) {
+          return dexplan::RelocationPath::NoPath(who + ": approaching along the normal collides");
+        }
+        waypoints.push_back(goal);
+      }
+      for (const VectorX& w : waypoints) {
+        q.segment(finger.offset, finger.size()) = w;
+        result.joint_waypoints.push_back(q);
+        result.fingertip_waypoints[fi].push_back(TipWorld(f, q));
+      }
+      q.segment(finger.offset, finger.size()) = goal;
+      in_contact[fi] = after.has_value();
+    }
+    result.order = order;
+    result.status = dexplan::RelocationStatus::kFound;
+    return result;
+  }
+
+  dexplan::JointTrajectory DoExportJointTrajectory(const std::vector<dexplan::ExecutionStep>& steps) const override {
+    return dexplan::ExportFingerJoints(
+        *this, steps, kinematics_.JointNames(), contact_offset_,
+        [&](int f, const Vector3& world) { return kinematics_.Solve(f, RootOfWorld(world)); },
+        [&](int f) { return kinematics_.finger(f).rest; });
+  }
+
+ private:
+  Vector3 RootOfWorld(const Vector3& world) const { return base_inverse_.TransformPoint(world) / scale_; }
+  Vector3 WorldOfRoot(const Vector3& root) const { return base_.TransformPoint(scale_ * root); }
+
+  Vector3 TipWorld(int f, const VectorX& hand_joints) const {
+    const auto& finger = kinematics_.finger(f);
+    return WorldOfRoot(kinematics_.Tip(f, hand_joints.segment(finger.offset, finger.size())));
+  }
+
+  // Finger f's joints off contact c along its outward normal (the normal points into the object), by
+  // relocation_lift or, where that is out of reach, by a half or a quarter of it; seeded from `near`.
+  std::optional<VectorX> OffContact(int f, const Pose& object_pose, const ContactPoint& c, const VectorX& near) const {
+    const Vector3 p = object_pose.TransformPoint(c.position);
+    const Vector3 out = -object_pose.RotateVector(c.normal);
+    for (const double fraction : {1.0, 0.5, 0.25}) {
+      if (auto q = kinematics_.Solve(f, RootOfWorld(p + fraction * lift_ * out), &near)) return q;
+    }
+    return std::nullopt;
+  }
+
+  // The hand's joints holding these contacts (rest for fingers without one), or nothing.
+  std::optional<VectorX> HandJoints(const RobotContacts& contacts, const Pose& object_pose, const VectorX* seed) const {
+    VectorX q = kinematics_.Rest();
+    for (std::size_t f = 0; f < contacts.size(); ++f) {
+      if (!contacts.fingers[f]) continue;
+      const auto& finger = kinematics_.finger(static_cast<int>(f));
+      VectorX s;
+      if (seed != nullptr) s = seed->segment(finger.offset, finger.size());
+      const auto qf = kinematics_.Solve(static_cast<int>(f), RootOfWorld(object_pose.TransformPoint(contacts.fingers[f]->position)),
+                                        seed != nullptr ? &s : nullptr);
+      if (!qf) return std::nullopt;
+      q.segment(finger.offset, finger.size()) = *qf;
+    }
+    return q;
+  }
+
+  // Whether the hand at joints q collides: links against the environment, links against the object (but the tips
+  // of fingers in contact), links of different fingers against each other. With `only` >= 0, only that finger's
+  // links are tested against the world (the others hold still and were checked); `tip_free`: that finger's tip is
+  // travelling, so its tip sphere is tested against the object too.
+  bool HandCollides(const VectorX& q, const std::vector<bool>& in_contact, const Pose& object_pose,
+                    const dexplan::WorldView& world, int only, bool tip_free = false) const {
+    const std::vector<urdf_hand::PlacedShape> placed = collision_.Place(kinematics_, kinematics_.ModelValues(q));
+    for (const auto& s : placed) {
+      const int group = collision_.FingerOf(s.link);
+      if (only >= 0 && group != only) continue;
+      const bool tip = group >= 0 && s.link == tip_links_[static_cast<std::size_t>(group)];
+      const bool tip_in_contact = tip && in_contact[static_cast<std::size_t>(group)];
+      // The tip link of a finger in contact is represented by its tip sphere outside the object instead.
+      if (!tip_in_contact && world.ShapeCollidesWithEnvironment(s.shape, s.pose)) return true;
+      // Against the object: every link but a tip in contact, or a moving tip lifting off or approaching.
+      const bool tip_near_object = tip && group == only && !tip_free;
+      if (!tip_in_contact && !tip_near_object && world.ShapeCollidesWithObject(s.shape, s.pose, object_pose)) return true;
+    }
+    if (only >= 0 && tip_free) {
+      const double r = scale_ * kinematics_.finger(only).radius;
+      const Pose at(TipWorld(only, q), Eigen::Quaterniond::Identity());
+      if (world.ShapeCollidesWithObject(dexplan::Shape::Sphere(r), at, object_pose)) return true;
+      if (world.ShapeCollidesWithEnvironment(dexplan::Shape::Sphere(r), at)) return true;
+    }
+    return collision_.SelfCollision(placed).has_value();
+  }
+
+  urdf_hand::Kinematics kinematics_;
+  urdf_hand::HandCollision collision_;
+  std::vector<int> tip_links_;
+  Pose base_;
+  Pose base_inverse_;
+  double scale_ = 1.0;
+  double contact_offset_ = 1e-3;
+  double lift_ = 0.02;
+  double resolution_ = 0.05;
+  double search_time_ = 0.05;
+};
+
+}  // namespace
+
+DEXPLAN_EXPORT_PLUGIN(urdf_hand, dexplan::Robot, UrdfHand, "0.1.0")
