@@ -204,6 +204,27 @@ Kinematics::Kinematics(Model model, std::vector<FingertipSpec> tips, const std::
       finger.upper[k] = joint.upper;
       finger.rest[k] = std::clamp(0.0, joint.lower, joint.upper);
     }
+    const VectorX& rest = tips[f].rest;
+    if (rest.size() > 0) {
+      if (rest.size() != n) {
+        throw ConfigError(tips[f].where, "the rest of fingertip '" + finger.tip_name + "' has " +
+                                             std::to_string(rest.size()) + " values; its finger has " + std::to_string(n) +
+                                             " joints (" + [&] {
+                                               std::string names;
+                                               for (const int j : finger.joints) names += (names.empty() ? "" : ", ") + model_.joints[static_cast<std::size_t>(j)].name;
+                                               return names;
+                                             }() + ")");
+      }
+      for (Eigen::Index k = 0; k < n; ++k) {
+        if (!(rest[k] >= finger.lower[k] && rest[k] <= finger.upper[k])) {
+          throw ConfigError(tips[f].where, "the rest of fingertip '" + finger.tip_name + "' puts joint '" +
+                                               model_.joints[static_cast<std::size_t>(finger.joints[static_cast<std::size_t>(k)])].name +
+                                               "' at " + std::to_string(rest[k]) + ", outside its limits [" +
+                                               std::to_string(finger.lower[k]) + ", " + std::to_string(finger.upper[k]) + "]");
+        }
+      }
+      finger.rest = rest;
+    }
   }
   // The reach grids and IK seeds: sampled joints, deterministic.
   for (std::size_t f = 0; f < fingers_.size(); ++f) {
@@ -309,7 +330,7 @@ bool Kinematics::WithinLimits(int f, const VectorX& q) const {
 }
 
 std::optional<VectorX> Kinematics::SolveDls(int f, const Vector3& target, const VectorX& seed,
-                                            const IkOptions& options) const {
+                                            const IkOptions& options, VectorX* end, double* residual) const {
   const Finger& finger = fingers_[static_cast<std::size_t>(f)];
   VectorX q = seed.cwiseMax(finger.lower).cwiseMin(finger.upper);
   Jacobian j;
@@ -317,8 +338,13 @@ std::optional<VectorX> Kinematics::SolveDls(int f, const Vector3& target, const 
   double error = (target - p).norm();
   double lambda = 1e-3;
   const Eigen::Index n = q.size();
+  double error_before = error;  // 10 iterations ago, to stop when stuck
   for (int it = 0; it < options.max_iterations; ++it) {
-    if (error <= options.tolerance) return q;
+    if (error <= options.tolerance) break;
+    if (it % 10 == 9) {
+      if (error > 0.9 * error_before) break;  // stuck: out of reach, or against the limits
+      error_before = error;
+    }
     const Vector3 e = target - p;
     // Joints at a limit that the step would push further out are held (their columns dropped).
     Jacobian active = j;
@@ -352,6 +378,8 @@ std::optional<VectorX> Kinematics::SolveDls(int f, const Vector3& target, const 
       if (lambda > 10.0) break;
     }
   }
+  if (end != nullptr) *end = q;
+  if (residual != nullptr) *residual = error;
   if (error <= options.tolerance) return q;
   return std::nullopt;
 }
@@ -434,16 +462,28 @@ std::optional<VectorX> Kinematics::Solve(int f, const Vector3& target, const Vec
   }
   for (const auto& b : best) seeds.push_back(&finger.seed_joints[static_cast<std::size_t>(b.second)]);
   seeds.push_back(&finger.rest);
-  if (options.use_dls) {
-    for (const VectorX* s : seeds) {
-      if (auto q = SolveDls(f, target, *s, options)) return q;
+  if (!options.use_dls) {
+    if (options.use_ceres) {
+      for (std::size_t i = 0; i < seeds.size() && i < 2; ++i) {
+        if (auto q = SolveCeres(f, target, *seeds[i], options)) return q;
+      }
+    }
+    return std::nullopt;
+  }
+  double closest = std::numeric_limits<double>::infinity();
+  VectorX best_end;
+  for (const VectorX* s : seeds) {
+    VectorX end;
+    double residual = 0;
+    if (auto q = SolveDls(f, target, *s, options, &end, &residual)) return q;
+    if (residual < closest) {
+      closest = residual;
+      best_end = end;
     }
   }
-  if (options.use_ceres) {
-    for (std::size_t i = 0; i < seeds.size() && i < 2; ++i) {
-      if (auto q = SolveCeres(f, target, *seeds[i], options)) return q;
-    }
-  }
+  // Ceres from where damped least squares came closest, when that was close (within a reach-grid cell): far
+  // misses are targets out of reach, not worth its time.
+  if (options.use_ceres && closest < finger.reach.cell()) return SolveCeres(f, target, best_end, options);
   return std::nullopt;
 }
 

@@ -27,6 +27,7 @@ struct FingertipSpec {
   Vector3 point = Vector3::Zero();  ///< the tip point in the link frame, metres
   double radius = 0.01;             ///< metres
   bool patch = false;
+  VectorX rest;                     ///< the finger's joints when it touches nothing; empty: 0 clamped into limits
   dexplan::SourceLocation where;    ///< the config entry, for messages
 };
 
@@ -107,8 +108,10 @@ class Kinematics {
   /// nearest sampled configurations, then rest; nothing when none converges. Deterministic.
   std::optional<VectorX> Solve(int f, const Vector3& target, const VectorX* seed = nullptr,
                                const IkOptions& options = {}) const;
-  /// One damped-least-squares run from `seed` (clamped into the limits).
-  std::optional<VectorX> SolveDls(int f, const Vector3& target, const VectorX& seed, const IkOptions& options) const;
+  /// One damped-least-squares run from `seed` (clamped into the limits); `end`, when given, receives the joints
+  /// it ended at and `residual` their distance to the target, converged or not.
+  std::optional<VectorX> SolveDls(int f, const Vector3& target, const VectorX& seed, const IkOptions& options,
+                                  VectorX* end = nullptr, double* residual = nullptr) const;
   /// One Ceres run with the joint limits as parameter bounds.
   std::optional<VectorX> SolveCeres(int f, const Vector3& target, const VectorX& seed, const IkOptions& options) const;
 

@@ -66,6 +66,15 @@ JointPath PlanJointPath(const VectorX& lower, const VectorX& upper, const Vector
     path.status = JointPath::Status::kDeadline;
     return path;
   }
+  // RRTConnect would wait for a valid goal until its time is up: refuse invalid ends at once.
+  if (!valid(from)) {
+    path.failure = "its joint-space travel starts in collision (after lifting off)";
+    return path;
+  }
+  if (!valid(to)) {
+    path.failure = "its joint-space travel ends in collision (before approaching)";
+    return path;
+  }
   if (SegmentValid(from, to, resolution, valid)) {
     path.status = JointPath::Status::kFound;
     path.waypoints.push_back(to);

@@ -73,10 +73,18 @@ class UrdfHand final : public dexplan::Robot {
         .Range(1e-6, 1e9);
     dexplan::ParameterSchema tip;
     tip.AddString("link", "", "the URDF link of the fingertip").Required();
-    tip.AddVector("point", Eigen::Vector3d::Zero(), "the tip's contact point in the link's frame").Unit("m").Size(3).Range(-100, 100);
+    tip.AddVector("point", Eigen::Vector3d::Zero(),
+                  "the point of the tip that touches, in the link's frame (on its surface: IK puts it on the contact)")
+        .Unit("m")
+        .Size(3)
+        .Range(-100, 100);
     tip.AddDouble("radius", 0.01, "tip radius: its contact patch and its collision sphere").Unit("m").Range(1e-9, 100);
     tip.AddString("model", "point", "contact force model: the point itself, or 3 points on the tip radius")
         .Choices({"point", "patch"});
+    tip.AddVector("rest", Eigen::VectorXd(), "the finger's joints when it touches nothing, in chain order (empty: 0 "
+                                             "clamped into the limits); it must be clear of the scene")
+        .Unit("rad or m")
+        .Range(-1e6, 1e6);
     schema.AddMapList("fingertips", std::move(tip), "one entry per finger, finger 0 first: its tip link, point, radius, model");
     dexplan::ParameterSchema value;
     value.AddString("joint", "", "a URDF joint no fingertip's chain moves").Required();
@@ -127,6 +135,7 @@ class UrdfHand final : public dexplan::Robot {
       t.point = entry.GetVector("point");
       t.radius = entry.GetDouble("radius");
       t.patch = entry.GetString("model") == "patch";
+      t.rest = entry.GetVector("rest");
       t.where = entry.location();
       tips.push_back(t);
     }
@@ -348,12 +357,18 @@ class UrdfHand final : public dexplan::Robot {
   }
 
   // Finger f's joints off contact c along its outward normal (the normal points into the object), by
-  // relocation_lift or, where that is out of reach, by a half or a quarter of it; seeded from `near`.
+  // relocation_lift or, where that is out of reach, by a half or a quarter of it, but always by more than the tip
+  // radius (so that the travelling tip's sphere is clear of the surface); seeded from `near`.
   std::optional<VectorX> OffContact(int f, const Pose& object_pose, const ContactPoint& c, const VectorX& near) const {
     const Vector3 p = object_pose.TransformPoint(c.position);
     const Vector3 out = -object_pose.RotateVector(c.normal);
+    const double least = 1.25 * scale_ * kinematics_.finger(f).radius;
+    double previous = -1;
     for (const double fraction : {1.0, 0.5, 0.25}) {
-      if (auto q = kinematics_.Solve(f, RootOfWorld(p + fraction * lift_ * out), &near)) return q;
+      const double d = std::max(least, fraction * lift_);
+      if (d == previous) continue;
+      previous = d;
+      if (auto q = kinematics_.Solve(f, RootOfWorld(p + d * out), &near)) return q;
     }
     return std::nullopt;
   }

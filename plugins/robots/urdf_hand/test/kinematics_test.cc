@@ -173,6 +173,20 @@ TEST(UrdfKinematics, BadFingertipsAndJointValuesAreNamed) {
   tips.pop_back();
   EXPECT_NE(ErrorOf(tips, {{"thumb_slide", 0.5, Where()}}).find("outside its limits"), std::string::npos);
   EXPECT_NE(ErrorOf(tips, {{"thumb_slide", 0.5, Where()}}).find("task.yaml:3:9"), std::string::npos);
+  tips = Tips();
+  tips[0].rest = VectorX::Zero(3);
+  EXPECT_NE(ErrorOf(tips).find("has 3 values; its finger has 4 joints (index_yaw, "), std::string::npos) << ErrorOf(tips);
+  tips[0].rest = VectorX::Constant(4, 2.0);
+  EXPECT_NE(ErrorOf(tips).find("puts joint 'index_yaw' at 2.000000, outside its limits"), std::string::npos)
+      << ErrorOf(tips);
+}
+
+TEST(UrdfKinematics, ConfiguredRestPostures) {
+  auto tips = Tips();
+  tips[0].rest = (VectorX(4) << 0.1, 0.5, 0.8, 0.6).finished();
+  const Kinematics k(LoadModel(Fixture("two_finger.urdf"), Where()), tips, {}, Where(), 500);
+  EXPECT_EQ(k.Rest().head(4), tips[0].rest);
+  EXPECT_TRUE(k.Rest().tail(3).isZero());
 }
 
 }  // namespace

@@ -31,11 +31,11 @@ Config Tip(const std::string& link, double radius, const std::string& model, int
   return t;
 }
 
-Config HandConfig() {
+Config HandConfig(double radius = 0.008) {
   Config c = Config::Map({}, At(1));
   c.Set("urdf", Config::String("two_finger.urdf", At(2)));
   c.Set("base_pose", Config::Vector((Eigen::VectorXd(7) << 0, 0, -0.08, 0, 0, 0, 1).finished(), At(3)));
-  c.Set("fingertips", Config::List({Tip("index_tip", 0.008, "point", 4), Tip("thumb_tip", 0.008, "patch", 5)}, At(4)));
+  c.Set("fingertips", Config::List({Tip("index_tip", radius, "point", 4), Tip("thumb_tip", radius, "patch", 5)}, At(4)));
   c.Set("reach_samples", Config::Int(5000, At(6)));
   return c;
 }
@@ -213,7 +213,8 @@ TEST(UrdfHand, BadInputsAreConfigErrorsBeforeAnySearch) {
 }
 
 TEST(UrdfHand, RelocationLiftsTravelsAndApproaches) {
-  const auto robot = Make("urdf_hand", HandConfig());
+  // Small tips: a lift-off must clear the tip radius, and these contacts are near the edge of reach.
+  const auto robot = Make("urdf_hand", HandConfig(0.004));
   ASSERT_TRUE(robot->GetCapabilities().relocation_planner);
   VectorX qa = VectorX::Zero(7), qb = VectorX::Zero(7);
   // The fingers bend away from each other (the index towards -x, the thumb's flexion below zero).
@@ -248,7 +249,7 @@ TEST(UrdfHand, RelocationLiftsTravelsAndApproaches) {
 TEST(UrdfHand, RelocationGoesAroundAnObstacleOnTheLine) {
   // The index finger alone, the thumb (no fingertip now) turned out of its way.
   Config c = HandConfig();
-  c.Set("fingertips", Config::List({Tip("index_tip", 0.008, "point", 4)}, At(4)));
+  c.Set("fingertips", Config::List({Tip("index_tip", 0.004, "point", 4)}, At(4)));
   Config thumb = Config::Map({}, At(8));
   thumb.Set("joint", Config::String("thumb_rotation", At(8)));
   thumb.Set("value", Config::Double(-0.8, At(8)));
