@@ -472,18 +472,20 @@ std::optional<VectorX> Kinematics::Solve(int f, const Vector3& target, const Vec
   }
   double closest = std::numeric_limits<double>::infinity();
   VectorX best_end;
-  for (const VectorX* s : seeds) {
+  const double cell = finger.reach.cell();
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
     VectorX end;
     double residual = 0;
-    if (auto q = SolveDls(f, target, *s, options, &end, &residual)) return q;
+    if (auto q = SolveDls(f, target, *seeds[i], options, &end, &residual)) return q;
     if (residual < closest) {
       closest = residual;
       best_end = end;
     }
+    // Three runs all stuck half a reach-grid cell away or more: out of reach (a target in reach converges).
+    if (i == 2 && closest > 0.5 * cell) return std::nullopt;
   }
-  // Ceres from where damped least squares came closest, when that was close (within a reach-grid cell): far
-  // misses are targets out of reach, not worth its time.
-  if (options.use_ceres && closest < finger.reach.cell()) return SolveCeres(f, target, best_end, options);
+  // Ceres from where damped least squares came closest, when that was close: far misses are out of reach.
+  if (options.use_ceres && closest < 0.1 * cell) return SolveCeres(f, target, best_end, options);
   return std::nullopt;
 }
 

@@ -85,7 +85,9 @@ class UrdfHand final : public dexplan::Robot {
                                              "clamped into the limits); it must be clear of the scene")
         .Unit("rad or m")
         .Range(-1e6, 1e6);
-    schema.AddMapList("fingertips", std::move(tip), "one entry per finger, finger 0 first: its tip link, point, radius, model");
+    schema.AddMapList("fingertips", std::move(tip),
+                      "one entry per finger, finger 0 first: its tip link, point, radius, model, rest joints")
+        .Required();
     dexplan::ParameterSchema value;
     value.AddString("joint", "", "a URDF joint no fingertip's chain moves").Required();
     value.AddDouble("value", 0.0, "its value (rad for revolute joints, m for prismatic ones)").Unit("rad or m").Range(-1e6, 1e6);

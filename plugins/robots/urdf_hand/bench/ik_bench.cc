@@ -61,6 +61,26 @@ void BM_IkCeres(benchmark::State& state) {
   RunIk(state, o);
 }
 void BM_IkDlsThenCeres(benchmark::State& state) { RunIk(state, IkOptions{}); }
+// Targets a few centimetres off reachable ones in random directions: many are out of reach, some just inside
+// the reach grid's cells, the costly case (every seed tried).
+void BM_IkNearMisses(benchmark::State& state) {
+  auto targets = Targets(10000);
+  dexplan::Rng rng(7);
+  for (auto& t : targets) t += 0.03 * urdf_hand::Vector3(rng.Normal(), rng.Normal(), rng.Normal()).normalized();
+  std::size_t i = 0;
+  std::int64_t found = 0, tried = 0, rejected = 0;
+  for (auto _ : state) {
+    rejected += Hand().finger(0).reach.MayReach(targets[i]) ? 0 : 1;
+    const auto q = Hand().Solve(0, targets[i]);
+    benchmark::DoNotOptimize(q);
+    found += q.has_value() ? 1 : 0;
+    ++tried;
+    i = (i + 1) % targets.size();
+  }
+  state.counters["found"] = static_cast<double>(found) / static_cast<double>(std::max<std::int64_t>(1, tried));
+  state.counters["grid_rejected"] = static_cast<double>(rejected) / static_cast<double>(std::max<std::int64_t>(1, tried));
+}
+
 void BM_ForwardKinematicsAndJacobian(benchmark::State& state) {
   VectorX q = Hand().finger(0).rest;
   urdf_hand::Jacobian j;
@@ -70,6 +90,7 @@ void BM_ForwardKinematicsAndJacobian(benchmark::State& state) {
 BENCHMARK(BM_IkDls)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_IkCeres)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_IkDlsThenCeres)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_IkNearMisses)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ForwardKinematicsAndJacobian)->Unit(benchmark::kNanosecond);
 
 }  // namespace
