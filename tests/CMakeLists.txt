@@ -71,16 +71,17 @@ set_tests_properties(conformance.names_the_unsound_mechanics_case PROPERTIES
   PASS_REGULAR_EXPRESSION "case 'no_contacts_at_rest' \\(a free cube under gravity, at rest, with no contacts at all\\), CheckStep: a model that checks forces \\(Capabilities::checks_forces\\) must find it infeasible, but it was found feasible")
 
 # The robot tier passes a correct planar arm, fails the same arm with forward kinematics that do not invert its
-# inverse kinematics, with a ReachableSurfacePoints that ignores the object pose and with a contact sampler that
-# keeps state between calls, and names the broken checks.
+# inverse kinematics, with a ReachableSurfacePoints that ignores the object pose, with a contact sampler that
+# keeps state between calls and with visual geometry whose elements change with the joints, and names the broken
+# checks.
 set(inconsistent_robot ${DEXPLAN_BAD_PLUGIN_DIR}/inconsistent_robot/libbad_inconsistent_robot.so)
 add_test(NAME conformance.accepts_planar_arm
          COMMAND dexplan_plugin_check ${inconsistent_robot} --kind robot --gtest_filter=*/planar_arm.*)
 set_tests_properties(conformance.accepts_planar_arm PROPERTIES
-  PASS_REGULAR_EXPRESSION "7 tests from Robot/planar_arm \\(" FAIL_REGULAR_EXPRESSION "FAILED|SKIPPED")
+  PASS_REGULAR_EXPRESSION "8 tests from Robot/planar_arm \\(" FAIL_REGULAR_EXPRESSION "FAILED|SKIPPED")
 add_test(NAME conformance.rejects_inconsistent_robot COMMAND dexplan_plugin_check ${inconsistent_robot} --kind robot)
 set_tests_properties(conformance.rejects_inconsistent_robot PROPERTIES WILL_FAIL TRUE)
-foreach(id arm_wrong_fk arm_wrong_reach arm_stateful_sampler)
+foreach(id arm_wrong_fk arm_wrong_reach arm_stateful_sampler arm_shifting_visuals)
   add_test(NAME conformance.rejects_${id}
            COMMAND dexplan_plugin_check ${inconsistent_robot} --kind robot --gtest_filter=*/${id}.*)
   set_tests_properties(conformance.rejects_${id} PROPERTIES WILL_FAIL TRUE)
@@ -99,6 +100,10 @@ add_test(NAME conformance.names_the_stateful_sampler
          COMMAND dexplan_plugin_check ${inconsistent_robot} --gtest_filter=Robot/arm_stateful_sampler.SameInputsSameResults)
 set_tests_properties(conformance.names_the_stateful_sampler PROPERTIES
   PASS_REGULAR_EXPRESSION "SampleContacts with generators of the same seed gives the same contacts: SampleContacts at the identity object pose from [0-9]+ candidates, current \\[-\\], seed 1: first \\[")
+add_test(NAME conformance.names_the_shifting_visual_geometry
+         COMMAND dexplan_plugin_check ${inconsistent_robot} --gtest_filter=Robot/arm_shifting_visuals.DrawsItsVisualGeometry)
+set_tests_properties(conformance.names_the_shifting_visual_geometry PROPERTIES
+  PASS_REGULAR_EXPRESSION "VisualGeometry gives [23] elements, [^\n]* gave [23] \\(or other links in another order\\); give the same elements for any joints")
 
 # End to end: every task file in configs/ planned by the dexplan binary with the shipped plugins and the plan
 # verified again by `dexplan verify`; an unreachable goal ends within its budget; a seed reproduces its plan.

@@ -530,6 +530,59 @@ void PointContactsAreSound(const TierData& data, const Reach& reach, const Robot
   }
 }
 
+// Robots with visual geometry: at the joints of reachable contacts (each finger alone, and all together where
+// reachable), VisualGeometry gives elements that pass its own checks, the same ones on repeat, and the same links
+// in the same order for every set of joints (so that a viewer can move them).
+void DrawsItsVisualGeometry(const TierData& data, const Reach& reach, const Robot& robot) {
+  Failures sound("VisualGeometry at the joints of reachable contacts is sound, repeatable and keeps its links");
+  std::vector<std::string> first_links;
+  std::string first_what;
+  int drawn = 0;
+  auto check = [&](const RobotContacts& contacts, const Pose& pose, const std::string& what) {
+    std::optional<VectorX> joints;
+    if (!Try(sound, "InverseKinematics, " + what, [&] { joints = robot.InverseKinematics(contacts, pose); }) || !joints) {
+      return;
+    }
+    std::vector<VisualElement> elements, again;
+    if (!Try(sound, "VisualGeometry, " + what, [&] { elements = robot.VisualGeometry(*joints); })) return;
+    if (!Try(sound, "VisualGeometry again, " + what, [&] { again = robot.VisualGeometry(*joints); })) return;
+    ++drawn;
+    bool same = elements.size() == again.size();
+    for (std::size_t k = 0; same && k < elements.size(); ++k) {
+      same = elements[k].link == again[k].link && elements[k].pose.ToVector() == again[k].pose.ToVector() &&
+             elements[k].shape.size == again[k].shape.size;
+    }
+    if (!same) sound.Add(what + ": VisualGeometry of the same joints " + Fmt(*joints) + " differs on repeat");
+    std::vector<std::string> links;
+    for (const VisualElement& e : elements) links.push_back(e.link);
+    if (first_what.empty()) {
+      first_links = links;
+      first_what = what;
+    } else if (links != first_links) {
+      sound.Add(what + ": VisualGeometry gives " + std::to_string(links.size()) + " elements, " + first_what +
+                " gave " + std::to_string(first_links.size()) + " (or other links in another order); give the same "
+                "elements for any joints, only their poses changing");
+    }
+  };
+  for (std::size_t p = 0; p < data.passes.size(); ++p) {
+    const Pass& pass = data.passes[p];
+    RobotContacts all(static_cast<std::size_t>(reach.fingers));
+    for (int f : SomeFingers(reach.fingers, 8)) {
+      const auto picks = Spread(reach.reachable[p][static_cast<std::size_t>(f)], 6);
+      for (int i : picks) {
+        check(Single(reach.fingers, f, pass.points[static_cast<std::size_t>(i)]), pass.pose,
+              "finger " + std::to_string(f) + " on " + Candidate(pass, i) + " " + pass.name);
+      }
+      if (!picks.empty()) all.fingers[static_cast<std::size_t>(f)] = pass.points[static_cast<std::size_t>(picks[0])];
+    }
+    bool together = false;
+    Try(sound, "IsReachable of some fingers on their first reachable candidates " + pass.name,
+        [&] { together = all.NumActive() > 1 && robot.IsReachable(all, pass.pose); });
+    if (together) check(all, pass.pose, "some fingers on their first reachable candidates " + pass.name);
+  }
+  if (drawn == 0) GTEST_SKIP() << "no reachable contact to draw the robot at";
+}
+
 }  // namespace
 
 void RegisterRobotTier(const std::shared_ptr<const PluginLibrary>& library, const PluginInfo& plugin) {
@@ -546,6 +599,7 @@ void RegisterRobotTier(const std::shared_ptr<const PluginLibrary>& library, cons
       {"RejectsBadInputs", &RejectsBadInputs},
       {"ExportsJointTrajectories", &ExportsJointTrajectories},
       {"PointContactsAreSound", &PointContactsAreSound},
+      {"DrawsItsVisualGeometry", &DrawsItsVisualGeometry},
   };
 
   Register(suite, "ReachesSomeCandidateContacts", [library, id, data] {
@@ -558,6 +612,9 @@ void RegisterRobotTier(const std::shared_ptr<const PluginLibrary>& library, cons
       if (!reach) return;
       if (test == "ExportsJointTrajectories" && !reach->capabilities.joint_export) {
         GTEST_SKIP() << "'" << id << "' has no joint export";
+      }
+      if (test == "DrawsItsVisualGeometry" && !reach->capabilities.visual_geometry) {
+        GTEST_SKIP() << "'" << id << "' has no visual geometry";
       }
       const auto robot = Configured<Robot>(library, id);
       if (!robot) return;

@@ -88,7 +88,8 @@ class @CLASS@ : public dexplan::Robot {
   }
 
   // Optional parts: override DoGetCapabilities and the matching Do... methods to provide a relocation planner
-  // (DoPlanRelocation), a contact sampler (DoSampleContacts) or a joint-trajectory export (DoExportJointTrajectory).
+  // (DoPlanRelocation), a contact sampler (DoSampleContacts), a joint-trajectory export (DoExportJointTrajectory)
+  // or the links the plan viewer draws (DoVisualGeometry, e.g. VisualElement::Segment for a link between joints).
 
  private:
   int fingers_ = 0;

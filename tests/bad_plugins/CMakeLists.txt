@@ -24,6 +24,7 @@ bad_plugin(twin_a twins robot twin twin_a.cc)
 bad_plugin(twin_b twins robot twin twin_b.cc)
 bad_plugin_by_hand(null_factory robot null_factory null_factory.cc)
 bad_plugin_by_hand(returns_null robot returns_null returns_null.cc)
+bad_plugin_by_hand(old_robot_interface robot old_robot old_robot_interface.cc)
 bad_plugin(throwing_constructor throwing_constructor robot throwing_ctor throwing_constructor.cc)
 bad_plugin_by_hand(unresolved_symbol robot unresolved unresolved_symbol.cc unresolved_entry.cc)
 bad_plugin(throws_foreign throws_foreign robot throws_foreign throws_foreign.cc)
@@ -49,7 +50,7 @@ target_include_directories(bad_changed_layout BEFORE PRIVATE ${changed_sdk})
 
 add_custom_target(dexplan_bad_plugins DEPENDS
   bad_wrong_sdk_major bad_misaligned bad_no_entry_point bad_twin_a bad_twin_b bad_null_factory bad_returns_null
-  bad_throwing_constructor bad_unresolved_symbol bad_throws_foreign bad_wrong_slot bad_changed_layout)
+  bad_old_robot_interface bad_throwing_constructor bad_unresolved_symbol bad_throws_foreign bad_wrong_slot bad_changed_layout)
 
 # A mechanics plugin that finds every step feasible while claiming to check forces (for the conformance checker's
 # mechanics tier).
@@ -58,9 +59,10 @@ add_dependencies(dexplan_bad_plugins bad_unsound_mechanics)
 
 # Planar arms for the conformance checker's robot tier: planar_arm is correct, arm_wrong_fk's forward kinematics do
 # not invert its inverse kinematics, arm_wrong_reach's ReachableSurfacePoints ignores the object pose,
-# arm_stateful_sampler's contact sampler gives other contacts for the same seed.
+# arm_stateful_sampler's contact sampler gives other contacts for the same seed, arm_shifting_visuals's visual
+# geometry has other elements for other joints.
 dexplan_add_plugin(bad_inconsistent_robot KIND robot SOURCES inconsistent_robot.cc
-                   PLUGINS planar_arm arm_wrong_fk arm_wrong_reach arm_stateful_sampler
+                   PLUGINS planar_arm arm_wrong_fk arm_wrong_reach arm_stateful_sampler arm_shifting_visuals
                    OUTPUT_DIRECTORY ${root}/inconsistent_robot NO_INSTALL)
 dexplan_warnings(bad_inconsistent_robot)
 add_dependencies(dexplan_bad_plugins bad_inconsistent_robot)

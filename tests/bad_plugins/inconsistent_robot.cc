@@ -2,7 +2,7 @@
 // two-link arm with its shoulder at the world origin, moving in the plane z = 0 (links of 1 and 0.6, so its
 // fingertip reaches the ring 0.4 <= r <= 1.6 of that plane), with analytic inverse kinematics. They load, configure
 // and answer without errors, and have every optional part (a contact sampler, a relocation planner that swings the
-// joints, a joint export):
+// joints, a joint export, visual geometry: the two links as capsules):
 // - planar_arm is correct: the robot tier passes it, which shows that the tier fails the others for their flaw
 //   alone;
 // - arm_wrong_fk forgets, in its forward kinematics, that the elbow angle is relative to the upper arm, so
@@ -10,7 +10,9 @@
 // - arm_wrong_reach answers ReachableSurfacePoints in the object frame (it ignores the object pose) while
 //   IsReachable and InverseKinematics work in the world, so the two disagree as soon as the object is moved;
 // - arm_stateful_sampler's contact sampler counts its calls and skips that many draws, so the same seed gives
-//   other contacts on every call.
+//   other contacts on every call;
+// - arm_shifting_visuals draws its elbow joint only while the shoulder is turned more than 1 radian, so its visual
+//   geometry has other elements for other joints.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -22,7 +24,7 @@ namespace {
 constexpr double kUpper = 1.0;  // shoulder to elbow
 constexpr double kLower = 0.6;  // elbow to fingertip
 
-enum class Flaw { kNone, kForwardKinematics, kReachableSurfacePoints, kStatefulSampler };
+enum class Flaw { kNone, kForwardKinematics, kReachableSurfacePoints, kStatefulSampler, kShiftingVisuals };
 
 template <Flaw flaw>
 class PlanarArm : public dexplan::Robot {
@@ -33,8 +35,22 @@ class PlanarArm : public dexplan::Robot {
   dexplan::ContactModel DoFingerContactModel(int) const override { return dexplan::ContactModel::kPoint; }
   Capabilities DoGetCapabilities() const override {
     Capabilities c;
-    c.relocation_planner = c.contact_sampler = c.joint_export = true;
+    c.relocation_planner = c.contact_sampler = c.joint_export = c.visual_geometry = true;
     return c;
+  }
+
+  std::vector<dexplan::VisualElement> DoVisualGeometry(const dexplan::VectorX& q) const override {
+    const dexplan::Vector3 elbow(kUpper * std::cos(q[0]), kUpper * std::sin(q[0]), 0.0);
+    const dexplan::Vector3 tip = elbow + kLower * dexplan::Vector3(std::cos(q[0] + q[1]), std::sin(q[0] + q[1]), 0.0);
+    std::vector<dexplan::VisualElement> elements = {
+        dexplan::VisualElement::Segment("upper_arm", 0, dexplan::Vector3::Zero(), elbow, 0.05, 0x4a6fa5, 1.0, true),
+        dexplan::VisualElement::Segment("forearm", 0, elbow, tip, 0.04, 0x4a6fa5, 1.0, true)};
+    if (flaw == Flaw::kShiftingVisuals && q[0] > 1.0) {
+      elements.push_back(dexplan::VisualElement::Primitive("elbow", 0, dexplan::Shape::Sphere(0.06),
+                                                           dexplan::Pose(elbow, Eigen::Quaterniond::Identity()),
+                                                           0x37474f));
+    }
+    return elements;
   }
 
   std::vector<dexplan::ContactPoint> DoPointContacts(const dexplan::RobotContacts& contacts,
@@ -157,6 +173,7 @@ using CorrectArm = PlanarArm<Flaw::kNone>;
 using ArmWrongFk = PlanarArm<Flaw::kForwardKinematics>;
 using ArmWrongReach = PlanarArm<Flaw::kReachableSurfacePoints>;
 using ArmStatefulSampler = PlanarArm<Flaw::kStatefulSampler>;
+using ArmShiftingVisuals = PlanarArm<Flaw::kShiftingVisuals>;
 
 }  // namespace
 
@@ -164,3 +181,4 @@ DEXPLAN_EXPORT_PLUGIN(planar_arm, dexplan::Robot, CorrectArm, "1.0.0")
 DEXPLAN_EXPORT_PLUGIN(arm_wrong_fk, dexplan::Robot, ArmWrongFk, "1.0.0")
 DEXPLAN_EXPORT_PLUGIN(arm_wrong_reach, dexplan::Robot, ArmWrongReach, "1.0.0")
 DEXPLAN_EXPORT_PLUGIN(arm_stateful_sampler, dexplan::Robot, ArmStatefulSampler, "1.0.0")
+DEXPLAN_EXPORT_PLUGIN(arm_shifting_visuals, dexplan::Robot, ArmShiftingVisuals, "1.0.0")
