@@ -6,7 +6,8 @@ tests' own (never from ../shared, which is not part of the repository).
 
 Deterministic. plan_json's seeds are plans made by dexplan itself: with --dexplan, configs/pushing.yaml and the
 malformed corpus's base task are planned (seed 1) and their plan.json files kept beside handwritten.json (every
-field a plan may have, written by hand); without it the plan_json seeds are left as they are. The fuzzers add
+field a plan may have, written by hand), with the first 3 steps of configs/ddhand_push_reorient.yaml's plan
+(robot_visual.json, a robot's visual geometry); without it the plan_json seeds are left as they are. The fuzzers add
 what they find to a corpus folder of their own (tests/fuzz/README.md), not to these.
 """
 
@@ -228,6 +229,18 @@ def seeds_plan_json(dexplan):
             subprocess.run([dexplan, "plan", task, "--seed", "1", "-q", "--out", folder], check=True,
                            stdout=subprocess.DEVNULL)
             out[name + ".json"] = open(os.path.join(folder, "plan.json"), "rb").read()
+        # A robot with visual geometry (robot_visual): the DDHand's plan, cut to its first 3 steps to stay small.
+        folder = os.path.join(tmp, "ddhand.plan")
+        subprocess.run([dexplan, "plan", os.path.join(ROOT, "configs", "ddhand_push_reorient.yaml"), "--seed", "1",
+                        "-q", "--out", folder], check=True, stdout=subprocess.DEVNULL)
+        plan = json.load(open(os.path.join(folder, "plan.json")))
+        plan["steps"] = plan["steps"][:3]
+        plan["robot_visual"]["steps"] = plan["robot_visual"]["steps"][:3]
+        plan["execution"]["rows"] = [r for r in plan["execution"]["rows"] if r["step"] < 3]
+        plan["search"]["reward_history"] = plan["search"]["reward_history"][:2]
+        plan.pop("timings", None)
+        plan["task_file"] = "ddhand_push_reorient.yaml"
+        out["robot_visual.json"] = json.dumps(plan, separators=(",", ":")) + "\n"
     return out
 
 

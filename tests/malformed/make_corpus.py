@@ -889,6 +889,29 @@ def plan_cases(c):
          2, invalid.format(name="reward_history_bad") + r".*reward_history")
     both("execution_rows_bad", changed(lambda j: j.__setitem__("execution", {"joint_names": ["a"], "rows": [{}]})),
          2, invalid.format(name="execution_rows_bad") + r".*(execution|step)")
+    # The robot's visual geometry (robot_visual): one capsule at each of the 3 steps, broken in one way each.
+    def visual(fn):
+        def add(j):
+            v = {"meshes": [{"vertices": [0, 0, 0, 1, 0, 0, 0, 1, 0], "triangles": [0, 1, 2]}],
+                 "parts": [{"link": "link0", "finger": 0, "shape": "capsule", "size": [0.1, 0.1, 1],
+                            "color": "#4a6fa5", "opacity": 1}],
+                 "steps": [[[0, 0, 0, 1, 0, 0, 0, 1]], [], []]}
+            fn(v)
+            j["robot_visual"] = v
+        return changed(add)
+    for name, fn, words in [
+        ("visual_steps_short", lambda v: v["steps"].pop(), r"robot_visual\.steps has 2 entries for the plan's 3 steps"),
+        ("visual_part_unknown", lambda v: v["steps"][1].append([4]), r"robot_visual\.steps\[1\]\[0\]\[0\] = 4 is out of range"),
+        ("visual_quaternion_zero", lambda v: v["steps"][0][0].__setitem__(slice(4, 8), [0, 0, 0, 0]),
+         r"robot_visual\.steps\[0\]\[0\] has a quaternion of norm 0"),
+        ("visual_shape_unknown", lambda v: v["parts"][0].__setitem__("shape", "cone"), r"robot_visual\.parts\[0\]\.shape is 'cone'"),
+        ("visual_size_negative", lambda v: v["parts"][0]["size"].__setitem__(0, -1),
+         r"robot_visual\.parts\[0\]\.size\[0\] = -1 must be positive"),
+        ("visual_triangle_outside", lambda v: v["meshes"][0]["triangles"].__setitem__(2, 9),
+         r"robot_visual\.meshes\[0\]\.triangles\[2\] = 9 is out of range"),
+        ("visual_color_bad", lambda v: v["parts"][0].__setitem__("color", "blue"), r"robot_visual\.parts\[0\]\.color is 'blue'"),
+    ]:
+        both(name, visual(fn), 2, invalid.format(name=name) + rf".*{words}")
     deep = "[" * 100000 + "]" * 100000
     both("nesting_deep", deep, 2, invalid.format(name="nesting_deep") + r".*", MESSAGE_PENDING)
     # The task: missing, and one the plan was not made for.
