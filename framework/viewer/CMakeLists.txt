@@ -26,3 +26,6 @@ add_custom_command(OUTPUT ${bundle_cc}
 dexplan_module(viewer SOURCES view.cc ${bundle_cc}
   DEPENDS dexplan_plan dexplan_world
   PRIVATE_DEPENDS nlohmann_json::nlohmann_json)
+if(DEXPLAN_BUILD_TESTS)
+  dexplan_module_tests(viewer dexplan_viewer_tests SOURCES test/view_test.cc LINK nlohmann_json::nlohmann_json)
+endif()
