@@ -71,12 +71,18 @@ HandCollision::HandCollision(const Kinematics& kinematics, const std::vector<std
       bound_.push_back(BoundingRadius(shape));
     }
   }
-  auto adjacent = [&](int a, int b) {
-    const int ja = model.links[static_cast<std::size_t>(a)].parent_joint;
-    const int jb = model.links[static_cast<std::size_t>(b)].parent_joint;
-    return (ja >= 0 && model.joints[static_cast<std::size_t>(ja)].parent_link == b) ||
-           (jb >= 0 && model.joints[static_cast<std::size_t>(jb)].parent_link == a);
+  // Adjacent: joined by a joint, or through links without collision geometry (a knuckle link between the palm
+  // and a proximal link, say), as the nearest ancestor with geometry.
+  auto geometric_parent = [&](int link) {
+    int l = link;
+    while (true) {
+      const int j = model.links[static_cast<std::size_t>(l)].parent_joint;
+      if (j < 0) return -1;
+      l = model.joints[static_cast<std::size_t>(j)].parent_link;
+      if (!model.links[static_cast<std::size_t>(l)].collisions.empty()) return l;
+    }
   };
+  auto adjacent = [&](int a, int b) { return geometric_parent(a) == b || geometric_parent(b) == a; };
   auto exempt = [&](int a, int b) {
     for (const auto& p : allowed) {
       if ((p.first == a && p.second == b) || (p.first == b && p.second == a)) return true;

@@ -1,8 +1,8 @@
 #pragma once
 // The URDF hand's collision geometry in the world: every link's collision elements as SDK shapes (boxes,
 // cylinders, spheres; a mesh as its bounding box), placed for given joints, and the self-collision test between
-// links of different fingers (and between a finger and the palm), with FCL. Adjacent links and the configured
-// allowed pairs are exempt.
+// links of different fingers (and between a finger and the palm), with FCL. Adjacent links (joined by a joint, or
+// through links without collision geometry) and the configured allowed pairs are exempt.
 #include <memory>
 #include <optional>
 #include <string>

@@ -46,6 +46,40 @@ VectorX FromState(const ob::State* s, Eigen::Index n) {
   return q;
 }
 
+// OMPL's motions checked exactly as our own segments are (SegmentValid's samples), so that every edge it keeps
+// passes the final check.
+class SegmentValidator final : public ob::MotionValidator {
+ public:
+  SegmentValidator(const ob::SpaceInformationPtr& si, const std::function<bool(const VectorX&)>& valid, double resolution,
+                   Eigen::Index n)
+      : ob::MotionValidator(si), check_(valid), resolution_(resolution), n_(n) {}
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    const bool ok = SegmentValid(FromState(s1, n_), FromState(s2, n_), resolution_, check_);
+    if (ok) ++valid_; else ++invalid_;
+    return ok;
+  }
+  bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& last_valid) const override {
+    const VectorX a = FromState(s1, n_), b = FromState(s2, n_);
+    const double length = (b - a).lpNorm<Eigen::Infinity>();
+    const int steps = std::max(1, static_cast<int>(std::ceil(length / resolution_)));
+    for (int i = 0; i <= steps; ++i) {
+      if (check_(a + (b - a) * (static_cast<double>(i) / steps))) continue;
+      const double t = i == 0 ? 0.0 : static_cast<double>(i - 1) / steps;
+      if (last_valid.first != nullptr) si_->getStateSpace()->interpolate(s1, s2, t, last_valid.first);
+      last_valid.second = t;
+      ++invalid_;
+      return false;
+    }
+    ++valid_;
+    return true;
+  }
+
+ private:
+  const std::function<bool(const VectorX&)>& check_;
+  double resolution_;
+  Eigen::Index n_;
+};
+
 }  // namespace
 
 bool SegmentValid(const VectorX& a, const VectorX& b, double resolution,
@@ -94,8 +128,7 @@ JointPath PlanJointPath(const VectorX& lower, const VectorX& upper, const Vector
   space->setStateSamplerAllocator([seed](const ob::StateSpace* s) { return std::make_shared<SeededSampler>(s, seed); });
   auto si = std::make_shared<ob::SpaceInformation>(space);
   si->setStateValidityChecker([&](const ob::State* s) { return valid(FromState(s, from.size())); });
-  const double extent = space->getMaximumExtent();
-  si->setStateValidityCheckingResolution(std::min(0.5, resolution / std::max(extent, 1e-9)));
+  si->setMotionValidator(std::make_shared<SegmentValidator>(si, valid, resolution, from.size()));
   si->setup();
   ob::ScopedState<> start(space), goal(space);
   for (unsigned k = 0; k < n; ++k) {
