@@ -66,6 +66,20 @@ TEST(UrdfModel, ReadsLinksJointsLimitsMimicsAndGeometry) {
   EXPECT_EQ(m.joints[static_cast<std::size_t>(path.back())].name, "index_tip_joint");
 }
 
+TEST(UrdfModel, CollisionMeshesAreTheirBoundingBoxes) {
+  // The tetrahedron as a collision element, scaled and offset: its box is centred on the mesh's own bounding box.
+  const Model m = ParseModel(Variant(R"(<visual><origin xyz="0 0 0.015"/><geometry><mesh filename="tip.stl" scale="0.001 0.001 0.001"/></geometry></visual>)",
+                                     R"(<collision><origin xyz="0 0 0.015"/><geometry><mesh filename="tip.stl" scale="0.002 0.001 0.001"/></geometry></collision>)"),
+                             Fixture("variant.urdf"), Where());
+  const Link& mid = m.links[static_cast<std::size_t>(m.FindLink("index_mid"))];
+  ASSERT_EQ(mid.collisions.size(), 2u);
+  const Geometry& mesh = mid.collisions[1];
+  EXPECT_EQ(mesh.kind, Geometry::Kind::kMesh);
+  EXPECT_TRUE(mesh.size.isApprox(Vector3(0.02, 0.01, 0.02), 1e-9)) << mesh.size.transpose();
+  EXPECT_TRUE(mesh.BoxPose().translation().isApprox(Vector3(0, 0, 0.015), 1e-12));
+  EXPECT_EQ(mesh.mesh_file, Fixture("tip.stl"));
+}
+
 TEST(UrdfModel, JointMotionFollowsItsType) {
   const Model m = LoadModel(Fixture("two_finger.urdf"), Where());
   const Joint& slide = m.joints[static_cast<std::size_t>(m.FindJoint("thumb_slide"))];
