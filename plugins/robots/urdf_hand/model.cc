@@ -1,6 +1,7 @@
 #include "model.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
@@ -74,7 +75,10 @@ struct Reader {
     if (path.rfind("file://", 0) == 0) path = path.substr(7);
     if (path.empty()) Fail(element, "mesh has an empty filename");
     if (path.front() != '/') path = Folder(file) + path;
-    return path;
+    // Absolute, for whoever embeds it (the plan viewer) from another folder.
+    std::error_code ignored;
+    const auto absolute = std::filesystem::absolute(path, ignored);
+    return absolute.empty() ? path : absolute.lexically_normal().string();
   }
 
   Geometry Read(const std::string& element, const urdf::GeometrySharedPtr& g, const urdf::Pose& origin) const {

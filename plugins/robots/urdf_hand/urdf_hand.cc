@@ -193,7 +193,44 @@ class UrdfHand final : public dexplan::Robot {
     Capabilities c;
     c.relocation_planner = true;
     c.joint_export = true;
+    c.visual_geometry = true;
     return c;
+  }
+
+  // The URDF's visual elements (a link without any: its collision elements), world frame: primitives as shapes,
+  // meshes as their files, scaled. The same elements in the same order for any joints.
+  std::vector<dexplan::VisualElement> DoVisualGeometry(const VectorX& joints) const override {
+    const urdf_hand::Model& m = kinematics_.model();
+    const std::vector<urdf_hand::Transform> frames = kinematics_.LinkFrames(kinematics_.ModelValues(joints));
+    std::vector<dexplan::VisualElement> elements;
+    for (std::size_t l = 0; l < m.links.size(); ++l) {
+      const auto& link = m.links[l];
+      const auto& geometry = link.visuals.empty() ? link.collisions : link.visuals;
+      const int finger = collision_.FingerOf(static_cast<int>(l));
+      const std::uint32_t color = finger < 0 ? 0x8c96a0u : 0x6f8fb8u;
+      for (const auto& g : geometry) {
+        const urdf_hand::Transform local = frames[l] * g.origin;
+        const Pose pose = base_ * Pose(scale_ * local.translation(), Eigen::Quaterniond(local.linear()).normalized());
+        if (g.kind == urdf_hand::Geometry::Kind::kMesh) {
+          dexplan::VisualElement e;
+          e.kind = dexplan::VisualElement::Kind::kMeshFile;
+          e.link = link.name;
+          e.finger = finger;
+          e.pose = pose;
+          e.mesh_file = g.mesh_file;
+          e.mesh_scale = scale_ * g.mesh_scale;
+          e.color = color;
+          elements.push_back(std::move(e));
+          continue;
+        }
+        dexplan::Shape shape = g.kind == urdf_hand::Geometry::Kind::kSphere   ? dexplan::Shape::Sphere(scale_ * g.size.x())
+                               : g.kind == urdf_hand::Geometry::Kind::kCylinder ? dexplan::Shape::Cylinder(scale_ * g.size.x(), scale_ * g.size.z())
+                                                                                 : dexplan::Shape::Box(scale_ * g.size);
+        shape.size = shape.size.cwiseMax(1e-9);
+        elements.push_back(dexplan::VisualElement::Primitive(link.name, finger, shape, pose, color));
+      }
+    }
+    return elements;
   }
 
   dexplan::ContactModel DoFingerContactModel(int finger) const override {

@@ -279,6 +279,37 @@ TEST(UrdfHand, RelocationGoesAroundAnObstacleOnTheLine) {
       << "the search is not deterministic";
 }
 
+TEST(UrdfHand, DrawsItsLinksFromTheUrdfsVisualElements) {
+  const auto robot = Make("urdf_hand", HandConfig());
+  ASSERT_TRUE(robot->GetCapabilities().visual_geometry);
+  VectorX q = VectorX::Zero(7);
+  const auto rest = robot->VisualGeometry(q);
+  // Visual elements where a link has them (palm, index_mid's mesh), its collision elements otherwise.
+  ASSERT_EQ(rest.size(), 10u);
+  q << 0.1, 0.3, 0.4, 0.3, 0.2, 0.01, 0.5;
+  const auto bent = robot->VisualGeometry(q);
+  ASSERT_EQ(bent.size(), rest.size());
+  int meshes = 0;
+  for (std::size_t i = 0; i < rest.size(); ++i) {
+    EXPECT_EQ(bent[i].link, rest[i].link);
+    if (rest[i].link == "palm") {
+      EXPECT_EQ(rest[i].finger, -1);
+      EXPECT_TRUE(rest[i].pose.position.isApprox(Vector3(0, 0, -0.08)));
+    }
+    if (rest[i].link == "thumb_tip") {
+      EXPECT_EQ(rest[i].finger, 1);
+    }
+    if (rest[i].kind == VisualElement::Kind::kMeshFile) {
+      ++meshes;
+      EXPECT_EQ(rest[i].link, "index_mid");
+      EXPECT_EQ(rest[i].finger, 0);
+      EXPECT_EQ(rest[i].mesh_file, kFixtures + "/tip.stl");
+      EXPECT_TRUE(rest[i].mesh_scale.isApprox(Vector3::Constant(0.001)));
+    }
+  }
+  EXPECT_EQ(meshes, 1);
+}
+
 TEST(UrdfHand, ExportsJointsWithTheContactForceOffset) {
   const auto robot = Make("urdf_hand", HandConfig());
   ASSERT_TRUE(robot->GetCapabilities().joint_export);
