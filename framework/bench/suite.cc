@@ -144,7 +144,10 @@ json ProblemToJson(const Problem& p, const std::string& manifest_folder) {
   return j;
 }
 
-std::vector<Problem> ReadManifest(const std::string& path) {
+namespace {
+
+// Opens a manifest for reading, with the messages of a folder or an unreadable file.
+std::ifstream OpenManifest(const std::string& path) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) {
     const bool inside = fs::is_regular_file(fs::path(path) / "manifest.jsonl", ec);
@@ -156,8 +159,75 @@ std::vector<Problem> ReadManifest(const std::string& path) {
     throw InputError("cannot read the manifest " + path + " (" + std::strerror(errno) +
                      "); give a JSONL file with one problem per line");
   }
-  const std::string folder = fs::absolute(fs::path(path)).lexically_normal().parent_path().string();
+  return in;
+}
+
+// Whether a manifest line holds a problem (not blank, not a # comment); throws when it is neither nor an object.
+bool IsProblemLine(const std::string& line, const std::string& where) {
+  const auto first = line.find_first_not_of(" \t\r");
+  if (first == std::string::npos || line[first] == '#') return false;
+  if (line[first] != '{') throw InputError(where + ": a manifest line is one JSON object, {\"task\": ..., \"seed\": ...}");
+  return true;
+}
+
+// One problem line (line `number` of the manifest `path` in `folder`), checked on its own.
+Problem ParseProblemLine(const std::string& line, int number, const std::string& path, const std::string& folder) {
   const fs::path runs = fs::path(folder) / "runs";
+  const Config root = ParseYaml(line, path, number);
+  const MapReader r(root, "the manifest line",
+                    {"id", "group", "task", "seed", "time_budget_s", "start", "goal", "goal_threshold", "set",
+                     "set_file", "out", "timeout_s"});
+  Problem p;
+  p.task = Absolute(r.RequiredString("task"), folder);
+  p.seed = static_cast<std::uint64_t>(r.Integer("seed", 1, 0, 9.007e15));
+  const std::string stem = fs::path(p.task).filename() == "setup.yaml" ? fs::path(p.task).parent_path().filename().string()
+                                                                       : fs::path(p.task).stem().string();
+  p.group = r.String("group", stem);
+  p.id = r.String("id", p.group + "/" + std::to_string(p.seed));
+  if (const std::string problem = IdProblem(p.id); !problem.empty()) {
+    const bool written = r.Has("id");
+    throw ConfigError(written ? r.Required("id").location() : root.location(),
+                      std::string(written ? "the id '" : "the default id '") + p.id + "'" +
+                          (written ? "" : " (<group>/<seed>)") + " cannot be a run's name (" + problem +
+                          "); an id is names separated by '/', each of " + kNameRule +
+                          (written ? "" : "; give the line an 'id'"));
+  }
+  ReadOverrides(r, p);
+  if (r.Has("set_file")) {
+    p.set_file = Absolute(r.RequiredString("set_file"), folder);
+    Relocate(p.set, p.set_file);
+  }
+  if (r.Has("out")) {
+    // A folder the line chooses: inside the manifest's folder, or anywhere as an absolute path; its own.
+    const std::string written = r.RequiredString("out");
+    const SourceLocation at = r.Required("out").location();
+    if (written.empty()) {
+      throw ConfigError(at, "'out' is empty; give the folder for the run's files, or leave 'out' out for runs/<id>");
+    }
+    p.out = Absolute(written, folder);
+    if (fs::path(ExpandHome(written)).is_relative() && !IsInside(fs::path(p.out), fs::path(folder))) {
+      throw ConfigError(at, "'out' " + written + " leaves the manifest's folder (it is " + p.out +
+                                "); give a folder inside it, or an absolute path");
+    }
+    if (IsInside(fs::path(folder), fs::path(p.out))) {
+      throw ConfigError(at, "'out' " + written + " is the manifest's folder or holds it (" + p.out +
+                                "); give every problem a folder of its own, e.g. runs/<id>");
+    }
+  } else {
+    p.out = (runs / p.id).lexically_normal().string();
+    if (!IsInside(fs::path(p.out), runs) || fs::path(p.out) == runs) {
+      throw ConfigError(root.location(), "the run's folder " + p.out + " is not inside " + runs.string() +
+                                             "; give the line an 'id' of " + kNameRule);
+    }
+  }
+  return p;
+}
+
+}  // namespace
+
+std::vector<Problem> ReadManifest(const std::string& path) {
+  std::ifstream in = OpenManifest(path);
+  const std::string folder = fs::absolute(fs::path(path)).lexically_normal().parent_path().string();
   std::vector<Problem> problems;
   std::set<std::string> ids;
   std::map<std::string, int> outs;  // each problem's folder, and the line that names it
@@ -165,58 +235,9 @@ std::vector<Problem> ReadManifest(const std::string& path) {
   int number = 0;
   while (std::getline(in, line)) {
     ++number;
-    const auto first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
     const std::string where = path + ":" + std::to_string(number);
-    if (line[first] != '{') throw InputError(where + ": a manifest line is one JSON object, {\"task\": ..., \"seed\": ...}");
-    // Parsed as YAML (JSON is YAML's flow style) so values keep file:line:column for messages.
-    const Config root = ParseYaml(std::string(static_cast<std::size_t>(number - 1), '\n') + line, path);
-    const MapReader r(root, "the manifest line",
-                      {"id", "group", "task", "seed", "time_budget_s", "start", "goal", "goal_threshold", "set",
-                       "set_file", "out", "timeout_s"});
-    Problem p;
-    p.task = Absolute(r.RequiredString("task"), folder);
-    p.seed = static_cast<std::uint64_t>(r.Integer("seed", 1, 0, 9.007e15));
-    const std::string stem = fs::path(p.task).filename() == "setup.yaml" ? fs::path(p.task).parent_path().filename().string()
-                                                                         : fs::path(p.task).stem().string();
-    p.group = r.String("group", stem);
-    p.id = r.String("id", p.group + "/" + std::to_string(p.seed));
-    if (const std::string problem = IdProblem(p.id); !problem.empty()) {
-      const bool written = r.Has("id");
-      throw ConfigError(written ? r.Required("id").location() : root.location(),
-                        std::string(written ? "the id '" : "the default id '") + p.id + "'" +
-                            (written ? "" : " (<group>/<seed>)") + " cannot be a run's name (" + problem +
-                            "); an id is names separated by '/', each of " + kNameRule +
-                            (written ? "" : "; give the line an 'id'"));
-    }
-    ReadOverrides(r, p);
-    if (r.Has("set_file")) {
-      p.set_file = Absolute(r.RequiredString("set_file"), folder);
-      Relocate(p.set, p.set_file);
-    }
-    if (r.Has("out")) {
-      // A folder the line chooses: inside the manifest's folder, or anywhere as an absolute path; its own.
-      const std::string written = r.RequiredString("out");
-      const SourceLocation at = r.Required("out").location();
-      if (written.empty()) {
-        throw ConfigError(at, "'out' is empty; give the folder for the run's files, or leave 'out' out for runs/<id>");
-      }
-      p.out = Absolute(written, folder);
-      if (fs::path(ExpandHome(written)).is_relative() && !IsInside(fs::path(p.out), fs::path(folder))) {
-        throw ConfigError(at, "'out' " + written + " leaves the manifest's folder (it is " + p.out +
-                                  "); give a folder inside it, or an absolute path");
-      }
-      if (IsInside(fs::path(folder), fs::path(p.out))) {
-        throw ConfigError(at, "'out' " + written + " is the manifest's folder or holds it (" + p.out +
-                                  "); give every problem a folder of its own, e.g. runs/<id>");
-      }
-    } else {
-      p.out = (runs / p.id).lexically_normal().string();
-      if (!IsInside(fs::path(p.out), runs) || fs::path(p.out) == runs) {
-        throw ConfigError(root.location(), "the run's folder " + p.out + " is not inside " + runs.string() +
-                                               "; give the line an 'id' of " + kNameRule);
-      }
-    }
+    if (!IsProblemLine(line, where)) continue;
+    Problem p = ParseProblemLine(line, number, path, folder);
     if (!ids.insert(p.id).second) {
       throw InputError(where + ": the id '" + p.id + "' is used twice; every problem needs its own id (and out)");
     }
@@ -232,6 +253,23 @@ std::vector<Problem> ReadManifest(const std::string& path) {
                      "JSON problem per line, e.g. {\"task\": \"task.yaml\", \"seed\": 1}");
   }
   return problems;
+}
+
+Problem ReadManifestProblem(const std::string& path, std::size_t index) {
+  std::ifstream in = OpenManifest(path);
+  const std::string folder = fs::absolute(fs::path(path)).lexically_normal().parent_path().string();
+  std::string line;
+  int number = 0;
+  std::size_t count = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (!IsProblemLine(line, path + ":" + std::to_string(number))) continue;
+    if (count++ == index) return ParseProblemLine(line, number, path, folder);
+  }
+  if (in.bad()) throw InputError("cannot read the manifest " + path + " (" + std::strerror(errno) + ")");
+  throw InputError("--index " + std::to_string(index) + " is past the end of " + path + ", which has " +
+                   std::to_string(count) + " problems" +
+                   (count == 0 ? std::string() : " (indices 0 to " + std::to_string(count - 1) + ")"));
 }
 
 void WriteManifest(const std::string& path, const std::vector<Problem>& problems) {

@@ -83,6 +83,13 @@ void CheckManifestPath(const std::string& path) {
 
 int RunBatch(const BatchOptions& options) {
   const std::string manifest = fs::absolute(options.manifest).lexically_normal().string();
+  if (options.in_process) {
+    // A worker of a pool, which has read and checked the whole manifest: only its own line is read.
+    if (!options.index) throw InputError("--in-process runs one problem: give --index");
+    const RunRecord r = RunProblemInProcess(ReadManifestProblem(manifest, *options.index));
+    std::cout << RunRecordLine(r) << std::endl;
+    return r.exit_code;
+  }
   const std::vector<Problem> problems = ReadManifest(manifest);
   std::vector<std::size_t> indices;
   if (options.index) {
@@ -96,12 +103,6 @@ int RunBatch(const BatchOptions& options) {
     indices = ShardIndices(problems.size(), options.shard);
   } else {
     for (std::size_t k = 0; k < problems.size(); ++k) indices.push_back(k);
-  }
-  if (options.in_process) {
-    if (indices.size() != 1) throw InputError("--in-process runs one problem: give --index");
-    const RunRecord r = RunProblemInProcess(problems[indices.front()]);
-    std::cout << RunRecordLine(r) << std::endl;
-    return r.exit_code;
   }
   PoolOptions pool;
   pool.jobs = options.jobs;

@@ -22,11 +22,12 @@ namespace dexplan {
 
 namespace {
 
-SourceLocation At(const YAML::Mark& mark, const std::string& file) {
+// The position of a mark in a text whose first line is line `first_line` of `file`.
+SourceLocation At(const YAML::Mark& mark, const std::string& file, int first_line) {
   SourceLocation where;
   where.file = file;
   if (mark.line >= 0) {
-    where.line = mark.line + 1;
+    where.line = mark.line + first_line;
     where.column = mark.column + 1;
   }
   return where;
@@ -161,7 +162,8 @@ struct Built {
 // memory or the stack.
 class TreeBuilder : public YAML::EventHandler {
  public:
-  TreeBuilder(const std::string& text, const std::string& file) : text_(text), file_(file) {}
+  TreeBuilder(const std::string& text, const std::string& file, int first_line)
+      : text_(text), file_(file), first_line_(first_line) {}
 
   bool has_root() const { return has_root_; }
   Config TakeRoot() { return std::move(root_); }
@@ -170,11 +172,11 @@ class TreeBuilder : public YAML::EventHandler {
     if (documents_++ == 0) return;
     const bool marker = mark.pos >= 0 && text_.compare(static_cast<std::size_t>(mark.pos), 3, "---") == 0;
     if (marker) {
-      throw ConfigError(At(mark, file_), "a second YAML document starts here (a '---' line), and a file holds one "
+      throw ConfigError(At(mark, file_, first_line_), "a second YAML document starts here (a '---' line), and a file holds one "
                                          "document: remove the '---' line and what follows it, or move that into a "
                                          "file of its own");
     }
-    throw ConfigError(At(mark, file_), "a second YAML document starts here: the document before ends where this "
+    throw ConfigError(At(mark, file_, first_line_), "a second YAML document starts here: the document before ends where this "
                                        "line cannot continue it (a key after a top-level list, or a '- ' entry "
                                        "after a top-level map); check the indentation");
   }
@@ -184,7 +186,7 @@ class TreeBuilder : public YAML::EventHandler {
 
   void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override {
     Built b;
-    b.where = At(mark, file_);
+    b.where = At(mark, file_, first_line_);
     b.value.set_location(b.where);
     Count(1, b.where);
     Finish(std::move(b), anchor);
@@ -193,7 +195,7 @@ class TreeBuilder : public YAML::EventHandler {
   void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
                 const std::string& value) override {
     Built b;
-    b.where = At(mark, file_);
+    b.where = At(mark, file_, first_line_);
     if (value.size() > YamlLimits::kMaxScalarBytes) {
       throw ConfigError(b.where, "a value of " + std::to_string(value.size()) + " bytes starts here; one value may "
                                  "be at most " + std::to_string(YamlLimits::kMaxScalarBytes >> 20) + " MiB");
@@ -208,7 +210,7 @@ class TreeBuilder : public YAML::EventHandler {
   }
 
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
-    const SourceLocation where = At(mark, file_);
+    const SourceLocation where = At(mark, file_, first_line_);
     const auto it = anchors_.find(anchor);
     if (it == anchors_.end()) throw ConfigError(where, "an alias (*name) refers to no anchor");
     const Anchor& a = it->second;
@@ -307,7 +309,7 @@ class TreeBuilder : public YAML::EventHandler {
 
   void Open(const YAML::Mark& mark, YAML::anchor_t anchor, bool map) {
     Frame f;
-    f.built.where = At(mark, file_);
+    f.built.where = At(mark, file_, first_line_);
     CheckDepth(static_cast<int>(stack_.size()) + 1, f.built.where, "");
     Count(1, f.built.where);
     f.built.value = map ? Config::Map({}, f.built.where) : Config::List({}, f.built.where);
@@ -367,6 +369,7 @@ class TreeBuilder : public YAML::EventHandler {
 
   const std::string& text_;
   const std::string& file_;
+  int first_line_ = 1;
   std::vector<Frame> stack_;
   std::unordered_map<YAML::anchor_t, Anchor> anchors_;
   std::string anchor_name_;
@@ -396,7 +399,7 @@ std::string NormalizeLineBreaks(const std::string& text) {
 
 // YAML files are Unicode text; every one dexplan reads is UTF-8. Refuses the first byte that is not part of a
 // well-formed UTF-8 sequence (overlong forms, surrogates and code points past U+10FFFF included).
-void CheckUtf8(const std::string& text, const std::string& file) {
+void CheckUtf8(const std::string& text, const std::string& file, int first_line) {
   const auto* bytes = reinterpret_cast<const unsigned char*>(text.data());
   const std::size_t n = text.size();
   std::size_t i = 0;
@@ -426,7 +429,7 @@ void CheckUtf8(const std::string& text, const std::string& file) {
     if (!ok) {
       SourceLocation where;
       where.file = file;
-      where.line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(i), '\n'));
+      where.line = first_line + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(i), '\n'));
       const std::size_t line_start = text.rfind('\n', i == 0 ? 0 : i - 1);
       where.column = static_cast<int>(i - (line_start == std::string::npos || i == 0 ? 0 : line_start + 1)) + 1;
       char hex[8];
@@ -440,7 +443,7 @@ void CheckUtf8(const std::string& text, const std::string& file) {
 
 }  // namespace
 
-Config ParseYaml(const std::string& text, const std::string& file) {
+Config ParseYaml(const std::string& text, const std::string& file, int first_line) {
   if (text.size() > YamlLimits::kMaxBytes) {
     SourceLocation where;
     where.file = file;
@@ -448,21 +451,21 @@ Config ParseYaml(const std::string& text, const std::string& file) {
                                  std::to_string(YamlLimits::kMaxBytes >> 20) + " MiB");
   }
   const std::string normalized = NormalizeLineBreaks(text);
-  CheckUtf8(normalized, file);
+  CheckUtf8(normalized, file, first_line);
   std::istringstream in(normalized);
-  TreeBuilder builder(normalized, file);
+  TreeBuilder builder(normalized, file, first_line);
   try {
     YAML::Parser parser(in);
     // One document; a second one (after '---') is an error from the builder, at its first line.
     if (parser.HandleNextDocument(builder)) parser.HandleNextDocument(builder);
   } catch (const YAML::Exception& e) {
-    throw ConfigError(At(e.mark, file), "malformed YAML: " + DescribeYamlProblem(e.msg));
+    throw ConfigError(At(e.mark, file, first_line), "malformed YAML: " + DescribeYamlProblem(e.msg));
   }
   Config c = builder.has_root() ? builder.TakeRoot() : Config();
   if (!c.location().IsKnown()) {
     SourceLocation where;
     where.file = file;
-    where.line = 1;
+    where.line = first_line;
     where.column = 1;
     c.set_location(where);
   }

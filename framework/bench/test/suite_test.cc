@@ -155,6 +155,32 @@ TEST_F(SuiteTest, ManifestErrorsNameTheLine) {
   EXPECT_THROW(ReadManifest(typo), ConfigError);
 }
 
+TEST_F(SuiteTest, AWorkerReadsOnlyItsOwnLine) {
+  // Problem 1 is on line 4; the line after it is broken, which a worker of problem 1 never reads.
+  const std::string m = Write("w.jsonl", "# problems\n{\"task\": \"" + kConfigs + "/pushing.yaml\", \"seed\": 1}\n\n"
+                                         "{\"task\": \"" + kConfigs + "/pushing.yaml\", \"seed\": 2, \"timeout_s\": 7}\n"
+                                         "{\"task\": \"x.yaml\", \"seeed\": 1}\n");
+  const Problem p = ReadManifestProblem(m, 1);
+  EXPECT_EQ(p.id, "pushing/2");
+  EXPECT_EQ(p.timeout_s, 7.0);
+  EXPECT_EQ(p.out, (dir_ / "runs" / "pushing" / "2").string());
+  try {
+    ReadManifestProblem(m, 2);
+    FAIL() << "no error for the broken line";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.location().line, 5) << e.what();  // the manifest's line, not the line's own first line
+    EXPECT_NE(std::string(e.what()).find("seeed"), std::string::npos) << e.what();
+  }
+  try {
+    ReadManifestProblem(m, 3);
+    FAIL() << "no error past the end";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--index 3 is past the end of " + m + ", which has 3 problems (indices 0 to 2)"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 // The message ReadManifest gives for a manifest of these lines, or "" when it reads.
 std::string ManifestError(const std::string& path) {
   try {

@@ -45,6 +45,11 @@ nlohmann::json ProblemToJson(const Problem& problem, const std::string& manifest
 /// Reads a manifest (JSONL; blank lines and lines starting with # are skipped); relative paths are relative to the
 /// manifest's folder. @throws InputError / ConfigError with manifest:line for bad lines or duplicate ids.
 std::vector<Problem> ReadManifest(const std::string& path);
+/// Reads only problem `index` (0-based, counting problem lines) of a manifest, parsing no other line: what a worker
+/// of a pool does, whose manifest the pool has read whole (reading it whole in every worker made a run of a large
+/// manifest quadratic). The line's own checks apply; those across lines (ids or folders used twice) do not.
+/// @throws InputError when the manifest has no such problem; as ReadManifest for a bad line.
+Problem ReadManifestProblem(const std::string& path, std::size_t index);
 /// Writes a manifest atomically.
 void WriteManifest(const std::string& path, const std::vector<Problem>& problems);
 

@@ -39,7 +39,8 @@ struct YamlLimits {
 ///         or a map has a key twice.
 Config LoadYamlFile(const std::string& path);
 
-/// Parses YAML text; `file` names it in messages.
-Config ParseYaml(const std::string& text, const std::string& file);
+/// Parses YAML text; `file` names it in messages, where the text's first line is line `first_line` (a line of a
+/// file read line by line, as a manifest is).
+Config ParseYaml(const std::string& text, const std::string& file, int first_line = 1);
 
 }  // namespace dexplan
