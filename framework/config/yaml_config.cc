@@ -170,7 +170,8 @@ class TreeBuilder : public YAML::EventHandler {
 
   void OnDocumentStart(const YAML::Mark& mark) override {
     if (documents_++ == 0) return;
-    const bool marker = mark.pos >= 0 && text_.compare(static_cast<std::size_t>(mark.pos), 3, "---") == 0;
+    const bool marker = mark.pos >= 0 && static_cast<std::size_t>(mark.pos) + 3 <= text_.size() &&
+                        text_.compare(static_cast<std::size_t>(mark.pos), 3, "---") == 0;
     if (marker) {
       throw ConfigError(At(mark, file_, first_line_), "a second YAML document starts here (a '---' line), and a file holds one "
                                          "document: remove the '---' line and what follows it, or move that into a "
@@ -398,7 +399,9 @@ std::string NormalizeLineBreaks(const std::string& text) {
 }
 
 // YAML files are Unicode text; every one dexplan reads is UTF-8. Refuses the first byte that is not part of a
-// well-formed UTF-8 sequence (overlong forms, surrogates and code points past U+10FFFF included).
+// well-formed UTF-8 sequence (overlong forms, surrogates and code points past U+10FFFF included), and the control
+// characters YAML does not allow in a file (all of C0 but tab, line feed and carriage return, and DEL): yaml-cpp
+// would read a file with a NUL byte near its start as UTF-16 or UTF-32, and its positions would not be the file's.
 void CheckUtf8(const std::string& text, const std::string& file, int first_line) {
   const auto* bytes = reinterpret_cast<const unsigned char*>(text.data());
   const std::size_t n = text.size();
@@ -407,10 +410,12 @@ void CheckUtf8(const std::string& text, const std::string& file, int first_line)
     const unsigned char b = bytes[i];
     std::size_t length = 0;
     unsigned char lo = 0x80, hi = 0xBF;  // the range of the second byte
-    if (b < 0x80) {
+    const bool control = (b < 0x20 && b != '\t' && b != '\n' && b != '\r') || b == 0x7F;
+    if (b < 0x80 && !control) {
       ++i;
       continue;
-    } else if (b >= 0xC2 && b <= 0xDF) {
+    }
+    if (b >= 0xC2 && b <= 0xDF) {  // a control character matches none of these: length 0
       length = 2;
     } else if (b >= 0xE0 && b <= 0xEF) {
       length = 3;
@@ -434,6 +439,10 @@ void CheckUtf8(const std::string& text, const std::string& file, int first_line)
       where.column = static_cast<int>(i - (line_start == std::string::npos || i == 0 ? 0 : line_start + 1)) + 1;
       char hex[8];
       std::snprintf(hex, sizeof(hex), "0x%02X", b);
+      if (control) {
+        throw ConfigError(where, std::string("byte ") + hex + " is a control character, which a YAML file cannot "
+                                                              "hold: remove it (is this a text file?)");
+      }
       throw ConfigError(where, std::string("byte ") + hex + " is not UTF-8 text; the file must be UTF-8: save it "
                                                           "with that encoding, or remove the byte");
     }

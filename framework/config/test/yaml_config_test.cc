@@ -270,6 +270,15 @@ TEST(Yaml, BytesThatAreNotUtf8AreErrorsAtTheirPosition) {
     EXPECT_EQ(where.line, c.line) << problem;
     EXPECT_EQ(where.column, c.column) << problem;
   }
+  // Control characters other than tab and line breaks: yaml-cpp would take a NUL near the start for UTF-16.
+  for (const Case& c : {Case{std::string("'\0'x: 1\n", 8), 1, 2, "0x00"}, Case{"a: 1\nb: \x01\n", 2, 4, "0x01"},
+                        Case{"a: \"x\x7f\"\n", 1, 6, "0x7F"}}) {
+    const std::string problem = ProblemOf(c.text, &where);
+    EXPECT_NE(problem.find(std::string("byte ") + c.byte + " is a control character"), std::string::npos) << problem;
+    EXPECT_EQ(where.line, c.line) << problem;
+    EXPECT_EQ(where.column, c.column) << problem;
+  }
+  EXPECT_EQ(ParseYaml("a:\t1\n", "t.yaml").GetInt("a"), 1);  // a tab is text
   // Two-, three- and four-byte characters and a byte order mark are text.
   const Config ok = ParseYaml("\xef\xbb\xbf" "a: \"\xc3\xa9 \xe2\x82\xac \xf0\x9f\xa4\x96\"\n", "t.yaml");
   EXPECT_EQ(ok.GetString("a"), "\xc3\xa9 \xe2\x82\xac \xf0\x9f\xa4\x96");
