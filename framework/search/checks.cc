@@ -95,7 +95,9 @@ bool FeasibilityChecker::RelocationFeasible(const Pose& pose, const std::vector<
     }
   }
   if (!RobotHolds(pose, after)) return false;
-  if (relocates && !HeldStill(pose, environment, present)) return false;
+  // Placing fingers holds the object still too (the verifier checks every relocation step so): the step before may
+  // have moved it in a mode that cannot hold it at rest, e.g. quasi-dynamically in the air from one finger.
+  if (changes && !HeldStill(pose, environment, present)) return false;
   // A robot with a relocation planner must also find the fingers' path, placing new fingers included.
   if (has_relocation_planner_ && changes) {
     RelocationRequest request;

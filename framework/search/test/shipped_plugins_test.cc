@@ -80,6 +80,28 @@ class ShippedPlugins : public testing::Test {
 // Explore in the sliding mode reaches the goal; the tree is well formed and every step of it is feasible with the
 // robot and the mechanics as Level 2 checks it. The finger held the box from behind: on a face it can push +x
 // from (a normal into the box with a positive x part).
+// Putting a finger down is a relocation too: the object must stay at rest meanwhile, held by the fingers present
+// and the environment. Found by the soak: the search checked this only when a finger was lifted, so a plan could
+// place a finger while the object hung in the air from another, and fail verification.
+TEST_F(ShippedPlugins, PlacingAFingerNeedsTheObjectHeldStill) {
+  const Placement none{-1};
+  Placement one{-1};
+  const auto& points = world_->ObjectSurfacePoints();
+  for (std::size_t k = 0; k < points.size() && one[0] < 0; ++k) {
+    if (points[k].normal.x() < -0.9) one[0] = static_cast<int>(k);  // on the +x side, pushing in
+  }
+  ASSERT_GE(one[0], 0);
+  // On the table: the table holds the box while the finger is put down.
+  const Pose on_table = At(0, 0, 0.5);
+  const std::vector<ContactPoint> table = world_->EnvironmentContacts(on_table);
+  ASSERT_FALSE(table.empty());
+  EXPECT_TRUE(checker_->RelocationFeasible(on_table, table, none, one));
+  // In the air, with nothing else: one finger cannot hold the box still against gravity.
+  const Pose in_air = At(0, 0, 3.0);
+  ASSERT_TRUE(world_->EnvironmentContacts(in_air).empty());
+  EXPECT_FALSE(checker_->RelocationFeasible(in_air, {}, none, one));
+}
+
 TEST_F(ShippedPlugins, RrtPushesTheBoxToTheGoal) {
   const Pose start = At(0, 0, 0.5);
   const Pose goal = At(1.5, 0, 0.5);
