@@ -5,8 +5,9 @@
 
 Prints, over every run of every folder: runs, plans, and each way a run can end badly (crash, timeout, invalid
 input, plugin error: a plan that failed verification is a plugin error whose message says so); how far past its
-budget each run that used its whole budget ended (the search's own time, total_time_s, and the process's,
-wall_time_s, which adds loading and writing), as percentiles; and the largest peak resident memory. Exits 1 when
+budget each run ended (0 for one that ended before it), over every run and over the runs that used their whole
+budget, both for the search's own time (total_time_s) and the process's (wall_time_s, which adds loading,
+checking and writing the plan), as percentiles; and the largest peak resident memory. Exits 1 when
 any run crashed, timed out, or failed for a reason other than finding no plan, so a script can act on it.
 """
 import json
@@ -50,15 +51,19 @@ def main(folders):
     full = [r for r in runs if r["status"] in ("found", "no_plan") and r["total_time_s"] >= r["time_budget_s"] - 1e-3]
     search_over = sorted(max(0.0, r["total_time_s"] - r["time_budget_s"]) for r in full)
     wall_over = sorted(max(0.0, r["wall_time_s"] - r["time_budget_s"]) for r in full)
+    every_search = sorted(max(0.0, r["total_time_s"] - r["time_budget_s"]) for r in runs)
+    every_process = sorted(max(0.0, r["wall_time_s"] - r["time_budget_s"]) for r in runs)
     memory = max((r.get("peak_memory_mib", 0.0) for r in runs), default=0.0)
     print(f"runs                 {len(runs)} in {len(folders)} suites")
     for s in ("found", "no_plan", "crash", "timeout", "invalid_input", "plugin_error", "unknown"):
         print(f"  {s:18} {statuses.get(s, 0)}")
     print(f"  of which verify    {len(verify)} plans failed verification")
-    print(f"runs to the budget   {len(full)}")
-    for name, values in (("search past budget", search_over), ("process past budget", wall_over)):
-        print(f"  {name:19} p50 {percentile(values, 50):.3f} s, p90 {percentile(values, 90):.3f} s, "
-              f"p99 {percentile(values, 99):.3f} s, max {(values[-1] if values else float('nan')):.3f} s")
+    rows = [("every run", len(runs), every_search, every_process), ("runs to the budget", len(full), search_over, wall_over)]
+    for title, count, search, process in rows:
+        print(f"{title:20} {count}")
+        for name, values in (("search past budget", search), ("process past budget", process)):
+            print(f"  {name:19} p50 {percentile(values, 50):.3f} s, p90 {percentile(values, 90):.3f} s, "
+                  f"p99 {percentile(values, 99):.3f} s, max {(values[-1] if values else float('nan')):.3f} s")
     print(f"peak memory          {memory:.1f} MiB (largest run)")
     per_suite = {}
     for r in runs:
