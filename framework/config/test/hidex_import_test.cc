@@ -306,25 +306,20 @@ TEST_F(OriginalFolder, ContactFilePointsOffTheObjectAreNotedAndDropped) {
                       n.find("the point is not used") != std::string::npos);
   }
   EXPECT_TRUE(noted);
-  // Further than the object's size from it: the file is not for this object, an error at the line.
-  std::ofstream(dir_ / "assets" / "points.csv") << "0.5,0,0,-1,0,0\n0,0,1e6,0,0,-1\n0,0,0.5,0,0,-1\n";
-  try {
-    ImportOriginalTaskFolder(dir_.string());
-    FAIL() << "no error";
-  } catch (const ConfigError& e) {
-    EXPECT_EQ(fs::path(e.location().file).filename(), "points.csv");
-    EXPECT_EQ(e.location().line, 2);
-    EXPECT_NE(e.problem().find("the point (0, 0, 1e+06) is 1e+06 outside the object's surface"), std::string::npos)
-        << e.what();
-  }
-  std::ofstream(dir_ / "assets" / "points.csv") << "0.5,0,0,-1,0,0\n0,0,abc,0,0,-1\n";
-  try {
-    ImportOriginalTaskFolder(dir_.string());
-    FAIL() << "no error";
-  } catch (const ConfigError& e) {
-    EXPECT_EQ(fs::path(e.location().file).filename(), "points.csv");
-    EXPECT_EQ(e.location().line, 2);
-    EXPECT_NE(e.problem().find("field 3 (z) 'abc' is not a number"), std::string::npos) << e.what();
+  // Errors at line 2 of the CSV: a point further than the object's size from it (the file is not for this
+  // object), and a line that is no point.
+  for (const auto& [csv, says] : std::vector<std::pair<std::string, std::string>>{
+           {"0.5,0,0,-1,0,0\n0,0,1e6,0,0,-1\n0,0,0.5,0,0,-1\n", "the point (0, 0, 1e+06) is 1e+06 outside the object's surface"},
+           {"0.5,0,0,-1,0,0\n0,0,abc,0,0,-1\n", "field 3 (z) 'abc' is not a number"}}) {
+    std::ofstream(dir_ / "assets" / "points.csv") << csv;
+    try {
+      ImportOriginalTaskFolder(dir_.string());
+      ADD_FAILURE() << "no error for " << csv;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(fs::path(e.location().file).filename(), "points.csv");
+      EXPECT_EQ(e.location().line, 2);
+      EXPECT_NE(e.problem().find(says), std::string::npos) << e.what();
+    }
   }
 }
 
