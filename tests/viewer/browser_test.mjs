@@ -5,37 +5,18 @@
 //
 // Usage: node browser_test.mjs DEXPLAN_EXE TASK_FILE OUT_DIR [SCREENSHOT.png]
 // Exit status: 0 pass, 1 fail, 77 skipped (no chromium, or no playwright-core in framework/viewer/node_modules).
-import { createRequire } from 'node:module';
 import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
-import { fileURLToPath, pathToFileURL } from 'node:url';
+import { pathToFileURL } from 'node:url';
 
-const here = path.dirname(fileURLToPath(import.meta.url));
+import { check, finish, launchBrowser, newWatchedPage } from './browser_support.mjs';
+
 const [exe, task, out, screenshotCopy] = process.argv.slice(2);
 if (!exe || !task || !out) {
   console.error('usage: node browser_test.mjs DEXPLAN_EXE TASK_FILE OUT_DIR [SCREENSHOT.png]');
   process.exit(1);
 }
-const chromium = ['/usr/bin/chromium', '/usr/bin/chromium-browser'].find((p) => fs.existsSync(p));
-if (!chromium) {
-  console.log('SKIP: Debian\'s chromium is not installed (setup.sh installs the package chromium)');
-  process.exit(77);
-}
-let playwright;
-try {
-  const require = createRequire(path.join(here, '../../framework/viewer/package.json'));
-  playwright = require('playwright-core');
-} catch (e) {
-  console.log('SKIP: playwright-core is not installed in framework/viewer/node_modules (setup.sh runs npm ci there)');
-  process.exit(77);
-}
-
-const failures = [];
-const check = (ok, what) => {
-  if (!ok) failures.push(what);
-  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}`);
-};
 
 fs.rmSync(out, { recursive: true, force: true });
 execFileSync(exe, ['plan', task, '--seed', '1', '--time-budget', '60', '-q', '--out', out], { stdio: 'inherit' });
@@ -44,18 +25,11 @@ check(fs.existsSync(page_file), 'dexplan plan wrote plan.html');
 const plan = JSON.parse(fs.readFileSync(path.join(out, 'plan.json'), 'utf8'));
 const last = plan.steps.length - 1;
 
-const browser = await playwright.chromium.launch({
-  executablePath: chromium,
-  args: ['--no-sandbox', '--use-gl=angle', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
-});
+const browser = await launchBrowser();
 const positions = {};
 try {
   for (const frame of [0, last]) {
-    const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
-    const errors = [];
-    page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') errors.push(`${m.type()}: ${m.text()}`); });
-    page.on('pageerror', (e) => errors.push(`page error: ${e.message}`));
-    page.on('request', (r) => { if (!r.url().startsWith('file:')) errors.push(`network request: ${r.url()}`); });
+    const { page, errors } = await newWatchedPage(browser);
     await page.goto(`${pathToFileURL(page_file).href}?frame=${frame}`);
     await page.waitForSelector('body[data-ready="1"]', { timeout: 30000 });
     check((await page.getAttribute('body', 'data-frame')) === String(frame), `frame ${frame}: the page shows the frame asked for`);
@@ -96,8 +70,4 @@ try {
 }
 const moved = Math.hypot(positions[last].x - positions[0].x, positions[last].y - positions[0].y);
 check(moved > 20, `the object moved on the screen between the first and the last step (${moved.toFixed(0)} px)`);
-if (failures.length) {
-  console.log(`${failures.length} check(s) failed`);
-  process.exit(1);
-}
-console.log('all checks passed');
+finish();

@@ -8,37 +8,18 @@
 //
 // Usage: node robots_browser_test.mjs DEXPLAN_EXE DDHAND_TASK DELTA_64_TASK OUT_DIR
 // Exit status: 0 pass, 1 fail, 77 skipped (no chromium, or no playwright-core in framework/viewer/node_modules).
-import { createRequire } from 'node:module';
 import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
-import { fileURLToPath, pathToFileURL } from 'node:url';
+import { pathToFileURL } from 'node:url';
 
-const here = path.dirname(fileURLToPath(import.meta.url));
+import { check, finish, launchBrowser, newWatchedPage } from './browser_support.mjs';
+
 const [exe, ddhandTask, deltaTask, out] = process.argv.slice(2);
 if (!exe || !ddhandTask || !deltaTask || !out) {
   console.error('usage: node robots_browser_test.mjs DEXPLAN_EXE DDHAND_TASK DELTA_64_TASK OUT_DIR');
   process.exit(1);
 }
-const chromium = ['/usr/bin/chromium', '/usr/bin/chromium-browser'].find((p) => fs.existsSync(p));
-if (!chromium) {
-  console.log("SKIP: Debian's chromium is not installed (setup.sh installs the package chromium)");
-  process.exit(77);
-}
-let playwright;
-try {
-  const require = createRequire(path.join(here, '../../framework/viewer/package.json'));
-  playwright = require('playwright-core');
-} catch (e) {
-  console.log('SKIP: playwright-core is not installed in framework/viewer/node_modules (setup.sh runs npm ci there)');
-  process.exit(77);
-}
-
-const failures = [];
-const check = (ok, what) => {
-  if (!ok) failures.push(what);
-  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}`);
-};
 
 // The pixels of a screenshot in a (2r+1) x (2r+1) square around each point, decoded in the page itself.
 async function pixelsAround(page, shot, points, r) {
@@ -66,10 +47,7 @@ async function pixelsAround(page, shot, points, r) {
 // The links' colour (#4a6fa5, lit): blue well above red.
 const bluish = (p) => p[2] > p[0] + 25 && p[2] > 70;
 
-const browser = await playwright.chromium.launch({
-  executablePath: chromium,
-  args: ['--no-sandbox', '--use-gl=angle', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
-});
+const browser = await launchBrowser();
 try {
   for (const [name, task, links, many] of [
     ['ddhand', ddhandTask, /^finger[01]_(proximal|distal)$/, false],
@@ -87,11 +65,7 @@ try {
     const touching = new Set();
     for (const st of plan.steps) st.robot_contacts.forEach((c, i) => c && touching.add(i));
     for (const frame of [0, last]) {
-      const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
-      const errors = [];
-      page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') errors.push(`${m.type()}: ${m.text()}`); });
-      page.on('pageerror', (e) => errors.push(`page error: ${e.message}`));
-      page.on('request', (r) => { if (!r.url().startsWith('file:')) errors.push(`network request: ${r.url()}`); });
+      const { page, errors } = await newWatchedPage(browser);
       await page.goto(`${pathToFileURL(path.join(dir, 'plan.html')).href}?frame=${frame}`);
       await page.waitForSelector('body[data-ready="1"]', { timeout: 60000 });
       check((await page.getAttribute('body', 'data-frame')) === String(frame), `${name} frame ${frame}: the page shows the frame asked for`);
@@ -150,8 +124,4 @@ try {
 } finally {
   await browser.close();
 }
-if (failures.length) {
-  console.log(`${failures.length} check(s) failed`);
-  process.exit(1);
-}
-console.log('all checks passed');
+finish();
