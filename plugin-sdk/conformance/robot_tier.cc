@@ -133,7 +133,13 @@ void InverseMatchesForward(const TierData& data, const Reach& reach, const Robot
     for (int f = 0; f < reach.fingers; ++f) {
       for (int i : reach.Pick(p, f, reach.reachable[p][static_cast<std::size_t>(f)], cap)) {
         const RobotContacts contacts = Single(reach.fingers, f, pass.points[static_cast<std::size_t>(i)]);
-        const Vector3& target = pass.world[static_cast<std::size_t>(i)];
+        // The finger's reference point sits FingertipStandoff outside the contact along its outward normal.
+        double standoff = 0.0;
+        if (!Try(forward, "FingertipStandoff, " + std::to_string(f), [&] { standoff = robot.FingertipStandoff(f); })) {
+          continue;
+        }
+        const Vector3 target = pass.world[static_cast<std::size_t>(i)] -
+                               standoff * pass.pose.RotateVector(pass.points[static_cast<std::size_t>(i)].normal);
         const std::string what = "finger " + std::to_string(f) + " on " + Candidate(pass, i) + " " + pass.name;
         bool ok = false;
         if (!Try(reachable, "IsReachable, " + what, [&] { ok = robot.IsReachable(contacts, pass.pose); })) continue;
@@ -163,7 +169,11 @@ void InverseMatchesForward(const TierData& data, const Reach& reach, const Robot
         const double tolerance = kRelativeTolerance * std::max(1.0, target.norm());
         if (!(error <= tolerance)) {
           forward.Add(what + ": ForwardKinematics(" + Fmt(*q) + ")[" + std::to_string(f) + "] = " + Fmt(tip) +
-                      " is " + Fmt(error) + " from the contact's world position " + Fmt(target) + " (tolerance " +
+                      " is " + Fmt(error) + " from " +
+                      (standoff == 0.0 ? "the contact's world position " + Fmt(target)
+                                       : Fmt(target) + ", the contact's world position moved out by the finger's "
+                                                       "standoff " + Fmt(standoff)) +
+                      " (tolerance " +
                       Fmt(tolerance) + ")");
         }
       }
@@ -473,7 +483,11 @@ void ExportsJointTrajectories(const TierData& data, const Reach& reach, const Ro
     if (r.empty()) continue;
     ExecutionStep free_step{data.passes[0].pose, RobotContacts(static_cast<std::size_t>(reach.fingers)), {}};
     free_step.free_fingertips.resize(static_cast<std::size_t>(reach.fingers));
-    free_step.free_fingertips[static_cast<std::size_t>(f)] = data.passes[0].world[static_cast<std::size_t>(r.back())];
+    // Where the finger's reference point is when it holds that contact (moved out by its standoff).
+    const auto i = static_cast<std::size_t>(r.back());
+    free_step.free_fingertips[static_cast<std::size_t>(f)] =
+        data.passes[0].world[i] -
+        robot.FingertipStandoff(f) * data.passes[0].pose.RotateVector(data.passes[0].points[i].normal);
     steps.push_back(free_step);
     break;
   }

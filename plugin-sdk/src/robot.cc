@@ -44,15 +44,17 @@ bool ContactChanged(const std::optional<ContactPoint>& before, const std::option
          (before->normal - after->normal).norm() > kSameContactTolerance;
 }
 
-FingertipTarget ExecutionTarget(const ExecutionStep& step, std::size_t finger, double contact_offset) {
+FingertipTarget ExecutionTarget(const ExecutionStep& step, std::size_t finger, double contact_offset,
+                                double standoff) {
   FingertipTarget target;
   if (!step.free_fingertips.empty() && step.free_fingertips[finger]) {
     target.kind = FingertipTarget::Kind::kFree;
     target.aim = *step.free_fingertips[finger];
   } else if (const auto& contact = step.contacts.fingers[finger]) {
     target.kind = FingertipTarget::Kind::kContact;
-    target.surface = step.object_pose.TransformPoint(contact->position);
-    target.aim = step.object_pose.TransformPoint(contact->position + contact_offset * contact->normal);
+    const Vector3 out = -standoff * step.object_pose.RotateVector(contact->normal);
+    target.surface = step.object_pose.TransformPoint(contact->position) + out;
+    target.aim = step.object_pose.TransformPoint(contact->position + contact_offset * contact->normal) + out;
   }
   return target;
 }
@@ -60,7 +62,8 @@ FingertipTarget ExecutionTarget(const ExecutionStep& step, std::size_t finger, d
 JointTrajectory ExportFingerJoints(const Plugin& robot, const std::vector<ExecutionStep>& steps,
                                    std::vector<std::string> joint_names, double contact_offset,
                                    const std::function<std::optional<VectorX>(int, const Vector3&)>& solve,
-                                   const std::function<VectorX(int)>& rest) {
+                                   const std::function<VectorX(int)>& rest,
+                                   const std::function<double(int)>& standoff) {
   JointTrajectory trajectory;
   trajectory.joint_names = std::move(joint_names);
   trajectory.positions.reserve(steps.size());
@@ -73,7 +76,7 @@ JointTrajectory ExportFingerJoints(const Plugin& robot, const std::vector<Execut
     Eigen::Index size = 0;
     for (std::size_t f = 0; f < step.contacts.size(); ++f) {
       const int finger = static_cast<int>(f);
-      const FingertipTarget target = ExecutionTarget(step, f, contact_offset);
+      const FingertipTarget target = ExecutionTarget(step, f, contact_offset, standoff ? standoff(finger) : 0.0);
       std::optional<VectorX> joints;
       switch (target.kind) {
         case FingertipTarget::Kind::kRest: joints = rest(finger); break;
@@ -197,6 +200,16 @@ Robot::Capabilities Robot::GetCapabilities() const {
 ContactModel Robot::FingerContactModel(int finger) const {
   CheckFinger("FingerContactModel", finger);
   return Guarded("DoFingerContactModel", [&] { return DoFingerContactModel(finger); });
+}
+
+double Robot::FingertipStandoff(int finger) const {
+  CheckFinger("FingertipStandoff", finger);
+  const double d = Guarded("DoFingertipStandoff", [&] { return DoFingertipStandoff(finger); });
+  if (!(std::isfinite(d) && d >= 0.0)) {
+    ContractViolation("FingertipStandoff", "DoFingertipStandoff(" + std::to_string(finger) + ") returned " +
+                                               NumberText(d) + "; it must be finite and >= 0");
+  }
+  return d;
 }
 
 std::vector<ContactPoint> Robot::PointContacts(const RobotContacts& contacts, const Pose& object_pose) const {
@@ -419,6 +432,8 @@ std::vector<VisualElement> Robot::VisualGeometry(const VectorX& joints) const {
   }
   return elements;
 }
+
+double Robot::DoFingertipStandoff(int) const { return 0.0; }
 
 std::vector<std::string> Robot::DoJointNames() const {
   std::vector<std::string> names;

@@ -6,11 +6,14 @@
 // and the link pairs exempt from self-collision. Each fingertip's chain from the root is a finger (kinematics.h);
 // the joints are the fingers' joints, finger by finger, in chain order, named as in the URDF.
 //
-// Kinematic convention (as the other robots and the conformance checker): a fingertip's point is the point of the
-// tip that touches the object. Inverse kinematics puts it on the contact; forward kinematics returns it. The tip
-// radius is that of the tip's contact patch (3 point contacts on it for the patch model, dexplan/sdk/contact.h)
-// and of the tip sphere tested against the environment: with the normal into the object, the sphere's centre is
-// the contact point minus radius times the normal (outside the object), so the sphere's surface touches the contact.
+// Kinematic convention: each fingertip is a sphere of its radius. With `touch: sphere` (the default) it may touch
+// the object with any point of its surface, as a real fingertip's pad does: its `point` is the sphere's centre,
+// which inverse kinematics puts one radius outside the contact along the contact's outward normal and forward
+// kinematics returns (the SDK's FingertipStandoff is the radius). With `touch: end` the finger touches with one
+// point, its `point` (on the tip's surface, e.g. the end of the finger), which inverse kinematics puts on the
+// contact itself (standoff 0). The radius is also that of the tip's contact patch (3 point contacts on it for the
+// patch model, dexplan/sdk/contact.h) and of the tip sphere tested against the environment, centred one radius
+// outside the contact along the normal, so that the sphere's surface touches the contact.
 //
 // Reachability is each finger's inverse kinematics under its joint limits (damped least squares from the nearest
 // sampled configurations, then Ceres), behind a reach grid sampled at Configure that rejects most points first.
@@ -74,11 +77,16 @@ class UrdfHand final : public dexplan::Robot {
     dexplan::ParameterSchema tip;
     tip.AddString("link", "", "the URDF link of the fingertip").Required();
     tip.AddVector("point", Eigen::Vector3d::Zero(),
-                  "the point of the tip that touches, in the link's frame (on its surface: IK puts it on the contact)")
+                  "in the link's frame: the tip sphere's centre (touch: sphere), or the one point that touches, on "
+                  "the tip's surface (touch: end)")
         .Unit("m")
         .Size(3)
         .Range(-100, 100);
     tip.AddDouble("radius", 0.01, "tip radius: its contact patch and its collision sphere").Unit("m").Range(1e-9, 100);
+    tip.AddString("touch", "sphere",
+                  "sphere: the tip touches with any point of its sphere (centre one radius outside the contact); "
+                  "end: only with `point`, which is put on the contact")
+        .Choices({"sphere", "end"});
     tip.AddString("model", "point", "contact force model: the point itself, or 3 points on the tip radius")
         .Choices({"point", "patch"});
     tip.AddVector("rest", Eigen::VectorXd(), "the finger's joints when it touches nothing, in chain order (empty: 0 "
@@ -131,12 +139,14 @@ class UrdfHand final : public dexplan::Robot {
     scale_ = config.GetDouble("scale");
 
     std::vector<urdf_hand::FingertipSpec> tips;
+    std::vector<bool> sphere;
     for (const auto& entry : config.At("fingertips").AsList()) {
       urdf_hand::FingertipSpec t;
       t.link = entry.GetString("link");
       t.point = entry.GetVector("point");
       t.radius = entry.GetDouble("radius");
       t.patch = entry.GetString("model") == "patch";
+      sphere.push_back(entry.GetString("touch") == "sphere");
       t.rest = entry.GetVector("rest");
       t.where = entry.location();
       tips.push_back(t);
@@ -169,7 +179,11 @@ class UrdfHand final : public dexplan::Robot {
     }
     collision_ = urdf_hand::HandCollision(kinematics_, allowed, base_, scale_);
     tip_links_.clear();
-    for (int f = 0; f < kinematics_.NumFingers(); ++f) tip_links_.push_back(kinematics_.finger(f).tip_link);
+    standoff_.clear();
+    for (int f = 0; f < kinematics_.NumFingers(); ++f) {
+      tip_links_.push_back(kinematics_.finger(f).tip_link);
+      standoff_.push_back(sphere[static_cast<std::size_t>(f)] ? scale_ * kinematics_.finger(f).radius : 0.0);
+    }
     // The rest posture must be free of self-collision, or every check would fail: name the pair to allow.
     const auto rest = collision_.SelfCollision(collision_.Place(kinematics_, kinematics_.ModelValues(kinematics_.Rest())));
     if (rest) {
@@ -237,6 +251,8 @@ class UrdfHand final : public dexplan::Robot {
     return kinematics_.finger(finger).patch ? dexplan::ContactModel::kPatch : dexplan::ContactModel::kPoint;
   }
 
+  double DoFingertipStandoff(int finger) const override { return standoff_[static_cast<std::size_t>(finger)]; }
+
   std::vector<ContactPoint> DoPointContacts(const RobotContacts& contacts, const Pose&) const override {
     std::vector<ContactPoint> points;
     for (std::size_t f = 0; f < contacts.size(); ++f) {
@@ -286,7 +302,7 @@ class UrdfHand final : public dexplan::Robot {
                                             const std::vector<ContactPoint>& surface_points) const override {
     std::vector<int> reachable;
     for (std::size_t i = 0; i < surface_points.size(); ++i) {
-      if (kinematics_.Solve(finger, RootOfWorld(object_pose.TransformPoint(surface_points[i].position)))) {
+      if (kinematics_.Solve(finger, RootOfWorld(TargetOf(finger, object_pose, surface_points[i])))) {
         reachable.push_back(static_cast<int>(i));
       }
     }
@@ -323,7 +339,7 @@ class UrdfHand final : public dexplan::Robot {
         lift = *s;
       }
       if (after) {
-        const auto g = kinematics_.Solve(f, RootOfWorld(pose.TransformPoint(after->position)), &start);
+        const auto g = kinematics_.Solve(f, RootOfWorld(TargetOf(f, pose, *after)), &start);
         if (!g) return dexplan::RelocationPath::NoPath(who + ": the new contact is out of reach");
         goal = *g;
         const auto a = OffContact(f, pose, *after, goal);
@@ -383,7 +399,7 @@ class UrdfHand final : public dexplan::Robot {
     return dexplan::ExportFingerJoints(
         *this, steps, kinematics_.JointNames(), contact_offset_,
         [&](int f, const Vector3& world) { return kinematics_.Solve(f, RootOfWorld(world)); },
-        [&](int f) { return kinematics_.finger(f).rest; });
+        [&](int f) { return kinematics_.finger(f).rest; }, [&](int f) { return standoff_[static_cast<std::size_t>(f)]; });
   }
 
  private:
@@ -395,13 +411,20 @@ class UrdfHand final : public dexplan::Robot {
     return WorldOfRoot(kinematics_.Tip(f, hand_joints.segment(finger.offset, finger.size())));
   }
 
-  // Finger f's joints off contact c along its outward normal (the normal points into the object), by
-  // relocation_lift or, where that is out of reach, by a half or a quarter of it, but always by more than the tip
-  // radius (so that the travelling tip's sphere is clear of the surface); seeded from `near`.
+  // Finger f's reference point for holding contact c (object frame) at object_pose, world frame: the contact
+  // moved out by the finger's standoff along the outward normal (the normal points into the object).
+  Vector3 TargetOf(int f, const Pose& object_pose, const ContactPoint& c) const {
+    return object_pose.TransformPoint(c.position) - standoff_[static_cast<std::size_t>(f)] * object_pose.RotateVector(c.normal);
+  }
+
+  // Finger f's joints off contact c along its outward normal, by relocation_lift or, where that is out of reach,
+  // by a half or a quarter of it, but always far enough that the travelling tip's sphere is clear of the surface
+  // (a quarter of the radius beyond touching); seeded from `near`.
   std::optional<VectorX> OffContact(int f, const Pose& object_pose, const ContactPoint& c, const VectorX& near) const {
-    const Vector3 p = object_pose.TransformPoint(c.position);
+    const Vector3 p = TargetOf(f, object_pose, c);
     const Vector3 out = -object_pose.RotateVector(c.normal);
-    const double least = 1.25 * scale_ * kinematics_.finger(f).radius;
+    const double r = scale_ * kinematics_.finger(f).radius;
+    const double least = std::max(0.25 * r, 1.25 * r - standoff_[static_cast<std::size_t>(f)]);
     double previous = -1;
     for (const double fraction : {1.0, 0.5, 0.25}) {
       const double d = std::max(least, fraction * lift_);
@@ -420,7 +443,7 @@ class UrdfHand final : public dexplan::Robot {
       const auto& finger = kinematics_.finger(static_cast<int>(f));
       VectorX s;
       if (seed != nullptr) s = seed->segment(finger.offset, finger.size());
-      const auto qf = kinematics_.Solve(static_cast<int>(f), RootOfWorld(object_pose.TransformPoint(contacts.fingers[f]->position)),
+      const auto qf = kinematics_.Solve(static_cast<int>(f), RootOfWorld(TargetOf(static_cast<int>(f), object_pose, *contacts.fingers[f])),
                                         seed != nullptr ? &s : nullptr);
       if (!qf) return std::nullopt;
       q.segment(finger.offset, finger.size()) = *qf;
@@ -458,6 +481,7 @@ class UrdfHand final : public dexplan::Robot {
   urdf_hand::Kinematics kinematics_;
   urdf_hand::HandCollision collision_;
   std::vector<int> tip_links_;
+  std::vector<double> standoff_;  ///< per finger, task units: the radius for touch: sphere, else 0
   Pose base_;
   Pose base_inverse_;
   double scale_ = 1.0;

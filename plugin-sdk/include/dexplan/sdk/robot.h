@@ -112,19 +112,23 @@ struct DEXPLAN_SDK_API FingertipTarget {
   Vector3 surface = Vector3::Zero();
 };
 
-/// The target of `finger` at `step` (equation 7 with this offset). @pre finger < step.contacts.size().
-DEXPLAN_SDK_API FingertipTarget ExecutionTarget(const ExecutionStep& step, std::size_t finger, double contact_offset);
+/// The target of `finger` at `step` (equation 7 with this offset), for a finger whose reference point sits
+/// `standoff` outside its contact along the outward normal (Robot::FingertipStandoff): a contact's `aim` and
+/// `surface` are both moved out by it. @pre finger < step.contacts.size().
+DEXPLAN_SDK_API FingertipTarget ExecutionTarget(const ExecutionStep& step, std::size_t finger, double contact_offset,
+                                                double standoff = 0.0);
 
 /// The joint export of a robot whose fingers each have their own joints: for every step, each finger's joint values
 /// at its ExecutionTarget, one finger after another in the row. `solve(finger, world_point)` gives a finger's joint
 /// values with its fingertip at a world point, or nothing where it cannot reach; a contact is tried at its aim, then
-/// at the contact point itself. `rest(finger)` gives the values of a finger at rest.
+/// at the contact point itself. `rest(finger)` gives the values of a finger at rest; `standoff(finger)`, when
+/// given, each finger's Robot::FingertipStandoff (default 0).
 /// @throws ContractError naming the robot, the step, the finger and the point when a target is out of reach even at
 ///         the contact point: the steps of a plan that the robot's own reachability checks accepted never have one.
 DEXPLAN_SDK_API JointTrajectory ExportFingerJoints(
     const Plugin& robot, const std::vector<ExecutionStep>& steps, std::vector<std::string> joint_names,
     double contact_offset, const std::function<std::optional<VectorX>(int finger, const Vector3& world_point)>& solve,
-    const std::function<VectorX(int finger)>& rest);
+    const std::function<VectorX(int finger)>& rest, const std::function<double(int finger)>& standoff = nullptr);
 
 /// One piece of a robot's visual geometry (Robot::VisualGeometry), for viewers: a primitive or a triangle mesh,
 /// placed in the world, with a colour and opacity hint and the name of the link it draws. Nothing is checked
@@ -161,10 +165,11 @@ class DEXPLAN_SDK_API Robot : public Plugin {
  public:
   static constexpr const char* kInterfaceName = "dexplan::Robot";
   /// 2: ExecutionStep::free_fingertips; 3: RelocationPath::order and RelocationPath::status; 4: the optional
-  /// visual geometry (Capabilities::visual_geometry, VisualGeometry, VisualElement). The host loads only plugins
-  /// of its own interface version: a robot built against version 3 is refused, naming both versions, until it is
-  /// rebuilt (the vtable and Capabilities changed).
-  static constexpr std::uint32_t kInterfaceVersion = 4;
+  /// visual geometry (Capabilities::visual_geometry, VisualGeometry, VisualElement); 5: FingertipStandoff. The host
+  /// loads only plugins
+  /// of its own interface version: a robot built against version 4 is refused, naming both versions, until it is
+  /// rebuilt (the vtable changed).
+  static constexpr std::uint32_t kInterfaceVersion = 5;
 
   /// Which optional parts a robot provides.
   struct Capabilities {
@@ -184,13 +189,20 @@ class DEXPLAN_SDK_API Robot : public Plugin {
   Capabilities GetCapabilities() const;
   /// The contact force model of one finger.
   ContactModel FingerContactModel(int finger) const;
+  /// How far outside a contact, along its outward normal (minus the normal, which points into the object), one
+  /// finger's reference point sits when it holds the contact: 0 (the default) when the reference point is the
+  /// touching point itself; the tip radius for a finger whose reference point is the centre of a tip sphere that
+  /// may touch anywhere on its surface. InverseKinematics places, and ForwardKinematics returns, that point.
+  /// Finite and >= 0.
+  double FingertipStandoff(int finger) const;
 
   /// The point contacts (object frame, normals into the object) that model the forces of the active fingers at
   /// these contacts, in finger order. Inactive fingers contribute nothing.
   /// @pre contacts.size() == NumFingers(), every active contact has a unit normal, object_pose is valid.
   std::vector<ContactPoint> PointContacts(const RobotContacts& contacts, const Pose& object_pose) const;
 
-  /// Joint values that put every active fingertip on its contact with the object at object_pose, or nothing when
+  /// Joint values that put every active fingertip on its contact with the object at object_pose (its reference
+  /// point FingertipStandoff outside the contact along the normal), or nothing when
   /// the contacts cannot be reached. Inactive fingers take a rest posture.
   std::optional<VectorX> InverseKinematics(const RobotContacts& contacts, const Pose& object_pose) const;
   /// World positions of every fingertip for these joint values. @pre joints.size() == NumJoints().
@@ -238,6 +250,8 @@ class DEXPLAN_SDK_API Robot : public Plugin {
   /// Default: nothing optional.
   virtual Capabilities DoGetCapabilities() const;
   virtual ContactModel DoFingerContactModel(int finger) const = 0;
+  /// Default: 0 (the reference point is the touching point).
+  virtual double DoFingertipStandoff(int finger) const;
   virtual std::vector<ContactPoint> DoPointContacts(const RobotContacts& contacts, const Pose& object_pose) const = 0;
   virtual std::optional<VectorX> DoInverseKinematics(const RobotContacts& contacts, const Pose& object_pose) const = 0;
   virtual std::vector<Vector3> DoForwardKinematics(const VectorX& joints) const = 0;

@@ -23,8 +23,10 @@ const std::string kFixtures = URDF_HAND_TEST_FIXTURES;
 // Values as a task file in the fixture folder would give them: relative paths resolve against it.
 SourceLocation At(int line) { return SourceLocation{kFixtures + "/task.yaml", line, 7}; }
 
-Config Tip(const std::string& link, double radius, const std::string& model, int line) {
+Config Tip(const std::string& link, double radius, const std::string& model, int line,
+           const std::string& touch = "end") {
   Config t = Config::Map({}, At(line));
+  t.Set("touch", Config::String(touch, At(line)));
   t.Set("link", Config::String(link, At(line)));
   t.Set("radius", Config::Double(radius, At(line)));
   t.Set("model", Config::String(model, At(line)));
@@ -116,6 +118,30 @@ TEST(UrdfHand, InverseKinematicsPutsTheTipOnTheContact) {
   // Reachable surface points: the tips' points, not the far one.
   const std::vector<ContactPoint> surface = {ContactPoint(tips[0], Vector3::UnitX()), ContactPoint(Vector3(0.5, 0, 0), Vector3::UnitX())};
   EXPECT_EQ(robot->ReachableSurfacePoints(0, object, surface), std::vector<int>{0});
+}
+
+// touch: sphere: the tip's point is its sphere's centre, put one radius outside the contact along the outward
+// normal, whatever the normal; the standoff is the radius (in task units) and the joint export aims there too.
+TEST(UrdfHand, SphereTipsTouchWithAnyPointOfTheirSurface) {
+  Config c = HandConfig();
+  c.Set("fingertips", Config::List({Tip("index_tip", 0.008, "point", 4, "sphere"), Tip("thumb_tip", 0.008, "patch", 5)}, At(4)));
+  c.Set("scale", Config::Double(10.0, At(7)));
+  const auto robot = Make("urdf_hand", c);
+  EXPECT_DOUBLE_EQ(robot->FingertipStandoff(0), 0.08);
+  EXPECT_DOUBLE_EQ(robot->FingertipStandoff(1), 0.0);
+  VectorX q = VectorX::Zero(7);
+  q << 0.1, 0.3, 0.4, 0.3, 0.2, 0.01, 0.5;
+  const auto centres = robot->ForwardKinematics(q);
+  const Pose object(Vector3(0.1, 0, 0), Eigen::Quaterniond(Eigen::AngleAxisd(0.5, Vector3::UnitZ())));
+  for (const Vector3& normal : {Vector3(1, 0, 0), Vector3(0, 0, -1), Vector3(0.6, 0.0, 0.8)}) {
+    // The contact whose standoff point is the sphere's centre at q.
+    const Vector3 contact_world = centres[0] + 0.08 * object.RotateVector(normal);
+    const ContactPoint contact(object.Inverse().TransformPoint(contact_world), normal);
+    const auto solved = robot->InverseKinematics(Contacts({contact, std::nullopt}), object);
+    ASSERT_TRUE(solved) << normal.transpose();
+    EXPECT_LT((robot->ForwardKinematics(*solved)[0] - centres[0]).norm(), 1e-8) << normal.transpose();
+    EXPECT_EQ(robot->ReachableSurfacePoints(0, object, {contact}), std::vector<int>{0});
+  }
 }
 
 TEST(UrdfHand, PatchFingersGiveThreePointsOnTheTipRadius) {
