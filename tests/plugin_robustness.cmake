@@ -131,3 +131,28 @@ checker_test(skip_messages_name_no_build_machine_path STATUS 0
   EXPECT "'template_robot' has no joint export"
   REJECT "${source_dir_regex}"
   ARGS ${template_robot} --gtest_filter=Robot/*.ExportsJointTrajectories)
+
+# The urdf_hand robot with each hand dexplan ships (configs/robots/check_*.yaml, which place the hand where the
+# checker's candidates are dense) passes every tier; a URDF or fingertip the plugin refuses is a config error
+# (exit 2) naming the file, line and column of the config and what is wrong.
+if(TARGET robot_urdf_hand)
+  set(robots_dir ${PROJECT_SOURCE_DIR}/configs/robots)
+  checker_test(urdf_hand_four_finger_hand STATUS 0
+    EXPECT "configured with the config in [^ ]*check_four_finger_hand\\.yaml"
+    EXPECT "at the identity object pose: candidates reached per finger \\(of [0-9]+\\): [1-9][0-9]*, [1-9][0-9]*, [1-9][0-9]*, [1-9][0-9]*\n"
+    REJECT "FAILED" REJECT "Skipped"
+    ARGS $<TARGET_FILE:robot_urdf_hand> --config ${robots_dir}/check_four_finger_hand.yaml)
+  checker_test(urdf_hand_three_finger_hand STATUS 0
+    EXPECT "configured with the config in [^ ]*check_three_finger_hand\\.yaml"
+    EXPECT "at the identity object pose: candidates reached per finger \\(of [0-9]+\\): [1-9][0-9]*, [1-9][0-9]*, [1-9][0-9]*\n"
+    REJECT "FAILED" REJECT "Skipped"
+    ARGS $<TARGET_FILE:robot_urdf_hand> --config ${robots_dir}/check_three_finger_hand.yaml)
+  set_tests_properties(conformance.urdf_hand_four_finger_hand conformance.urdf_hand_three_finger_hand PROPERTIES
+                       LABELS unit)
+  checker_test(urdf_hand_names_a_missing_fingertip_link STATUS 2
+    EXPECT "dexplan-plugin-check: config error: [^ ]*/urdf_missing_tip\\.yaml:5:5: fingertip link 'finger_3_tip' is not in [^ ]*three_finger_hand\\.urdf"
+    ARGS $<TARGET_FILE:robot_urdf_hand> --config ${configs}/urdf_missing_tip.yaml)
+  checker_test(urdf_hand_names_a_joint_without_limits STATUS 2
+    EXPECT "dexplan-plugin-check: config error: [^ ]*/urdf_no_limits\\.yaml:2:7: URDF [^ ]*/urdf_no_limits\\.urdf is not a valid URDF: Joint \\[finger_joint\\] is of type REVOLUTE but it does not specify limits"
+    ARGS $<TARGET_FILE:robot_urdf_hand> --config ${configs}/urdf_no_limits.yaml)
+endif()
