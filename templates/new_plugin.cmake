@@ -64,9 +64,16 @@ else()
   set(prefix_arg "")
   set(prefix_note "\n  (add -DCMAKE_PREFIX_PATH=<dexplan prefix> when dexplan's SDK is not installed where CMake looks)")
 endif()
+# A hand with a URDF needs no C++: the other way to add one.
+set(urdf_note "")
+if(KIND STREQUAL "robot")
+  set(urdf_note "
+  A hand described by a URDF needs no C++: dexplan new-plugin robot ${NAME} --urdf path/to/hand.urdf writes a task
+  file for the urdf_hand robot plugin instead, with the URDF's leaf links as fingertips")
+endif()
 message(STATUS "Created the ${KIND} plugin '${NAME}' (class ${CLASS}) in ${out}
   Build and check it:
     cmake -S ${out} -B ${out}/build${prefix_arg} && cmake --build ${out}/build && ctest --test-dir ${out}/build${prefix_note}
   Use it from a task file:
     plugin_paths: [${out}/build/lib/dexplan/plugins]
-    ${KIND}: {plugin: ${NAME}}")
+    ${KIND}: {plugin: ${NAME}}${urdf_note}")

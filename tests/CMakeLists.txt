@@ -46,6 +46,12 @@ target_compile_definitions(dexplan_cross_tests PRIVATE
   DEXPLAN_BAD_PLUGIN_DIR="${DEXPLAN_BAD_PLUGIN_DIR}"
   DEXPLAN_EXE="$<TARGET_FILE:dexplan>")
 add_dependencies(dexplan_cross_tests dexplan dexplan_bad_plugins ${good_targets})
+# new-plugin --urdf's task file is checked with a dry run, which loads the plugins it names.
+if(TARGET robot_urdf_hand AND TARGET mechanics_quasistatic AND TARGET task_inhand)
+  target_compile_definitions(dexplan_cross_tests PRIVATE DEXPLAN_URDF_HAND_TASKS=1
+                                                         DEXPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(dexplan_cross_tests robot_urdf_hand mechanics_quasistatic task_inhand)
+endif()
 dexplan_warnings(dexplan_cross_tests)
 gtest_discover_tests(dexplan_cross_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e)
 # Damaged and junk plugin files, crashing and hanging plugins, and the checker's usage, --config and task tier.

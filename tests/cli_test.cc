@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -268,6 +270,109 @@ TEST_F(PlanCommand, AFolderGivenToVerifyIsAnInputError) {
   EXPECT_EQ(empty.status, 2);
   EXPECT_EQ(empty.output, "dexplan: input error: the plan argument of dexplan verify is empty: give the plan.json to "
                           "check\n");
+}
+
+// `dexplan new-plugin robot NAME --urdf HAND.urdf`: a hand's task file for the urdf_hand robot, no C++.
+class NewPluginCommand : public PlanCommand {
+ protected:
+  CommandResult NewHand(const std::string& urdf, const std::string& name = "my_hand") {
+    return Dexplan("new-plugin robot " + name + " --urdf " + Quote(urdf) + " --dest " + Quote(dir_));
+  }
+  static std::string Read(const fs::path& p) {
+    std::ifstream in(p);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+  }
+};
+
+#ifdef DEXPLAN_URDF_HAND_TASKS
+TEST_F(NewPluginCommand, AUrdfHandIsATaskFileThatPassesADryRun) {
+  const std::string urdf = std::string(DEXPLAN_SOURCE_DIR) + "/configs/robots/four_finger_hand/four_finger_hand.urdf";
+  const CommandResult r = NewHand(urdf);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("as fingertips: index_tip middle_tip ring_tip thumb_tip"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(" plan " + (dir_ / "my_hand/my_hand.yaml").string() + " --dry-run"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("librobot_urdf_hand.so --config " + (dir_ / "my_hand/check.yaml").string()),
+            std::string::npos)
+      << r.output;
+  const std::string task = Read(dir_ / "my_hand/my_hand.yaml");
+  // The URDF's path relative to the new file, its four leaf links with the tip spheres' radii, centimetres.
+  const std::string relative = fs::weakly_canonical(urdf).lexically_relative(fs::weakly_canonical(dir_ / "my_hand")).string();
+  EXPECT_NE(task.find("    urdf: " + relative + "   # relative to this file\n"), std::string::npos) << task;
+  for (const char* tip : {"index_tip", "middle_tip", "ring_tip", "thumb_tip"}) {
+    EXPECT_NE(task.find(std::string("- {link: ") + tip + ", point: [0, 0, 0.012], radius: 0.012, model: point}\n"),
+              std::string::npos) << task;
+  }
+  EXPECT_NE(task.find("scale: 100 "), std::string::npos) << task;
+  EXPECT_NE(task.find("task: {plugin: inhand}"), std::string::npos) << task;
+  const CommandResult dry = Dexplan("plan --dry-run " + Quote(dir_ / "my_hand/my_hand.yaml"));
+  EXPECT_EQ(dry.status, 0) << dry.output;
+  EXPECT_NE(dry.output.find("robot        urdf_hand"), std::string::npos) << dry.output;
+  EXPECT_NE(dry.output.find("The task and its plugins are valid."), std::string::npos) << dry.output;
+  // check.yaml is the same robot config as a map of its own.
+  const std::string check = Read(dir_ / "my_hand/check.yaml");
+  EXPECT_NE(check.find("\nurdf: " + relative + "   # relative to this file\n"), std::string::npos) << check;
+  EXPECT_NE(check.find("\n  - {link: thumb_tip, point: [0, 0, 0.012]"), std::string::npos) << check;
+  EXPECT_EQ(check.find("plugin:"), std::string::npos) << check;
+  // The folder is not overwritten.
+  const CommandResult again = NewHand(urdf);
+  EXPECT_EQ(again.status, 2);
+  EXPECT_NE(again.output.find("my_hand already exists"), std::string::npos) << again.output;
+}
+#endif
+
+TEST_F(NewPluginCommand, ABadUrdfIsAnInputErrorNamingItsFileAndLine) {
+  CommandResult r = NewHand((dir_ / "nowhere.urdf").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, "dexplan: input error: cannot read the URDF file " + (dir_ / "nowhere.urdf").string() +
+                          ": No such file or directory; give the path of the hand's .urdf file\n");
+  const std::string text = Write("text.urdf", "robot: {links: 3}\n");
+  r = NewHand(text);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, "dexplan: input error: " + text + ":1: this is not XML: it starts with text, not with '<'; a "
+                          "URDF is an XML file\n");
+  const std::string unclosed = Write("unclosed.urdf", "<?xml version=\"1.0\"?>\n<robot name=\"r\">\n  <link name=\"a\">\n"
+                                                      "</robot>\n");
+  r = NewHand(unclosed);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, "dexplan: input error: " + unclosed + ":4: this is not XML: </robot> closes <link> of line 3\n");
+  const std::string not_robot = Write("not_robot.urdf", "<model>\n</model>\n");
+  r = NewHand(not_robot);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, "dexplan: input error: " + not_robot + ":1: the root element is <model>, not <robot>: this is "
+                          "not a URDF\n");
+  const std::string no_leaf = Write("no_leaf.urdf", "<robot name=\"r\">\n  <!-- <link name=\"x\"/> -->\n"
+                                                    "  <link name=\"palm\"/>\n</robot>\n");
+  r = NewHand(no_leaf);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, "dexplan: input error: " + no_leaf + ":1: the URDF has no leaf links (a link that a joint leads "
+                          "to and no joint leaves, such as a finger's tip), so no fingertips to name; it has 1 link "
+                          "and 0 joints\n");
+  const std::string dangling = Write("dangling.urdf", "<robot name=\"r\">\n<link name=\"palm\"/>\n"
+                                                      "<joint name=\"j\" type=\"fixed\">\n  <parent link=\"palm\"/>"
+                                                      "<child link=\"tip\"/>\n</joint>\n</robot>\n");
+  r = NewHand(dangling);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, "dexplan: input error: " + dangling + ":3: <joint name=\"j\"> names the link 'tip', which is "
+                          "not in the file\n");
+  EXPECT_FALSE(fs::exists(dir_ / "my_hand"));
+  // --urdf makes a robot only.
+  r = Dexplan("new-plugin mechanics my_model --urdf " + Quote(dangling) + " --dest " + Quote(dir_));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--urdf makes a hand, so a robot"), std::string::npos) << r.output;
+}
+
+TEST_F(NewPluginCommand, TheRobotTemplateMentionsTheUrdfWay) {
+  const CommandResult r = Dexplan("new-plugin robot cpp_hand --dest " + Quote(dir_));
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("A hand described by a URDF needs no C++: dexplan new-plugin robot cpp_hand --urdf "
+                          "path/to/hand.urdf"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(dir_ / "cpp_hand/cpp_hand.cc"));
+  const CommandResult mechanics = Dexplan("new-plugin mechanics cpp_model --dest " + Quote(dir_));
+  EXPECT_EQ(mechanics.status, 0) << mechanics.output;
+  EXPECT_EQ(mechanics.output.find("--urdf"), std::string::npos) << mechanics.output;
 }
 
 TEST(PlanCommandInput, AMissingFileIsInvalidInput) {

@@ -1,5 +1,5 @@
 # The `dexplan` command line, on top of every module.
-add_executable(dexplan main.cc arguments.cc commands.cc bench_commands.cc)
+add_executable(dexplan main.cc arguments.cc commands.cc bench_commands.cc urdf_hand_task.cc)
 target_link_libraries(dexplan PRIVATE dexplan_framework CLI11::CLI11)
 target_compile_definitions(dexplan PRIVATE
   DEXPLAN_VERSION="${PROJECT_VERSION}"

@@ -22,6 +22,7 @@
 #include "dexplan/plugin_host/plugin_host.h"
 #include "dexplan/session/task_plugins.h"
 #include "dexplan/world/world.h"
+#include "urdf_hand_task.h"
 #if DEXPLAN_HAVE_VIEWER
 #include "dexplan/viewer/view.h"
 #endif
@@ -356,6 +357,13 @@ std::string TemplatesDir() {
 }  // namespace
 
 int RunNewPlugin(const NewPluginOptions& options) {
+  if (!options.urdf.empty()) {
+    if (options.kind != "robot") {
+      throw InputError("new-plugin: --urdf makes a hand, so a robot: give `dexplan new-plugin robot " + options.name +
+                       " --urdf " + options.urdf + "`");
+    }
+    return RunNewUrdfHand(options.name, options.urdf, options.destination);
+  }
   const std::string script = (fs::path(TemplatesDir()) / "new_plugin.cmake").string();
   const std::string dest = options.destination.empty() ? "." : options.destination;
   std::vector<std::string> args = {"cmake", "-DKIND=" + options.kind, "-DNAME=" + options.name, "-DDEST=" + dest, "-P",

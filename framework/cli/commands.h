@@ -36,7 +36,9 @@ struct NewPluginOptions {
   std::string kind;
   std::string name;
   std::string destination;
+  std::string urdf;  ///< robot only: write a task file for the urdf_hand plugin on this URDF, not a C++ plugin
 };
+/// A plugin folder from the template of `kind`; with `urdf`, a hand's task file instead (urdf_hand_task.h).
 int RunNewPlugin(const NewPluginOptions& options);
 
 struct ViewOptions {

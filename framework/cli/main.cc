@@ -84,6 +84,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"robot", "mechanics", "task", "optimizer"}));
   new_cmd->add_option("name", new_plugin.name, "The plugin id, [a-z][a-z0-9_]*")->required();
   new_cmd->add_option("--dest", new_plugin.destination, "Where to create the folder <name> (default: .)");
+  new_cmd->add_option("--urdf", new_plugin.urdf,
+                      "robot only: a hand from this URDF with no C++, as a task file for the urdf_hand robot plugin "
+                      "(its leaf links the fingertips)");
 
   bool markdown = false;
   auto* options_cmd = app.add_subcommand("search-options", "List every key of a task file's search: map, with its "
