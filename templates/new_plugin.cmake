@@ -68,7 +68,7 @@ endif()
 set(urdf_note "")
 if(KIND STREQUAL "robot")
   set(urdf_note "
-  A hand described by a URDF needs no C++: dexplan new-plugin robot ${NAME} --urdf path/to/hand.urdf writes a task
+  A hand described by a URDF needs no C++: dexplan new-plugin robot NAME --urdf path/to/hand.urdf writes a task
   file for the urdf_hand robot plugin instead, with the URDF's leaf links as fingertips")
 endif()
 message(STATUS "Created the ${KIND} plugin '${NAME}' (class ${CLASS}) in ${out}

@@ -299,7 +299,8 @@ TEST_F(NewPluginCommand, AUrdfHandIsATaskFileThatPassesADryRun) {
       << r.output;
   const std::string task = Read(dir_ / "my_hand/my_hand.yaml");
   // The URDF's path relative to the new file, its four leaf links with the tip spheres' radii, centimetres.
-  const std::string relative = fs::weakly_canonical(urdf).lexically_relative(fs::weakly_canonical(dir_ / "my_hand")).string();
+  const std::string relative =
+      fs::weakly_canonical(urdf).lexically_relative(fs::weakly_canonical(dir_ / "my_hand")).string();
   EXPECT_NE(task.find("    urdf: " + relative + "   # relative to this file\n"), std::string::npos) << task;
   for (const char* tip : {"index_tip", "middle_tip", "ring_tip", "thumb_tip"}) {
     EXPECT_NE(task.find(std::string("- {link: ") + tip + ", point: [0, 0, 0.012], radius: 0.012, model: point}\n"),
@@ -367,8 +368,8 @@ TEST_F(NewPluginCommand, ABadUrdfIsAnInputErrorNamingItsFileAndLine) {
 TEST_F(NewPluginCommand, TheRobotTemplateMentionsTheUrdfWay) {
   const CommandResult r = Dexplan("new-plugin robot cpp_hand --dest " + Quote(dir_));
   EXPECT_EQ(r.status, 0) << r.output;
-  EXPECT_NE(r.output.find("A hand described by a URDF needs no C++: dexplan new-plugin robot cpp_hand --urdf "
-                          "path/to/hand.urdf"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("A hand described by a URDF needs no C++: dexplan new-plugin robot NAME --urdf "
+                          "path/to/hand.urdf writes a task"), std::string::npos) << r.output;
   EXPECT_TRUE(fs::exists(dir_ / "cpp_hand/cpp_hand.cc"));
   const CommandResult mechanics = Dexplan("new-plugin mechanics cpp_model --dest " + Quote(dir_));
   EXPECT_EQ(mechanics.status, 0) << mechanics.output;

@@ -351,7 +351,9 @@ UrdfTree ReadUrdfTree(const std::string& path) {
       joint.line = e.line;
       const Element* parent = e.Child("parent");
       const Element* child = e.Child("child");
-      if (!parent || !child) reader.Fail(what + " has no <" + std::string(parent ? "child" : "parent") + " link=\"...\"/>", e.line);
+      if (!parent || !child) {
+        reader.Fail(what + " has no <" + std::string(parent ? "child" : "parent") + " link=\"...\"/>", e.line);
+      }
       joint.parent = Required(reader, *parent, "link", what + "'s <parent>");
       joint.child = Required(reader, *child, "link", what + "'s <child>");
       const Element* origin = e.Child("origin");
@@ -445,8 +447,8 @@ int RunNewUrdfHand(const std::string& name, const std::string& urdf, const std::
   const fs::path check_file = out / "check.yaml";
   {
     std::ofstream task(task_file);
-    task << "# " << name << ": in-hand reorientation with the hand of " << urdf_path << " (" << tips.size()
-         << " fingertip" << (tips.size() == 1 ? "" : "s") << "), for the urdf_hand robot plugin: no C++.\n"
+    task << "# " << name << ": in-hand reorientation with the hand of " << fs::path(urdf).filename().string()
+         << " (" << tips.size() << " fingertip" << (tips.size() == 1 ? "" : "s") << "), for the urdf_hand robot plugin: no C++.\n"
          << "# Written by `dexplan new-plugin robot " << name << " --urdf`; check it with\n"
          << "#   dexplan plan " << name << ".yaml --dry-run\n"
          << "# and adjust what the comments say: the object, where the hand is (base_pose), the fingertips.\n"
