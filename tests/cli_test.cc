@@ -329,38 +329,34 @@ TEST_F(NewPluginCommand, ABadUrdfIsAnInputErrorNamingItsFileAndLine) {
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.output, "dexplan: input error: cannot read the URDF file " + (dir_ / "nowhere.urdf").string() +
                           ": No such file or directory; give the path of the hand's .urdf file\n");
-  const std::string text = Write("text.urdf", "robot: {links: 3}\n");
-  r = NewHand(text);
-  EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.output, "dexplan: input error: " + text + ":1: this is not XML: it starts with text, not with '<'; a "
-                          "URDF is an XML file\n");
-  const std::string unclosed = Write("unclosed.urdf", "<?xml version=\"1.0\"?>\n<robot name=\"r\">\n  <link name=\"a\">\n"
-                                                      "</robot>\n");
-  r = NewHand(unclosed);
-  EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.output, "dexplan: input error: " + unclosed + ":4: this is not XML: </robot> closes <link> of line 3\n");
-  const std::string not_robot = Write("not_robot.urdf", "<model>\n</model>\n");
-  r = NewHand(not_robot);
-  EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.output, "dexplan: input error: " + not_robot + ":1: the root element is <model>, not <robot>: this is "
-                          "not a URDF\n");
-  const std::string no_leaf = Write("no_leaf.urdf", "<robot name=\"r\">\n  <!-- <link name=\"x\"/> -->\n"
-                                                    "  <link name=\"palm\"/>\n</robot>\n");
-  r = NewHand(no_leaf);
-  EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.output, "dexplan: input error: " + no_leaf + ":1: the URDF has no leaf links (a link that a joint leads "
-                          "to and no joint leaves, such as a finger's tip), so no fingertips to name; it has 1 link "
-                          "and 0 joints\n");
-  const std::string dangling = Write("dangling.urdf", "<robot name=\"r\">\n<link name=\"palm\"/>\n"
-                                                      "<joint name=\"j\" type=\"fixed\">\n  <parent link=\"palm\"/>"
-                                                      "<child link=\"tip\"/>\n</joint>\n</robot>\n");
-  r = NewHand(dangling);
-  EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.output, "dexplan: input error: " + dangling + ":3: <joint name=\"j\"> names the link 'tip', which is "
-                          "not in the file\n");
+  // Each bad file, and what follows "<file>:" in its message.
+  const struct {
+    const char* name;
+    const char* text;
+    const char* message;
+  } cases[] = {
+      {"text.urdf", "robot: {links: 3}\n",
+       "1: this is not XML: it starts with text, not with '<'; a URDF is an XML file"},
+      {"unclosed.urdf", "<?xml version=\"1.0\"?>\n<robot name=\"r\">\n  <link name=\"a\">\n</robot>\n",
+       "4: this is not XML: </robot> closes <link> of line 3"},
+      {"not_robot.urdf", "<model>\n</model>\n", "1: the root element is <model>, not <robot>: this is not a URDF"},
+      {"no_leaf.urdf", "<robot name=\"r\">\n  <!-- <link name=\"x\"/> -->\n  <link name=\"palm\"/>\n</robot>\n",
+       "1: the URDF has no leaf links (a link that a joint leads to and no joint leaves, such as a finger's tip), so "
+       "no fingertips to name; it has 1 link and 0 joints"},
+      {"dangling.urdf",
+       "<robot name=\"r\">\n<link name=\"palm\"/>\n<joint name=\"j\" type=\"fixed\">\n  <parent link=\"palm\"/>"
+       "<child link=\"tip\"/>\n</joint>\n</robot>\n",
+       "3: <joint name=\"j\"> names the link 'tip', which is not in the file"},
+  };
+  for (const auto& c : cases) {
+    const std::string file = Write(c.name, c.text);
+    r = NewHand(file);
+    EXPECT_EQ(r.status, 2) << c.name;
+    EXPECT_EQ(r.output, "dexplan: input error: " + file + ":" + c.message + "\n");
+  }
   EXPECT_FALSE(fs::exists(dir_ / "my_hand"));
   // --urdf makes a robot only.
-  r = Dexplan("new-plugin mechanics my_model --urdf " + Quote(dangling) + " --dest " + Quote(dir_));
+  r = Dexplan("new-plugin mechanics my_model --urdf " + Quote(dir_ / "dangling.urdf") + " --dest " + Quote(dir_));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("--urdf makes a hand, so a robot"), std::string::npos) << r.output;
 }
