@@ -329,6 +329,8 @@ TEST_F(NewPluginCommand, ABadUrdfIsAnInputErrorNamingItsFileAndLine) {
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.output, "dexplan: input error: cannot read the URDF file " + (dir_ / "nowhere.urdf").string() +
                           ": No such file or directory; give the path of the hand's .urdf file\n");
+  std::string deep = "<robot name=\"r\">\n";
+  for (int i = 0; i < 1000; ++i) deep += "<a>";
   // Each bad file, and what follows "<file>:" in its message.
   const struct {
     const char* name;
@@ -347,6 +349,7 @@ TEST_F(NewPluginCommand, ABadUrdfIsAnInputErrorNamingItsFileAndLine) {
        "<robot name=\"r\">\n<link name=\"palm\"/>\n<joint name=\"j\" type=\"fixed\">\n  <parent link=\"palm\"/>"
        "<child link=\"tip\"/>\n</joint>\n</robot>\n",
        "3: <joint name=\"j\"> names the link 'tip', which is not in the file"},
+      {"deep.urdf", deep.c_str(), "2: this is not a URDF: its elements nest deeper than 100 levels"},
   };
   for (const auto& c : cases) {
     const std::string file = Write(c.name, c.text);

@@ -145,9 +145,12 @@ class XmlReader {
   }
 
   // At '<' of a start tag: the element, its attributes and everything up to its end tag.
-  Element ReadElement() {
+  Element ReadElement(int depth = 0) {
     Element e;
     e.line = line_;
+    if (depth > kMaxDepth) {
+      Fail("this is not a URDF: its elements nest deeper than " + std::to_string(kMaxDepth) + " levels");
+    }
     Advance(1);
     e.name = Name("a tag");
     for (;;) {
@@ -198,9 +201,11 @@ class XmlReader {
         Advance(1);
         return e;
       }
-      e.children.push_back(ReadElement());
+      e.children.push_back(ReadElement(depth + 1));
     }
   }
+
+  static constexpr int kMaxDepth = 100;  // a bound for hostile files: a URDF's elements nest about 5 deep
 
   std::string file_;
   std::string text_;
