@@ -1090,6 +1090,8 @@ def argument_cases(c):
     """Arguments of dexplan's commands."""
     base_text, _ = emit(base_task())
     c.file("args/task.yaml", base_text)
+    c.file("args/not_xml.urdf", "robot: {links: [palm]}\n")
+    c.file("args/no_leaf.urdf", "<?xml version=\"1.0\"?>\n<robot name=\"palm_only\">\n  <link name=\"palm\"/>\n</robot>\n")
     plan = ["{dexplan}", "plan", "args/task.yaml", "--dry-run"]
     for name, args, code, pattern, pending in [
         ("seed_negative", ["--seed", "-1"], 2, r"--seed", SILENT_PENDING),
@@ -1118,6 +1120,15 @@ def argument_cases(c):
          r"task\.yaml", None),
         ("plugins_no_such_path", ["plugins", "--path", "args/nowhere"], 0, r"nowhere \(--path\) \[does not exist\]",
          None),
+        # new-plugin robot NAME --urdf: a URDF that is missing, not XML, or has no leaf link; a kind that is not robot.
+        ("new_plugin_urdf_missing", ["new-plugin", "robot", "hand", "--urdf", "args/nowhere.urdf", "--dest", "{out}"],
+         2, r"cannot read the URDF file args/nowhere\.urdf: No such file or directory", None),
+        ("new_plugin_urdf_not_xml", ["new-plugin", "robot", "hand", "--urdf", "args/not_xml.urdf", "--dest", "{out}"],
+         2, r"args/not_xml\.urdf:1: this is not XML", None),
+        ("new_plugin_urdf_no_leaf", ["new-plugin", "robot", "hand", "--urdf", "args/no_leaf.urdf", "--dest", "{out}"],
+         2, r"args/no_leaf\.urdf:2: the URDF has no leaf links", None),
+        ("new_plugin_urdf_not_robot", ["new-plugin", "task", "hand", "--urdf", "args/no_leaf.urdf", "--dest", "{out}"],
+         2, r"--urdf makes a hand, so a robot", None),
     ]:
         c.case(f"args/{name}", ["{dexplan}", *argv], code, pattern, pending)
     # Output folders that cannot be made: a regular file, /dev/null, /proc.
