@@ -329,6 +329,13 @@ TEST_F(NewPluginCommand, ABadUrdfIsAnInputErrorNamingItsFileAndLine) {
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.output, "dexplan: input error: cannot read the URDF file " + (dir_ / "nowhere.urdf").string() +
                           ": No such file or directory; give the path of the hand's .urdf file\n");
+  // A folder, and a device that would never end.
+  r = NewHand(dir_.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find(dir_.string() + ": it is a folder; give the path"), std::string::npos) << r.output;
+  r = NewHand("/dev/zero");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("/dev/zero: it is not a regular file"), std::string::npos) << r.output;
   std::string deep = "<robot name=\"r\">\n";
   for (int i = 0; i < 1000; ++i) deep += "<a>";
   // Each bad file, and what follows "<file>:" in its message.

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -320,10 +321,18 @@ std::optional<Vector3> UrdfTree::MidRangePosition(const std::string& link) const
 
 UrdfTree ReadUrdfTree(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in || fs::is_directory(path)) {
-    throw InputError("cannot read the URDF file " + path + ": " +
-                     (fs::is_directory(path) ? std::string("it is a folder") : std::strerror(errno)) +
+  std::error_code ec;
+  const char* not_a_file = fs::is_directory(path, ec) ? "it is a folder"
+                           : in && !fs::is_regular_file(path, ec) ? "it is not a regular file"
+                                                                   : nullptr;
+  if (!in || not_a_file) {
+    throw InputError("cannot read the URDF file " + path + ": " + (not_a_file ? not_a_file : std::strerror(errno)) +
                      "; give the path of the hand's .urdf file");
+  }
+  constexpr std::uintmax_t kMaxBytes = std::uintmax_t{64} << 20;
+  const std::uintmax_t bytes = fs::file_size(path, ec);
+  if (!ec && bytes > kMaxBytes) {
+    throw InputError("the URDF file " + path + " is larger than 64 MiB; a hand's URDF is a few hundred KiB at most");
   }
   std::ostringstream text;
   text << in.rdbuf();
