@@ -466,6 +466,8 @@ int RunNewUrdfHand(const std::string& name, const std::string& urdf, const std::
          << "# Written by `dexplan new-plugin robot " << name << " --urdf`; check it with\n"
          << "#   dexplan plan " << name << ".yaml --dry-run\n"
          << "# and adjust what the comments say: the object, where the hand is (base_pose), the fingertips.\n"
+         << "# The object is a guess from the tips' positions: when `dexplan plan` finds no plan, try a smaller one,\n"
+         << "# or move the hand (base_pose) so that the tips, and the thumb opposite the fingers, close around it.\n"
          << "# Every key: docs/task-files.md; the hands dexplan ships and their configs: configs/robots/README.md.\n"
          << "object:\n"
          << "  box: {size: [" << Num(side) << ", " << Num(side) << ", " << Num(side)
