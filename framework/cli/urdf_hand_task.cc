@@ -1,8 +1,7 @@
 #include "urdf_hand_task.h"
 
-#include <unistd.h>
-
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
