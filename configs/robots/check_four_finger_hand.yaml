@@ -8,8 +8,8 @@ urdf: four_finger_hand/four_finger_hand.urdf
 base_pose: [-0.1, 0, -0.14, 0, 0, 0, 1]
 scale: 1.0
 fingertips:
-  - {link: index_tip, point: [0, 0, 0.012], radius: 0.012, model: point}
-  - {link: middle_tip, point: [0, 0, 0.012], radius: 0.012, model: point}
-  - {link: ring_tip, point: [0, 0, 0.012], radius: 0.012, model: point}
-  - {link: thumb_tip, point: [0, 0, 0.012], radius: 0.012, model: patch}
+  - {link: index_tip, point: [0, 0, 0], radius: 0.012, model: point}
+  - {link: middle_tip, point: [0, 0, 0], radius: 0.012, model: point}
+  - {link: ring_tip, point: [0, 0, 0], radius: 0.012, model: point}
+  - {link: thumb_tip, point: [0, 0, 0], radius: 0.012, model: patch}
 reach_samples: 5000

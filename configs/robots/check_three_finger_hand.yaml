@@ -9,7 +9,7 @@ urdf: three_finger_hand/three_finger_hand.urdf
 base_pose: [0, 0, 0.17, 0, 0, 0, 1]
 scale: 1.0
 fingertips:
-  - {link: finger_0_tip, point: [0, 0, 0.01], radius: 0.01, model: point}
-  - {link: finger_1_tip, point: [0, 0, 0.01], radius: 0.01, model: point}
-  - {link: finger_2_tip, point: [0, 0, 0.01], radius: 0.01, model: patch}
+  - {link: finger_0_tip, point: [0, 0, 0], radius: 0.01, model: point}
+  - {link: finger_1_tip, point: [0, 0, 0], radius: 0.01, model: point}
+  - {link: finger_2_tip, point: [0, 0, 0], radius: 0.01, model: patch}
 reach_samples: 5000

@@ -353,7 +353,10 @@ UrdfTree ReadUrdfTree(const std::string& path) {
         if (c.name != "collision" || link.sphere_radius) continue;
         const Element* geometry = c.Child("geometry");
         const Element* sphere = geometry ? geometry->Child("sphere") : nullptr;
-        if (sphere) link.sphere_radius = Number(reader, sphere, "radius");
+        if (sphere) {
+          link.sphere_radius = Number(reader, sphere, "radius");
+          link.sphere_centre = Triple(reader, c.Child("origin"), "xyz", Vector3::Zero());
+        }
       }
       tree.links.push_back(std::move(link));
     } else if (e.name == "joint") {
@@ -411,11 +414,13 @@ int RunNewUrdfHand(const std::string& name, const std::string& urdf, const std::
   std::vector<Vector3> at;
   std::vector<double> radii;
   std::vector<bool> guessed;
+  std::vector<Vector3> centres;  // of the tip spheres, in their links' frames
   for (const std::string& tip : tips) {
     at.push_back(tree.MidRangePosition(tip).value_or(Vector3::Zero()));
     const auto link = std::find_if(tree.links.begin(), tree.links.end(), [&](const auto& l) { return l.name == tip; });
     guessed.push_back(!link->sphere_radius);
     radii.push_back(link->sphere_radius.value_or(kDefaultRadius));
+    centres.push_back(link->sphere_centre);
   }
   Vector3 centre = Vector3::Zero();
   for (const Vector3& p : at) centre += p / static_cast<double>(at.size());
@@ -437,15 +442,16 @@ int RunNewUrdfHand(const std::string& name, const std::string& urdf, const std::
         << "    base_pose: [" << Num(base.x()) << ", " << Num(base.y()) << ", " << Num(base.z()) << ", 0, 0, 0, 1]\n"
         << "    scale: " << Num(kScale) << "   # task units per URDF metre: this task is in centimetres\n"
         << "    # One entry per finger: the URDF's leaf links. Keep the fingers' tips, remove other leaves (a sensor or\n"
-        << "    # a camera link). point: the point of the tip that touches, in the link's frame (URDF metres); [0, 0,\n"
-        << "    # radius] is the end of a tip sphere centred on the link's origin with the finger along the link's +z:\n"
-        << "    # change it if your tip link points another way. radius: the tip's radius (m), read from its collision\n"
-        << "    # sphere where it has one. model: point, or patch (3 points on the radius). rest: the finger's joints\n"
+        << "    # a camera link). Each tip is a sphere that may touch with any point of its surface (touch: sphere,\n"
+        << "    # the default; touch: end touches with `point` only). point: the sphere's centre in the link's frame\n"
+        << "    # (URDF metres), and radius its radius, both read from the link's collision sphere where it has one.\n"
+        << "    # model: point, or patch (3 points on the radius). rest: the finger's joints\n"
         << "    # when it touches nothing, in chain order (default: 0 clamped into the limits); it must be clear of the\n"
         << "    # object and the environment.\n"
         << "    fingertips:\n";
   for (std::size_t i = 0; i < tips.size(); ++i) {
-    robot << "      - {link: " << tips[i] << ", point: [0, 0, " << Num(radii[i]) << "], radius: " << Num(radii[i])
+    robot << "      - {link: " << tips[i] << ", point: [" << Num(centres[i].x()) << ", " << Num(centres[i].y()) << ", "
+          << Num(centres[i].z()) << "], radius: " << Num(radii[i])
           << ", model: point}" << (guessed[i] ? "   # no collision sphere: the radius is a guess" : "") << "\n";
   }
   robot << "    # joint_values: [{joint: some_joint, value: 0.0}]   # joints no finger moves (default: 0 in the limits)\n";

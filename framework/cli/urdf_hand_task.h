@@ -19,6 +19,7 @@ struct UrdfTree {
     std::string name;
     int line = 0;
     std::optional<double> sphere_radius;  ///< of its first <collision> sphere, if any
+    Vector3 sphere_centre = Vector3::Zero();  ///< that sphere's origin in the link's frame
   };
   struct Joint {
     std::string name, type, parent, child;

@@ -187,7 +187,9 @@ class UrdfHand final : public dexplan::Robot {
     // The rest posture must be free of self-collision, or every check would fail: name the pair to allow.
     const auto rest = collision_.SelfCollision(collision_.Place(kinematics_, kinematics_.ModelValues(kinematics_.Rest())));
     if (rest) {
-      throw ConfigError(config.At("allowed_collisions").location(),
+      // At the fingertips when allowed_collisions is not written in the file (a default has no line).
+      const dexplan::SourceLocation& given = config.At("allowed_collisions").location();
+      throw ConfigError(given.line > 0 ? given : config.At("fingertips").location(),
                         "links '" + m.links[static_cast<std::size_t>(rest->first)].name + "' and '" +
                             m.links[static_cast<std::size_t>(rest->second)].name + "' of " + m.file +
                             " collide at the rest joints; add {a: " + m.links[static_cast<std::size_t>(rest->first)].name +
