@@ -16,7 +16,7 @@ robot:
   plugin: urdf_hand
   config:
     urdf: robots/three_finger_hand/three_finger_hand.urdf
-    base_pose: [-10, 0, 20, 0, 0, 0, 1]     # the palm's top face 20 cm above the table; its z points up
+    base_pose: [-10, 0, 18, 0, 0, 1, 0]     # the palm's top face 20 cm above the table; its z points up
     scale: 100
     fingertips:    # touch: sphere (the default): any point of the 1 cm tip sphere touches; point is its centre
       # rest: a finger touching nothing curls up, its tip 15 cm below the palm, clear of the table

@@ -7,3 +7,5 @@ tasks:
   - name: four_finger_hand_cube_so3
     task: ../four_finger_hand_cube.yaml
     random: {orientations: so3}
+  - task: ../three_finger_hand_pivot.yaml
+  - task: ../three_finger_hand_slide_pick.yaml

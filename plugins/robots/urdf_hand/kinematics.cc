@@ -15,7 +15,6 @@ namespace urdf_hand {
 namespace {
 
 using dexplan::ConfigError;
-constexpr int kMaxChainJoints = 16;
 
 double SampleLower(double lo) { return std::isfinite(lo) ? lo : -M_PI; }
 double SampleUpper(double hi) { return std::isfinite(hi) ? hi : M_PI; }
@@ -169,6 +168,14 @@ Kinematics::Kinematics(Model model, std::vector<FingertipSpec> tips, const std::
       Step s;
       s.joint = j;
       s.constant = fixed_[j];
+      s.type = joint.type;
+      s.r = joint.origin.linear();
+      s.t = joint.origin.translation();
+      s.axis = joint.axis;
+      Eigen::Matrix3d k;
+      k << 0, -joint.axis.z(), joint.axis.y(), joint.axis.z(), 0, -joint.axis.x(), -joint.axis.y(), joint.axis.x(), 0;
+      s.rk = s.r * k;
+      s.rk2 = s.r * k * k;
       const auto own = std::find(finger.joints.begin(), finger.joints.end(), j);
       if (own != finger.joints.end()) {
         s.dof = static_cast<int>(own - finger.joints.begin());
@@ -262,29 +269,45 @@ VectorX Kinematics::Rest() const {
   return q;
 }
 
-Vector3 Kinematics::Tip(int f, const VectorX& q, Jacobian* jacobian) const {
+Vector3 Kinematics::Tip(int f, const Eigen::Ref<const VectorX>& q, Jacobian* jacobian) const {
   const auto& steps = steps_[static_cast<std::size_t>(f)];
   const Finger& finger = fingers_[static_cast<std::size_t>(f)];
-  Transform t = Transform::Identity();
+  // The frame down the chain as a rotation and a translation (cheaper than 4 x 4 products), each joint's motion
+  // from its precomputed parts (Step).
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  Vector3 position = Vector3::Zero();
   // Each moving joint's world axis and origin, for the Jacobian.
   Eigen::Matrix<double, 3, kMaxChainJoints> axes, origins;
   int contributions[kMaxChainJoints];
   double factors[kMaxChainJoints];
   int n = 0;
   for (const Step& s : steps) {
-    const Joint& joint = model_.joints[static_cast<std::size_t>(s.joint)];
     const double value = s.dof >= 0 ? s.factor * q[s.dof] + s.constant : s.constant;
+    position += rotation * s.t;
     if (jacobian != nullptr && s.dof >= 0) {
-      const Transform at = t * joint.origin;
-      axes.col(n) = at.linear() * joint.axis;
-      origins.col(n) = at.translation();
-      contributions[n] = joint.type == Joint::Type::kPrismatic ? -(s.dof + 1) : s.dof + 1;
+      axes.col(n) = rotation * (s.r * s.axis);
+      origins.col(n) = position;
+      contributions[n] = s.type == Joint::Type::kPrismatic ? -(s.dof + 1) : s.dof + 1;
       factors[n] = s.factor;
       ++n;
     }
-    t = t * joint.Motion(value);
+    switch (s.type) {
+      case Joint::Type::kRevolute:
+      case Joint::Type::kContinuous: {
+        const double sine = std::sin(value), versine = 1.0 - std::cos(value);
+        rotation = rotation * (s.r + sine * s.rk + versine * s.rk2);
+        break;
+      }
+      case Joint::Type::kPrismatic:
+        position += rotation * (s.r * (value * s.axis));
+        rotation = rotation * s.r;
+        break;
+      case Joint::Type::kFixed:
+        rotation = rotation * s.r;
+        break;
+    }
   }
-  const Vector3 p = t * finger.point;
+  const Vector3 p = position + rotation * finger.point;
   if (jacobian != nullptr) {
     jacobian->setZero(3, finger.size());
     for (int k = 0; k < n; ++k) {
@@ -332,7 +355,7 @@ bool Kinematics::WithinLimits(int f, const VectorX& q) const {
 std::optional<VectorX> Kinematics::SolveDls(int f, const Vector3& target, const VectorX& seed,
                                             const IkOptions& options, VectorX* end, double* residual) const {
   const Finger& finger = fingers_[static_cast<std::size_t>(f)];
-  VectorX q = seed.cwiseMax(finger.lower).cwiseMin(finger.upper);
+  FingerJoints q = seed.cwiseMax(finger.lower).cwiseMin(finger.upper);
   Jacobian j;
   Vector3 p = Tip(f, q, &j);
   double error = (target - p).norm();
@@ -348,10 +371,10 @@ std::optional<VectorX> Kinematics::SolveDls(int f, const Vector3& target, const 
     const Vector3 e = target - p;
     // Joints at a limit that the step would push further out are held (their columns dropped).
     Jacobian active = j;
-    VectorX step;
+    FingerJoints step;
     for (int pass = 0; pass < 2; ++pass) {
       const Eigen::Matrix3d a = active * active.transpose() + lambda * lambda * Eigen::Matrix3d::Identity();
-      step = active.transpose() * a.ldlt().solve(e);
+      step = active.transpose() * (a.inverse() * e);  // a is 3 x 3 symmetric positive definite
       bool dropped = false;
       for (Eigen::Index k = 0; k < n; ++k) {
         const bool at_lower = q[k] <= finger.lower[k] && step[k] < 0;
@@ -363,7 +386,7 @@ std::optional<VectorX> Kinematics::SolveDls(int f, const Vector3& target, const 
       }
       if (!dropped) break;
     }
-    VectorX trial = (q + step).cwiseMax(finger.lower).cwiseMin(finger.upper);
+    const FingerJoints trial = (q + step).cwiseMax(finger.lower).cwiseMin(finger.upper);
     Jacobian jt;
     const Vector3 pt = Tip(f, trial, &jt);
     const double et = (target - pt).norm();
@@ -380,7 +403,7 @@ std::optional<VectorX> Kinematics::SolveDls(int f, const Vector3& target, const 
   }
   if (end != nullptr) *end = q;
   if (residual != nullptr) *residual = error;
-  if (error <= options.tolerance) return q;
+  if (error <= options.tolerance) return VectorX(q);
   return std::nullopt;
 }
 
@@ -442,17 +465,12 @@ std::optional<VectorX> Kinematics::SolveCeres(int f, const Vector3& target, cons
   return std::nullopt;
 }
 
-std::optional<VectorX> Kinematics::Solve(int f, const Vector3& target, const VectorX* seed,
-                                         const IkOptions& options) const {
+std::vector<int> Kinematics::NearestSamples(int f, const Vector3& target, int k) const {
   const Finger& finger = fingers_[static_cast<std::size_t>(f)];
-  if (!target.allFinite() || !finger.reach.MayReach(target)) return std::nullopt;
-  // Seeds: the given one, the sampled configurations whose tips are nearest the target, rest.
-  std::vector<const VectorX*> seeds;
-  if (seed != nullptr && seed->size() == finger.size()) seeds.push_back(seed);
-  const int k_nearest = std::min<int>(options.seeds, static_cast<int>(finger.seed_points.size()));
+  const int k_nearest = std::min<int>(k, static_cast<int>(finger.seed_points.size()));
   std::vector<std::pair<double, int>> best;
   best.reserve(static_cast<std::size_t>(k_nearest) + 1);
-  for (std::size_t i = 0; i < finger.seed_points.size(); ++i) {
+  for (std::size_t i = 0; i < finger.seed_points.size() && k_nearest > 0; ++i) {
     const double d = (finger.seed_points[i] - target).squaredNorm();
     if (static_cast<int>(best.size()) < k_nearest || d < best.back().first) {
       best.emplace_back(d, static_cast<int>(i));
@@ -460,7 +478,40 @@ std::optional<VectorX> Kinematics::Solve(int f, const Vector3& target, const Vec
       if (static_cast<int>(best.size()) > k_nearest) best.pop_back();
     }
   }
-  for (const auto& b : best) seeds.push_back(&finger.seed_joints[static_cast<std::size_t>(b.second)]);
+  std::vector<int> indices;
+  for (const auto& b : best) indices.push_back(b.second);
+  return indices;
+}
+
+std::vector<VectorX> Kinematics::Solutions(int f, const Vector3& target, const VectorX* seed, int most,
+                                           const IkOptions& options) const {
+  std::vector<VectorX> found;
+  const Finger& finger = fingers_[static_cast<std::size_t>(f)];
+  if (most <= 0 || !target.allFinite() || !finger.reach.MayReach(target)) return found;
+  auto add = [&](const std::optional<VectorX>& q) {
+    if (!q) return;
+    for (const VectorX& other : found) {
+      if ((other - *q).norm() <= 1e-3) return;
+    }
+    found.push_back(*q);
+  };
+  if (seed != nullptr && seed->size() == finger.size()) add(SolveDls(f, target, *seed, options));
+  for (const int i : NearestSamples(f, target, std::max(options.seeds, 2 * most))) {
+    if (static_cast<int>(found.size()) >= most) break;
+    add(SolveDls(f, target, finger.seed_joints[static_cast<std::size_t>(i)], options));
+  }
+  if (found.empty()) add(Solve(f, target, seed, options));  // Ceres where damped least squares did not converge
+  return found;
+}
+
+std::optional<VectorX> Kinematics::Solve(int f, const Vector3& target, const VectorX* seed,
+                                         const IkOptions& options) const {
+  const Finger& finger = fingers_[static_cast<std::size_t>(f)];
+  if (!target.allFinite() || !finger.reach.MayReach(target)) return std::nullopt;
+  // Seeds: the given one, the sampled configurations whose tips are nearest the target, rest.
+  std::vector<const VectorX*> seeds;
+  if (seed != nullptr && seed->size() == finger.size()) seeds.push_back(seed);
+  for (const int i : NearestSamples(f, target, options.seeds)) seeds.push_back(&finger.seed_joints[static_cast<std::size_t>(i)]);
   seeds.push_back(&finger.rest);
   if (!options.use_dls) {
     if (options.use_ceres) {

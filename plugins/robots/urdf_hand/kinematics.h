@@ -20,7 +20,11 @@
 namespace urdf_hand {
 
 using VectorX = Eigen::VectorXd;
-using Jacobian = Eigen::Matrix<double, 3, Eigen::Dynamic>;
+/// The most moving joints a finger's chain may have (a config error beyond).
+constexpr int kMaxChainJoints = 16;
+/// One finger's position Jacobian and joints, sized at run time but stored inline (no allocation in IK).
+using Jacobian = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxChainJoints>;
+using FingerJoints = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxChainJoints, 1>;
 
 struct FingertipSpec {
   std::string link;
@@ -98,7 +102,7 @@ class Kinematics {
   VectorX Rest() const;
 
   /// The tip point of finger f for its joints q, root frame; with its position Jacobian (3 x q.size()) when asked.
-  Vector3 Tip(int f, const VectorX& q, Jacobian* jacobian = nullptr) const;
+  Vector3 Tip(int f, const Eigen::Ref<const VectorX>& q, Jacobian* jacobian = nullptr) const;
   /// Every model joint's value for the hand's joints (fixed values, the fingers' joints, mimic joints).
   VectorX ModelValues(const VectorX& hand_joints) const;
   /// Every link's frame in the root frame, for model joint values.
@@ -108,6 +112,11 @@ class Kinematics {
   /// nearest sampled configurations, then rest; nothing when none converges. Deterministic.
   std::optional<VectorX> Solve(int f, const Vector3& target, const VectorX* seed = nullptr,
                                const IkOptions& options = {}) const;
+  /// Up to `most` different solutions (within limits, more than 1e-3 apart in joint space) putting finger f's tip
+  /// at `target`: from `seed` when given, then from each of the nearest sampled configurations. For callers that
+  /// need a solution meeting further conditions (clear of collisions) when the first does not. Deterministic.
+  std::vector<VectorX> Solutions(int f, const Vector3& target, const VectorX* seed, int most,
+                                 const IkOptions& options = {}) const;
   /// One damped-least-squares run from `seed` (clamped into the limits); `end`, when given, receives the joints
   /// it ended at and `residual` their distance to the target, converged or not.
   std::optional<VectorX> SolveDls(int f, const Vector3& target, const VectorX& seed, const IkOptions& options,
@@ -124,7 +133,16 @@ class Kinematics {
     int dof = -1;         ///< index into the finger's joints, or -1
     double factor = 1.0;  ///< d value / d q[dof] (a mimic's multiplier)
     double constant = 0.0;
+    // The joint's motion, precomputed: origin rotation r and translation t; for a revolute joint about unit
+    // axis a (K = [a]x), r * rot(a, v) = r + sin(v) rk + (1 - cos(v)) rk2 with rk = r K, rk2 = r K^2.
+    Joint::Type type = Joint::Type::kFixed;
+    Eigen::Matrix3d r = Eigen::Matrix3d::Identity(), rk = Eigen::Matrix3d::Zero(), rk2 = Eigen::Matrix3d::Zero();
+    Vector3 t = Vector3::Zero();
+    Vector3 axis = Vector3::UnitX();
   };
+
+  /// Indices of the k sampled configurations of finger f whose tips are nearest `target`, nearest first.
+  std::vector<int> NearestSamples(int f, const Vector3& target, int k) const;
 
   Model model_;
   std::vector<Finger> fingers_;

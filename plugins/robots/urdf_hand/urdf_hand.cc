@@ -23,9 +23,12 @@
 // holding (straight line, else OMPL RRTConnect + simplification, relocation.h) and approaches along the new normal.
 // The joint export pushes contacts in by contact_force / contact_stiffness (equation 7).
 #include <algorithm>
+#include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -60,6 +63,29 @@ std::uint32_t Mix(std::uint32_t h, double v) {
   h ^= static_cast<std::uint32_t>(bits ^ (bits >> 32)) + 0x9e3779b9u + (h << 6) + (h >> 2);
   return h;
 }
+
+// Each thread's most recent unseeded inverse kinematics results, so that the IsReachable, InCollision and
+// InverseKinematics calls the search makes on one set of contacts (and ReachableSurfacePoints on one pose) solve
+// each finger once. Keys are exact (the configured instance, the finger, the target's bits) and Solve is
+// deterministic, so the cache changes no result; it is per thread, so it needs no lock.
+struct IkCache {
+  struct Entry {
+    std::uint64_t owner = 0;  // 0: empty
+    int finger = -1;
+    Vector3 target = Vector3::Zero();
+    std::optional<VectorX> joints;
+  };
+  static constexpr std::size_t kSlots = 2048;
+  std::array<Entry, kSlots> slots;
+};
+
+std::uint64_t NextInstanceId() {
+  static std::atomic<std::uint64_t> next{1};
+  return next.fetch_add(1);
+}
+
+// Inverse kinematics solutions tried for a lift-off or approach point before it counts as colliding.
+constexpr int kOffContactSolutions = 4;
 
 class UrdfHand final : public dexplan::Robot {
  protected:
@@ -161,6 +187,7 @@ class UrdfHand final : public dexplan::Robot {
     }
     kinematics_ = urdf_hand::Kinematics(std::move(model), std::move(tips), values, config.location(),
                                         static_cast<int>(config.GetInt("reach_samples")));
+    instance_ = NextInstanceId();  // results cached for an earlier configuration are not this one's
     const urdf_hand::Model& m = kinematics_.model();
     std::vector<std::pair<int, int>> allowed;
     for (const auto& entry : config.At("allowed_collisions").AsList()) {
@@ -304,7 +331,7 @@ class UrdfHand final : public dexplan::Robot {
                                             const std::vector<ContactPoint>& surface_points) const override {
     std::vector<int> reachable;
     for (std::size_t i = 0; i < surface_points.size(); ++i) {
-      if (kinematics_.Solve(finger, RootOfWorld(TargetOf(finger, object_pose, surface_points[i])))) {
+      if (SolveCached(finger, RootOfWorld(TargetOf(finger, object_pose, surface_points[i])))) {
         reachable.push_back(static_cast<int>(i));
       }
     }
@@ -333,21 +360,6 @@ class UrdfHand final : public dexplan::Robot {
       const auto& finger = kinematics_.finger(f);
       const std::string who = "finger " + std::to_string(f) + " (" + finger.tip_name + ")";
       const VectorX start = q.segment(finger.offset, finger.size());
-      // The contacts' lift-off and approach points, and their joints.
-      VectorX lift = start, approach = finger.rest, goal = finger.rest;
-      if (before) {
-        const auto s = OffContact(f, pose, *before, start);
-        if (!s) return dexplan::RelocationPath::NoPath(who + ": no lift-off point along the normal is within reach");
-        lift = *s;
-      }
-      if (after) {
-        const auto g = kinematics_.Solve(f, RootOfWorld(TargetOf(f, pose, *after)), &start);
-        if (!g) return dexplan::RelocationPath::NoPath(who + ": the new contact is out of reach");
-        goal = *g;
-        const auto a = OffContact(f, pose, *after, goal);
-        if (!a) return dexplan::RelocationPath::NoPath(who + ": no approach point along the normal is within reach");
-        approach = *a;
-      }
       // Every sample: within limits, no link in collision; the tip may touch the object only while lifting off
       // and approaching (it moves along the normal there).
       in_contact[fi] = false;
@@ -360,15 +372,35 @@ class UrdfHand final : public dexplan::Robot {
           return true;
         };
       };
-      const auto near_object = valid_with(false);
-      const auto travelling = valid_with(true);
-      std::vector<VectorX> waypoints;
-      if (before) {
-        if (!urdf_hand::SegmentValid(start, lift, resolution_, near_object)) {
-          return dexplan::RelocationPath::NoPath(who + ": lifting off along the normal collides");
-        }
-        waypoints.push_back(lift);
+      const std::function<bool(const VectorX&)> near_object = valid_with(false);
+      const std::function<bool(const VectorX&)> travelling = valid_with(true);
+      // The joints at the new contact: the solution the search's collision check used (unseeded), else one near
+      // the current joints.
+      VectorX goal = finger.rest;
+      if (after) {
+        const Vector3 target = RootOfWorld(TargetOf(f, pose, *after));
+        auto g = SolveCached(f, target);
+        if (!g) g = kinematics_.Solve(f, target, &start);
+        if (!g) return dexplan::RelocationPath::NoPath(who + ": the new contact is out of reach");
+        goal = *g;
       }
+      // The lift-off and approach points: off each contact along its normal, clear of everything, with a clear
+      // straight move to or from the contact.
+      VectorX lift = start, approach = finger.rest;
+      if (before) {
+        std::string why;
+        const auto s = OffContact(f, pose, *before, start, travelling, near_object, &why);
+        if (!s) return dexplan::RelocationPath::NoPath(who + ": lifting off along the normal: " + why);
+        lift = *s;
+      }
+      if (after) {
+        std::string why;
+        const auto a = OffContact(f, pose, *after, goal, travelling, near_object, &why);
+        if (!a) return dexplan::RelocationPath::NoPath(who + ": approaching along the normal: " + why);
+        approach = *a;
+      }
+      std::vector<VectorX> waypoints;
+      if (before) waypoints.push_back(lift);
       std::uint32_t seed = 17u + static_cast<std::uint32_t>(f);
       for (Eigen::Index k = 0; k < lift.size(); ++k) seed = Mix(Mix(seed, lift[k]), approach[k]);
       const urdf_hand::JointPath travel = urdf_hand::PlanJointPath(finger.lower, finger.upper, lift, approach,
@@ -378,12 +410,7 @@ class UrdfHand final : public dexplan::Robot {
         return dexplan::RelocationPath::NoPath(who + ": " + travel.failure);
       }
       waypoints.insert(waypoints.end(), travel.waypoints.begin(), travel.waypoints.end());
-      if (after) {
-        if (!urdf_hand::SegmentValid(approach, goal, resolution_, near_object)) {
-          return dexplan::RelocationPath::NoPath(who + ": approaching along the normal collides");
-        }
-        waypoints.push_back(goal);
-      }
+      if (after) waypoints.push_back(goal);
       for (const VectorX& w : waypoints) {
         q.segment(finger.offset, finger.size()) = w;
         result.joint_waypoints.push_back(q);
@@ -413,6 +440,25 @@ class UrdfHand final : public dexplan::Robot {
     return WorldOfRoot(kinematics_.Tip(f, hand_joints.segment(finger.offset, finger.size())));
   }
 
+  // kinematics_.Solve(f, target) without a seed, through this thread's cache.
+  std::optional<VectorX> SolveCached(int f, const Vector3& target) const {
+    thread_local IkCache cache;
+    std::uint64_t h = instance_ * 0x9e3779b97f4a7c15ull + static_cast<std::uint64_t>(f);
+    for (int k = 0; k < 3; ++k) {
+      std::uint64_t bits = 0;
+      std::memcpy(&bits, &target[k], sizeof(bits));
+      h = (h ^ bits) * 0x100000001b3ull;
+      h ^= h >> 29;
+    }
+    IkCache::Entry& e = cache.slots[h % IkCache::kSlots];
+    if (e.owner == instance_ && e.finger == f && e.target == target) return e.joints;
+    e.joints = kinematics_.Solve(f, target);
+    e.owner = instance_;
+    e.finger = f;
+    e.target = target;
+    return e.joints;
+  }
+
   // Finger f's reference point for holding contact c (object frame) at object_pose, world frame: the contact
   // moved out by the finger's standoff along the outward normal (the normal points into the object).
   Vector3 TargetOf(int f, const Pose& object_pose, const ContactPoint& c) const {
@@ -421,19 +467,29 @@ class UrdfHand final : public dexplan::Robot {
 
   // Finger f's joints off contact c along its outward normal, by relocation_lift or, where that is out of reach,
   // by a half or a quarter of it, but always far enough that the travelling tip's sphere is clear of the surface
-  // (a quarter of the radius beyond touching); seeded from `near`.
-  std::optional<VectorX> OffContact(int f, const Pose& object_pose, const ContactPoint& c, const VectorX& near) const {
+  // (a quarter of the radius beyond touching): the first of a few inverse kinematics solutions (from `at`, the
+  // joints at the contact, then from sampled ones) that is `clear` and joined to `at` by a straight joint-space
+  // move that is `near_clear`. Nothing, with `why`, when none is.
+  std::optional<VectorX> OffContact(int f, const Pose& object_pose, const ContactPoint& c, const VectorX& at,
+                                    const std::function<bool(const VectorX&)>& clear,
+                                    const std::function<bool(const VectorX&)>& near_clear, std::string* why) const {
     const Vector3 p = TargetOf(f, object_pose, c);
     const Vector3 out = -object_pose.RotateVector(c.normal);
     const double r = scale_ * kinematics_.finger(f).radius;
     const double least = std::max(0.25 * r, 1.25 * r - standoff_[static_cast<std::size_t>(f)]);
     double previous = -1;
+    bool reached = false;
     for (const double fraction : {1.0, 0.5, 0.25}) {
       const double d = std::max(least, fraction * lift_);
       if (d == previous) continue;
       previous = d;
-      if (auto q = kinematics_.Solve(f, RootOfWorld(p + d * out), &near)) return q;
+      for (const VectorX& q : kinematics_.Solutions(f, RootOfWorld(p + d * out), &at, kOffContactSolutions)) {
+        reached = true;
+        if (clear(q) && urdf_hand::SegmentValid(q, at, resolution_, near_clear)) return q;
+      }
     }
+    *why = reached ? "every point within reach collides, or its straight move to the contact does"
+                   : "no point along the normal is within reach";
     return std::nullopt;
   }
 
@@ -445,8 +501,9 @@ class UrdfHand final : public dexplan::Robot {
       const auto& finger = kinematics_.finger(static_cast<int>(f));
       VectorX s;
       if (seed != nullptr) s = seed->segment(finger.offset, finger.size());
-      const auto qf = kinematics_.Solve(static_cast<int>(f), RootOfWorld(TargetOf(static_cast<int>(f), object_pose, *contacts.fingers[f])),
-                                        seed != nullptr ? &s : nullptr);
+      const Vector3 target = RootOfWorld(TargetOf(static_cast<int>(f), object_pose, *contacts.fingers[f]));
+      const auto qf = seed != nullptr ? kinematics_.Solve(static_cast<int>(f), target, &s)
+                                      : SolveCached(static_cast<int>(f), target);
       if (!qf) return std::nullopt;
       q.segment(finger.offset, finger.size()) = *qf;
     }
@@ -483,6 +540,7 @@ class UrdfHand final : public dexplan::Robot {
   urdf_hand::Kinematics kinematics_;
   urdf_hand::HandCollision collision_;
   std::vector<int> tip_links_;
+  std::uint64_t instance_ = 0;     ///< this configuration's id, for the IK cache
   std::vector<double> standoff_;  ///< per finger, task units: the radius for touch: sphere, else 0
   Pose base_;
   Pose base_inverse_;

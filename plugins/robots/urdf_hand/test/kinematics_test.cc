@@ -97,6 +97,30 @@ TEST(UrdfKinematics, JacobianMatchesFiniteDifferences) {
   }
 }
 
+// A redundant finger (the index has more joints than the 3 of a position) has many solutions: Solutions gives
+// several, distinct, each within limits and on the target, the seeded one first; none for a target out of reach.
+TEST(UrdfKinematics, SolutionsAreDistinctAndOnTheTarget) {
+  const Kinematics k = Hand({}, 20000);
+  dexplan::Rng rng(5);
+  int several = 0;
+  for (int t = 0; t < 50; ++t) {
+    const VectorX seed = RandomJoints(k.finger(0), rng);
+    const Vector3 target = k.Tip(0, seed);
+    const std::vector<VectorX> all = k.Solutions(0, target, &seed, 4);
+    ASSERT_FALSE(all.empty());
+    EXPECT_LE(all.size(), 4u);
+    EXPECT_LT((all.front() - seed).norm(), 1e-3);  // from the seed, which is a solution itself
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      EXPECT_TRUE(k.WithinLimits(0, all[i]));
+      EXPECT_LT((k.Tip(0, all[i]) - target).norm(), 1e-9);
+      for (std::size_t j = 0; j < i; ++j) EXPECT_GT((all[i] - all[j]).norm(), 1e-3);
+    }
+    several += all.size() > 1 ? 1 : 0;
+  }
+  EXPECT_GE(several, 25);
+  EXPECT_TRUE(k.Solutions(0, Vector3(1, 0, 0), nullptr, 4).empty());
+}
+
 TEST(UrdfKinematics, InverseKinematicsFindsReachableTargetsWithinLimits) {
   const Kinematics k = Hand({}, 20000);
   dexplan::Rng rng(11);
