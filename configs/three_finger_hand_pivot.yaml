@@ -19,10 +19,10 @@ robot:
     base_pose: [-10, 0, 18, 0, 0, 1, 0]     # the palm's top face 20 cm above the table; its z points up
     scale: 100
     fingertips:    # touch: sphere (the default): any point of the 1 cm tip sphere touches; point is its centre
-      # rest: a finger touching nothing curls up, its tip 15 cm below the palm, clear of the table
-      - {link: finger_0_tip, radius: 0.01, model: patch, rest: [0, -0.3, 1.2]}
-      - {link: finger_1_tip, radius: 0.01, model: patch, rest: [0, -0.3, 1.2]}
-      - {link: finger_2_tip, radius: 0.01, model: patch, rest: [0, -0.3, 1.2]}
+      # rest: a finger touching nothing opens outwards, its tip 7.4 cm out from the palm's axis and 14.9 cm below it
+      - {link: finger_0_tip, radius: 0.01, model: patch, rest: [0, -0.8, 1.2]}
+      - {link: finger_1_tip, radius: 0.01, model: patch, rest: [0, -0.8, 1.2]}
+      - {link: finger_2_tip, radius: 0.01, model: patch, rest: [0, -0.8, 1.2]}
 mechanics: {plugin: quasistatic}
 task: {plugin: extrinsic_dexterity}
 start: [-4, 0, 1.2, 0, 0, 0, 1]                       # lying flat, its +x end face on the wall

@@ -340,6 +340,37 @@ class UrdfHand final : public dexplan::Robot {
 
   dexplan::RelocationPath DoPlanRelocation(const dexplan::RelocationRequest& request, const dexplan::WorldView& world,
                                            const dexplan::Deadline& deadline) const override {
+    return PlanInSomeOrder(request, world, deadline);
+  }
+  // Fingers placed from rest first (nothing lifts before they hold), the others in finger order; where that has
+  // no path (a finger's new contact in the way of a finger still at its old one, say), the others in the reverse
+  // order (the search checks that the fingers that stay, with the placed ones, hold the object while all the
+  // others are off, so their order is free), then the placed fingers last (accepted only when the fingers that
+  // stay hold the object alone). The first order's failure is the one reported.
+  dexplan::RelocationPath PlanInSomeOrder(const dexplan::RelocationRequest& request, const dexplan::WorldView& world,
+                                         const dexplan::Deadline& deadline) const {
+    const std::vector<int> placed_first = dexplan::RelocationOrder(request);
+    std::vector<int> reversed = placed_first;
+    const auto placed = [&](int f) {
+      const auto fi = static_cast<std::size_t>(f);
+      return !request.from.fingers[fi].has_value() && request.to.fingers[fi].has_value();
+    };
+    std::reverse(std::find_if_not(reversed.begin(), reversed.end(), placed), reversed.end());
+    dexplan::RelocationPath first = Relocate(request, world, deadline, placed_first);
+    std::vector<std::vector<int>> tried = {placed_first};
+    for (const std::vector<int>& order : {reversed, dexplan::RelocationOrder(request, false)}) {
+      if (first.status != dexplan::RelocationStatus::kNoPath) return first;
+      if (std::find(tried.begin(), tried.end(), order) != tried.end()) continue;
+      tried.push_back(order);
+      dexplan::RelocationPath other = Relocate(request, world, deadline, order);
+      if (other.status != dexplan::RelocationStatus::kNoPath) return other;
+    }
+    return first;
+  }
+
+  // The relocation with the fingers moving one after another in `order`.
+  dexplan::RelocationPath Relocate(const dexplan::RelocationRequest& request, const dexplan::WorldView& world,
+                                   const dexplan::Deadline& deadline, const std::vector<int>& order) const {
     if (deadline.Expired()) return dexplan::RelocationPath::DeadlinePassed();
     const int n = kinematics_.NumFingers();
     const Pose& pose = request.object_pose;
@@ -350,7 +381,6 @@ class UrdfHand final : public dexplan::Robot {
     for (int f = 0; f < n; ++f) in_contact[static_cast<std::size_t>(f)] = request.from.fingers[static_cast<std::size_t>(f)].has_value();
     dexplan::RelocationPath result;
     result.fingertip_waypoints.assign(static_cast<std::size_t>(n), {});
-    const std::vector<int> order = dexplan::RelocationOrder(request);
     for (const int f : order) {
       if (f < 0 || f >= n) continue;
       const auto fi = static_cast<std::size_t>(f);
@@ -440,7 +470,17 @@ class UrdfHand final : public dexplan::Robot {
     return WorldOfRoot(kinematics_.Tip(f, hand_joints.segment(finger.offset, finger.size())));
   }
 
-  // kinematics_.Solve(f, target) without a seed, through this thread's cache.
+  // The inverse kinematics of the search's checks (ReachableSurfacePoints, IsReachable, InCollision,
+  // InverseKinematics, all alike, so that they agree): damped least squares from the nearest sampled
+  // configurations, without Ceres, which finds next to nothing more on targets in reach (dexplan_urdf_hand_bench:
+  // both 100 %) but costs 20 times as much on the near misses, and these calls are mostly near misses.
+  static urdf_hand::IkOptions SearchIk() {
+    urdf_hand::IkOptions options;
+    options.use_ceres = false;
+    return options;
+  }
+
+  // kinematics_.Solve(f, target, nullptr, SearchIk()) through this thread's cache.
   std::optional<VectorX> SolveCached(int f, const Vector3& target) const {
     thread_local IkCache cache;
     std::uint64_t h = instance_ * 0x9e3779b97f4a7c15ull + static_cast<std::uint64_t>(f);
@@ -452,7 +492,7 @@ class UrdfHand final : public dexplan::Robot {
     }
     IkCache::Entry& e = cache.slots[h % IkCache::kSlots];
     if (e.owner == instance_ && e.finger == f && e.target == target) return e.joints;
-    e.joints = kinematics_.Solve(f, target);
+    e.joints = kinematics_.Solve(f, target, nullptr, SearchIk());
     e.owner = instance_;
     e.finger = f;
     e.target = target;
@@ -466,7 +506,7 @@ class UrdfHand final : public dexplan::Robot {
   }
 
   // Finger f's joints off contact c along its outward normal, by relocation_lift or, where that is out of reach,
-  // by a half or a quarter of it, but always far enough that the travelling tip's sphere is clear of the surface
+  // by a half or a quarter of it or the least clearance, but always far enough that the travelling tip's sphere is clear of the surface
   // (a quarter of the radius beyond touching): the first of a few inverse kinematics solutions (from `at`, the
   // joints at the contact, then from sampled ones) that is `clear` and joined to `at` by a straight joint-space
   // move that is `near_clear`. Nothing, with `why`, when none is.
@@ -477,15 +517,22 @@ class UrdfHand final : public dexplan::Robot {
     const Vector3 out = -object_pose.RotateVector(c.normal);
     const double r = scale_ * kinematics_.finger(f).radius;
     const double least = std::max(0.25 * r, 1.25 * r - standoff_[static_cast<std::size_t>(f)]);
-    double previous = -1;
+    // Straight out along the normal first; where that leaves the finger's reach (a contact at the edge of it),
+    // out and back towards the palm, still away from the surface.
+    const Vector3 home = (base_.position - p).normalized();
     bool reached = false;
-    for (const double fraction : {1.0, 0.5, 0.25}) {
-      const double d = std::max(least, fraction * lift_);
-      if (d == previous) continue;
-      previous = d;
-      for (const VectorX& q : kinematics_.Solutions(f, RootOfWorld(p + d * out), &at, kOffContactSolutions)) {
-        reached = true;
-        if (clear(q) && urdf_hand::SegmentValid(q, at, resolution_, near_clear)) return q;
+    for (const double towards_palm : {0.0, 1.0, 2.5}) {
+      const Vector3 direction = (out + towards_palm * home).normalized();
+      if (!(direction.dot(out) > 0.2)) continue;
+      double previous = -1;
+      for (const double fraction : {1.0, 0.5, 0.25, 0.0}) {  // 0: the least clearance
+        const double d = std::max(least, fraction * lift_) / direction.dot(out);
+        if (d == previous) continue;
+        previous = d;
+        for (const VectorX& q : kinematics_.Solutions(f, RootOfWorld(p + d * direction), &at, kOffContactSolutions)) {
+          reached = true;
+          if (clear(q) && urdf_hand::SegmentValid(q, at, resolution_, near_clear)) return q;
+        }
       }
     }
     *why = reached ? "every point within reach collides, or its straight move to the contact does"
