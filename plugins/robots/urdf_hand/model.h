@@ -72,9 +72,12 @@ struct Model {
 };
 
 /// Reads the URDF file at `path`. Every problem is an error naming the file and the element, at `where` (the
-/// config value that named the file): a ConfigError (an InputError, exit 2) when the file cannot be read or is not a valid
-/// URDF (malformed XML, a revolute or prismatic joint without limits or with lower > upper, a mimic joint of an
-/// unknown joint, a mesh that is missing or unreadable, a package:// URI).
+/// config value that named the file): a ConfigError (an InputError, exit 2) when the file cannot be read (or is a
+/// folder) or is not a valid URDF (malformed XML, a revolute or prismatic joint without limits or with lower >
+/// upper, a mimic joint of an unknown joint, a link with two parent joints or apart from the root's tree, a mesh
+/// that is missing, not a file or unreadable, a package:// URI, any element urdfdom logs an error about and drops).
+/// The message gives the URDF's line ("URDF hand.urdf:12: joint 'j': ...") where the element's opening tag can be
+/// found in the text, and the line of malformed XML.
 Model LoadModel(const std::string& path, const dexplan::SourceLocation& where);
 /// The same from the URDF text; `file` names it in messages and meshes are resolved relative to its folder.
 Model ParseModel(const std::string& xml, const std::string& file, const dexplan::SourceLocation& where);

@@ -89,9 +89,15 @@ TEST(UrdfModel, JointMotionFollowsItsType) {
 }
 
 TEST(UrdfModel, MalformedFilesAreConfigErrorsNamingTheFile) {
-  EXPECT_NE(ErrorOf("<robot name='x'><link name='a'></robot>").find("variant.urdf is not a valid URDF"),
-            std::string::npos);
-  EXPECT_NE(ErrorOf("not xml at all").find("variant.urdf is not a valid URDF"), std::string::npos);
+  const std::string unclosed = ErrorOf("<robot name='x'>\n  <link name='a'>\n</robot>");
+  EXPECT_NE(unclosed.find("variant.urdf:3: not well-formed XML: </robot> where </link> is expected (<link> opened on "
+                          "line 2) (TinyXML: Error"),
+            std::string::npos)
+      << unclosed;
+  const std::string text = ErrorOf("\nnot xml at all");
+  EXPECT_NE(text.find("variant.urdf:2: not well-formed XML: text 'not xml at all' outside any element"),
+            std::string::npos)
+      << text;
   const std::string e = ErrorOf("<robot name='x'><link name='a'/></robot><junk");
   EXPECT_NE(e.find("task.yaml:3:9"), std::string::npos) << e;
   try {
@@ -136,6 +142,63 @@ TEST(UrdfModel, MimicsOfUnknownJointsAreNamed) {
   const std::string e = ErrorOf(Variant(R"(<mimic joint="thumb_middle")", R"(<mimic joint="thumb_midle")"));
   // urdfdom or our own check: either way the message names the joint.
   EXPECT_NE(e.find("thumb_midle"), std::string::npos) << e;
+}
+
+TEST(UrdfModel, ErrorsNameTheElementsLine) {
+  // The two-finger fixture's index_yaw joint opens on line 10, its index_mid link on line 29.
+  const std::string limits = ErrorOf(Variant(R"(<limit lower="-0.4" upper="0.4" effort="1" velocity="1"/>)", ""));
+  EXPECT_NE(limits.find("variant.urdf:10 is not a valid URDF: Joint [index_yaw] is of type REVOLUTE but it does not "
+                        "specify limits"),
+            std::string::npos)
+      << limits;
+  const std::string mesh = ErrorOf(Variant("tip.stl", "no_such_mesh.stl"));
+  EXPECT_NE(mesh.find("variant.urdf:29: link 'index_mid', visual 0: mesh"), std::string::npos) << mesh;
+  // A name urdfdom reads but the scan cannot find (an entity) leaves the line out rather than guessing one.
+  std::string text = Variant(R"(<limit lower="-0.4" upper="0.4" effort="1" velocity="1"/>)", "");
+  text.replace(text.find(R"(name="index_yaw")"), 16, R"(name="index&#95;yaw")");
+  const std::string entity = ErrorOf(text);
+  EXPECT_NE(entity.find("variant.urdf is not a valid URDF: Joint [index_yaw]"), std::string::npos) << entity;
+}
+
+TEST(UrdfModel, FoldersAndDevicesAreNotMeshesOrUrdfFiles) {
+  const std::string folder = ErrorOf(Variant("tip.stl", "."));
+  EXPECT_NE(folder.find("link 'index_mid', visual 0: mesh '.' is not a file"), std::string::npos) << folder;
+  EXPECT_NE(folder.find("is a folder"), std::string::npos) << folder;
+  const std::string device = ErrorOf(Variant("tip.stl", "/dev/zero"));
+  EXPECT_NE(device.find("mesh '/dev/zero' is not a file (/dev/zero is a device or a pipe)"), std::string::npos)
+      << device;
+  try {
+    LoadModel(Fixture(""), Where());
+    ADD_FAILURE() << "a folder was read as a URDF";
+  } catch (const dexplan::ConfigError& error) {
+    EXPECT_NE(std::string(error.what()).find("is a folder: name the .urdf file in it"), std::string::npos)
+        << error.what();
+  }
+}
+
+TEST(UrdfModel, EmptyTextOtherRootsAndDroppedElementsAreNotUrdfs) {
+  EXPECT_NE(ErrorOf("").find("task.yaml:3:9: URDF " + Fixture("variant.urdf") +
+                             ":1: not well-formed XML: there is no XML element: the file is empty"),
+            std::string::npos);
+  const std::string hand = ErrorOf("<?xml version=\"1.0\"?>\n<hand name=\"x\"><link name=\"a\"/></hand>\n");
+  EXPECT_NE(hand.find("variant.urdf is not a valid URDF: "), std::string::npos) << hand;
+  EXPECT_NE(hand.find("robot"), std::string::npos) << hand;
+  // urdfdom logs an unknown shape, drops the link's visuals and collisions and goes on: a refusal here.
+  const std::string capsule = ErrorOf(Variant(R"(<sphere radius="0.008"/>)", R"(<capsule radius="0.008"/>)"));
+  EXPECT_NE(capsule.find("is not a valid URDF: Unknown geometry type 'capsule'"), std::string::npos) << capsule;
+}
+
+TEST(UrdfModel, ALinkWithTwoParentsOrApartFromTheTreeIsNamed) {
+  const std::string twice = ErrorOf(Variant("</robot>", R"(<joint name="again" type="fixed">
+    <parent link="palm"/><child link="index_tip"/></joint></robot>)"));
+  EXPECT_NE(twice.find("joint '"), std::string::npos) << twice;
+  EXPECT_NE(twice.find("names the child link 'index_tip', which joint '"), std::string::npos) << twice;
+  EXPECT_NE(twice.find("each link has one parent joint"), std::string::npos) << twice;
+  // Two links joined in a loop beside the tree: each has a parent, so urdfdom finds one root (the palm).
+  const std::string loop = ErrorOf(Variant("</robot>", R"(<link name="a"/><link name="b"/>
+    <joint name="ab" type="fixed"><parent link="a"/><child link="b"/></joint>
+    <joint name="ba" type="fixed"><parent link="b"/><child link="a"/></joint></robot>)"));
+  EXPECT_NE(loop.find("variant.urdf:95: link 'a': is not below the root link 'palm'"), std::string::npos) << loop;
 }
 
 }  // namespace
