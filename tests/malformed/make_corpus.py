@@ -1187,6 +1187,156 @@ def plugin_cases(c):
     c.file("plugin/task_with_truncated.yaml", text)
 
 
+# A one-finger URDF hand for the urdf group: a palm and a tip on one revolute joint. Each case changes one thing.
+URDF_PALM = ('  <link name="palm">\n'
+             '    <collision><geometry><box size="0.04 0.04 0.02"/></geometry></collision>\n'
+             '  </link>\n')
+URDF_JOINT = ('  <joint name="finger" type="revolute">\n'
+              '    <parent link="palm"/><child link="tip"/>\n'
+              '    <origin xyz="0 0 0.05"/><axis xyz="0 1 0"/>\n'
+              '    <limit lower="-1" upper="1" effort="1" velocity="1"/>\n'
+              '  </joint>\n')
+URDF_TIP = ('  <link name="tip">\n'
+            '    <collision><geometry><sphere radius="0.01"/></geometry></collision>\n'
+            '  </link>\n')
+TIP_STL = ("solid tip\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 0.01 0 0\n   vertex 0 0.01 0\n"
+           "  endloop\n endfacet\nendsolid tip\n")
+
+
+def urdf_text(palm=URDF_PALM, joint=URDF_JOINT, tip=URDF_TIP, extra=""):
+    return f'<?xml version="1.0"?>\n<robot name="hand">\n{palm}{joint}{tip}{extra}</robot>\n'
+
+
+def urdf_cases(c):
+    """The urdf_hand robot's inputs: its URDF (XML, tree, joints, limits, mimic joints, geometry, meshes) and the
+    config naming the URDF's links and joints."""
+    good = urdf_text()
+
+    def visual(geometry):
+        return URDF_TIP.replace("  </link>", f"    <visual><geometry>{geometry}</geometry></visual>\n  </link>")
+
+    c.file("urdf/hand.urdf", urdf_text(tip=visual('<mesh filename="tip.stl" scale="2 2 2"/>')))
+    c.file("urdf/tip.stl", TIP_STL)
+    c.file("urdf/meshes.urdf/README", "a folder named like a URDF file\n")
+
+    def task(name, urdf="hand.urdf", tips="[{link: tip, radius: 0.01}]", config_extra=None, drop=()):
+        t = base_task()
+        config = {"urdf": urdf, "base_pose": [0, 0, 3, 0, 0, 0, 1], "fingertips": Raw(tips), "reach_samples": 200}
+        config.update(config_extra or {})
+        for key in drop:
+            del config[key]
+        t["robot"] = {"plugin": "urdf_hand", "config": config}
+        text, lines = emit(t)
+        return c.file(f"urdf/{name}.yaml", text), lines
+
+    def case(name, lines_key, extra, urdf_file=None, urdf_data=None, code=2, pending=None, note=None, **kw):
+        if urdf_data is not None:
+            c.file(f"urdf/{urdf_file or name + '.urdf'}", urdf_data)
+            kw.setdefault("urdf", urdf_file or name + ".urdf")
+        file, lines = task(name, **kw)
+        line = lines.get(lines_key, lines["robot.config"])
+        wanted = [line, line + 1] if lines_key not in lines else [line]
+        c.case(f"urdf/{name}", ["{dexplan}", "plan", file, "--dry-run"], code,
+               CONFIG_ERROR + at_line(os.path.basename(file), wanted, extra), pending, note)
+
+    file, _ = task("valid")
+    c.case("urdf/valid", ["{dexplan}", "plan", file, "--dry-run"], 0, r"The task and its plugins are valid",
+           note="the base every urdf case changes one thing of")
+
+    def in_urdf(name, line=None):
+        """The message names the URDF file (and its line, when given) and then the element."""
+        return rf"URDF .*{esc(name)}\.urdf" + (rf":{line}:? " if line else r"[:\s]")
+
+    # The URDF is not a URDF.
+    case("not_xml", "robot.config.urdf", in_urdf("not_xml", 1) + r"not well-formed XML: text 'this is not XML", urdf_data="this is not XML at all\n")
+    case("truncated", "robot.config.urdf",
+         in_urdf("truncated", 7) + r"not well-formed XML: a quoted value in the tag <child> is never closed", urdf_data=good[: len(good) // 2])
+    case("empty_file", "robot.config.urdf", in_urdf("empty_file", 1) + r"not well-formed XML: there is no XML element", urdf_data="")
+    case("binary", "robot.config.urdf", in_urdf("binary", 1) + r"not well-formed XML", urdf_data=bytes(range(256)).decode("latin-1"))
+    case("no_robot", "robot.config.urdf", in_urdf("no_robot") + r"is not a valid URDF: .*'robot' element",
+         urdf_data='<?xml version="1.0"?>\n<hand name="hand">\n' + URDF_PALM + '</hand>\n')
+    case("no_links", "robot.config.urdf", in_urdf("no_links") + r"is not a valid URDF: No link elements",
+         urdf_data='<?xml version="1.0"?>\n<robot name="hand">\n</robot>\n')
+    # The tree: two roots, a cycle, a link with two parents, a joint to a link that is not there, names twice.
+    case("disconnected", "robot.config.urdf", in_urdf("disconnected") + r"is not a valid URDF: .*Two root links found: \[palm\] and \[tip\]",
+         urdf_data=urdf_text(joint=""))
+    cycle = URDF_JOINT + URDF_JOINT.replace('"finger"', '"back"').replace(
+        '<parent link="palm"/><child link="tip"/>', '<parent link="tip"/><child link="palm"/>')
+    case("cyclic", "robot.config.urdf", in_urdf("cyclic") + r"is not a valid URDF: .*No root link found", urdf_data=urdf_text(joint=cycle))
+    case("two_parents", "robot.config.urdf", in_urdf("two_parents", 14) + r"joint 'again': names the child link 'tip', which joint 'finger' has as its child",
+         urdf_data=urdf_text(extra=URDF_JOINT.replace('"finger"', '"again"')))
+    case("joint_child_missing", "robot.config.urdf", in_urdf("joint_child_missing", 6) + r"is not a valid URDF: .*child link \[nowhere\] of joint \[finger\]",
+         urdf_data=urdf_text(joint=URDF_JOINT.replace('<child link="tip"/>', '<child link="nowhere"/>')))
+    case("link_twice", "robot.config.urdf", in_urdf("link_twice", 3) + r"is not a valid URDF: link 'palm' is not unique",
+         urdf_data=urdf_text(extra=URDF_PALM))
+    # Joints: no limits, limits reversed, an axis of zero, a floating joint, a mimic of a joint not there.
+    case("no_limit", "robot.config.urdf", in_urdf("no_limit", 6) + r"is not a valid URDF: Joint \[finger\] .*does not specify limits",
+         urdf_data=urdf_text(joint=URDF_JOINT.replace(
+             '    <limit lower="-1" upper="1" effort="1" velocity="1"/>\n', "")))
+    case("limits_reversed", "robot.config.urdf", in_urdf("limits_reversed", 6) + r"joint 'finger': .*lower <= upper",
+         urdf_data=urdf_text(joint=URDF_JOINT.replace('lower="-1" upper="1"', 'lower="1" upper="-1"')))
+    case("prismatic_no_limit", "robot.config.urdf", in_urdf("prismatic_no_limit", 6) + r"is not a valid URDF: Joint \[finger\] .*without limits",
+         urdf_data=urdf_text(joint=URDF_JOINT.replace('"revolute"', '"prismatic"').replace(
+             '    <limit lower="-1" upper="1" effort="1" velocity="1"/>\n', "")))
+    case("axis_zero", "robot.config.urdf", in_urdf("axis_zero", 6) + r"joint 'finger': .*axis",
+         urdf_data=urdf_text(joint=URDF_JOINT.replace('<axis xyz="0 1 0"/>', '<axis xyz="0 0 0"/>')))
+    case("floating_joint", "robot.config.urdf", in_urdf("floating_joint", 6) + r"joint 'finger': .*floating",
+         urdf_data=urdf_text(joint=URDF_JOINT.replace('"revolute"', '"floating"')))
+    case("joint_type_unknown", "robot.config.urdf", in_urdf("joint_type_unknown", 6) + r"is not a valid URDF: Joint \[finger\] has no known type \[hinge\]",
+         urdf_data=urdf_text(joint=URDF_JOINT.replace('"revolute"', '"hinge"')))
+    case("origin_not_number", "robot.config.urdf", in_urdf("origin_not_number", 6) + r"is not a valid URDF: .*\[zero\].*origin element for joint \[finger\]",
+         urdf_data=urdf_text(joint=URDF_JOINT.replace('<origin xyz="0 0 0.05"/>', '<origin xyz="0 zero 0.05"/>')))
+    case("mimic_unknown", "robot.config.urdf",
+         in_urdf("mimic_unknown", 6) + r"joint 'finger': mimics joint 'fingr', which is not in the URDF; did you mean 'finger'",
+         urdf_data=urdf_text(joint=URDF_JOINT.replace("  </joint>", '    <mimic joint="fingr"/>\n  </joint>')))
+    case("mimic_itself", "robot.config.urdf", in_urdf("mimic_itself", 6) + r"joint 'finger': mimics joint 'finger'",
+         urdf_data=urdf_text(joint=URDF_JOINT.replace("  </joint>", '    <mimic joint="finger"/>\n  </joint>')))
+    # Geometry: an unknown shape, a negative size, meshes missing, not meshes, folders, package:// URIs.
+    case("geometry_unknown", "robot.config.urdf", in_urdf("geometry_unknown", 11) + r"is not a valid URDF: Unknown geometry type 'capsule'.*Link \[tip\]",
+         urdf_data=urdf_text(tip=visual('<capsule radius="0.01" length="0.02"/>')))
+    case("geometry_empty", "robot.config.urdf", in_urdf("geometry_empty", 11) + r"is not a valid URDF: Geometry tag contains no child.*Link \[tip\]",
+         urdf_data=urdf_text(tip=visual("")))
+    case("sphere_negative", "robot.config.urdf", in_urdf("sphere_negative", 11) + r"link 'tip', collision 0: has a negative",
+         urdf_data=urdf_text(tip=URDF_TIP.replace('radius="0.01"', 'radius="-0.01"')))
+    case("mesh_missing", "robot.config.urdf", in_urdf("mesh_missing", 11) + r"link 'tip', visual 0: mesh 'nothere\.stl'",
+         urdf_data=urdf_text(tip=visual('<mesh filename="nothere.stl"/>')))
+    c.file("urdf/garbage.stl", "solid nonsense\n this is not a facet\n" + bytes(range(128, 256)).decode("latin-1"))
+    case("mesh_garbage", "robot.config.urdf", in_urdf("mesh_garbage", 11) + r"link 'tip', visual 0: mesh 'garbage\.stl'",
+         urdf_data=urdf_text(tip=visual('<mesh filename="garbage.stl"/>')))
+    c.file("urdf/empty.stl", "")
+    case("mesh_empty", "robot.config.urdf", in_urdf("mesh_empty", 11) + r"link 'tip', visual 0: mesh 'empty\.stl'",
+         urdf_data=urdf_text(tip=visual('<mesh filename="empty.stl"/>')))
+    case("mesh_is_folder", "robot.config.urdf", in_urdf("mesh_is_folder", 11) +
+         r"link 'tip', visual 0: mesh 'meshes\.urdf' is not a file",
+         urdf_data=urdf_text(tip=visual('<mesh filename="meshes.urdf"/>')))
+    case("mesh_package_uri", "robot.config.urdf", in_urdf("mesh_package_uri", 11) + r"link 'tip', visual 0: .*package://",
+         urdf_data=urdf_text(tip=visual('<mesh filename="package://hand/tip.stl"/>')))
+    case("mesh_no_filename", "robot.config.urdf", in_urdf("mesh_no_filename", 11) + r"is not a valid URDF: Mesh must contain a filename.*Link \[tip\]",
+         urdf_data=urdf_text(tip=visual("<mesh/>")))
+    # The urdf value: missing, empty, a file not there, a folder.
+    case("urdf_missing", "robot.config.urdf", r".*urdf", drop=["urdf"])
+    case("urdf_empty", "robot.config.urdf", r".*'urdf' is empty", urdf='""')
+    case("urdf_not_there", "robot.config.urdf", r".*cannot read the URDF file .*nothere\.urdf", urdf="nothere.urdf")
+    case("urdf_is_folder", "robot.config.urdf", r".*meshes\.urdf is a folder", urdf="meshes.urdf")
+    # The config's names of links and joints, and the tip radius.
+    case("tip_not_in_urdf", "robot.config.fingertips",
+         r"fingertip link 'tipp' is not in .*hand\.urdf; did you mean 'tip'\?", tips="[{link: tipp, radius: 0.01}]")
+    case("tip_is_root", "robot.config.fingertips", r"fingertip 'palm' has no moving joint of its own in .*hand\.urdf",
+         tips="[{link: palm, radius: 0.01}]")
+    case("tip_radius_zero", "robot.config.fingertips", r".*radius", tips="[{link: tip, radius: 0}]")
+    case("tip_radius_negative", "robot.config.fingertips", r".*radius", tips="[{link: tip, radius: -0.01}]")
+    case("tips_on_one_chain", "robot.config.fingertips", r"fingertips 'tip' and 'tip' are on one chain of .*hand\.urdf",
+         tips="[{link: tip, radius: 0.01}, {link: tip, radius: 0.01}]")
+    case("joint_value_unknown", "robot.config.joint_values",
+         r"joint 'fingr' is not in .*hand\.urdf; did you mean 'finger'\?",
+         config_extra={"joint_values": Raw("[{joint: fingr, value: 0}]")})
+    case("joint_value_moved", "robot.config.joint_values", r"joint 'finger' is moved by fingertip 'tip'",
+         config_extra={"joint_values": Raw("[{joint: finger, value: 0}]")})
+    case("allowed_collision_unknown", "robot.config.allowed_collisions",
+         r"allowed_collisions: link 'plam' is not in .*hand\.urdf; did you mean 'palm'\?",
+         config_extra={"allowed_collisions": Raw("[{a: plam, b: tip}]")})
+
+
 def build():
     c = Corpus()
     task_cases(c)
@@ -1196,6 +1346,7 @@ def build():
     manifest_cases(c)
     argument_cases(c)
     plugin_cases(c)
+    urdf_cases(c)
     return c
 
 
