@@ -5,7 +5,7 @@
 #  - otherwise (the normal build with its tests, any compiler): fuzz_replay_<target>, which replays the committed
 #    corpus/<target>/ and regressions/<target>/ under ctest (seconds), and reports pending/<target>/ (inputs of
 #    findings not fixed yet) as skipped while any still fails.
-set(dexplan_fuzz_targets task_file original_folder surface_csv mesh plan_json suite manifest)
+set(dexplan_fuzz_targets task_file original_folder surface_csv mesh plan_json suite manifest urdf)
 set(dexplan_fuzz_libs_task_file dexplan_config dexplan_world)
 set(dexplan_fuzz_libs_original_folder dexplan_config dexplan_world)
 set(dexplan_fuzz_libs_surface_csv dexplan_world)
@@ -13,6 +13,13 @@ set(dexplan_fuzz_libs_mesh dexplan_world)
 set(dexplan_fuzz_libs_plan_json dexplan_plan)
 set(dexplan_fuzz_libs_suite dexplan_bench)
 set(dexplan_fuzz_libs_manifest dexplan_bench)
+set(dexplan_fuzz_libs_urdf urdf_hand_core)
+# The URDF reader is the urdf_hand plugin's static library; a build without the plugins (the fuzz preset) builds
+# that library alone.
+if(NOT TARGET urdf_hand_core)
+  set(DEXPLAN_URDF_HAND_CORE_ONLY ON)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/plugins/robots/urdf_hand ${CMAKE_CURRENT_BINARY_DIR}/urdf_hand_core)
+endif()
 
 if(DEXPLAN_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

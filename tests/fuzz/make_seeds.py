@@ -216,6 +216,43 @@ def seeds_manifest():
             "one.jsonl": lines[1] + "\n"}
 
 
+def seeds_urdf():
+    """URDF hands: the shipped ones and the test hand (their meshes the scratch folder's cube.stl, or part.stl
+    carried after the marker line), and small hands of each joint type and geometry."""
+    out = {}
+    marker = "#@ part.stl\n"
+    for path in sorted(glob.glob(os.path.join(ROOT, "configs", "robots", "*", "*.urdf"))):
+        text = re.sub(r'filename="[^"]*"', 'filename="cube.stl"', open(path).read())
+        out["config_" + os.path.basename(path)] = text
+    fixtures = os.path.join(ROOT, "plugins", "robots", "urdf_hand", "test", "fixtures")
+    tip = open(os.path.join(fixtures, "tip.stl")).read()
+    out["two_finger.urdf"] = open(os.path.join(fixtures, "two_finger.urdf")).read().replace(
+        'filename="tip.stl"', 'filename="part.stl"') + marker + tip
+    out["corpus_hand.urdf"] = make_corpus.urdf_text()
+    joint = make_corpus.URDF_JOINT
+    out["prismatic_mimic.urdf"] = make_corpus.urdf_text(
+        joint=joint.replace('"revolute"', '"prismatic"').replace('lower="-1" upper="1"', 'lower="0" upper="0.02"'),
+        extra='  <joint name="follow" type="revolute">\n    <parent link="tip"/><child link="end"/>\n'
+              '    <origin xyz="0 0 0.02" rpy="0 0.3 0"/><axis xyz="1 0 0"/>\n'
+              '    <limit lower="-1" upper="1" effort="1" velocity="1"/>\n'
+              '    <mimic joint="finger" multiplier="2" offset="0.1"/>\n  </joint>\n'
+              '  <link name="end"><visual><geometry><cylinder radius="0.01" length="0.02"/></geometry></visual></link>\n')
+    out["continuous_fixed.urdf"] = make_corpus.urdf_text(
+        joint=joint.replace('"revolute"', '"continuous"'),
+        extra='  <joint name="nail" type="fixed">\n    <parent link="tip"/><child link="nail"/>\n'
+              '    <origin xyz="0 0 0.01" rpy="1.57 0 0"/>\n  </joint>\n'
+              '  <link name="nail"><collision><origin xyz="0 0 0.005"/><geometry><mesh filename="cube.obj" '
+              'scale="0.01 0.01 0.01"/></geometry></collision></link>\n')
+    out["mesh_part.urdf"] = make_corpus.urdf_text(
+        tip=make_corpus.URDF_TIP.replace("  </link>", '    <visual><geometry><mesh filename="part.stl" '
+                                                          'scale="0.001 0.001 0.001"/></geometry></visual>\n  </link>')) \
+        + marker + make_corpus.TIP_STL
+    out["two_fingers.urdf"] = make_corpus.urdf_text(
+        extra=joint.replace('"finger"', '"thumb"').replace('child link="tip"', 'child link="thumb_tip"')
+        + make_corpus.URDF_TIP.replace('"tip"', '"thumb_tip"'))
+    return out
+
+
 def seeds_plan_json(dexplan):
     if not dexplan:
         return None
@@ -265,10 +302,11 @@ def main():
     write("mesh", seeds_mesh())
     write("suite", seeds_suite())
     write("manifest", seeds_manifest())
+    write("urdf", seeds_urdf())
     plans = seeds_plan_json(args.dexplan)
     if plans is not None:
         write("plan_json", plans, keep=True)
-    for target in ["task_file", "original_folder", "surface_csv", "mesh", "plan_json", "suite", "manifest"]:
+    for target in ["task_file", "original_folder", "surface_csv", "mesh", "plan_json", "suite", "manifest", "urdf"]:
         os.makedirs(os.path.join(HERE, "regressions", target), exist_ok=True)
         keep = os.path.join(HERE, "regressions", target, ".gitkeep")
         if not os.listdir(os.path.dirname(keep)):

@@ -11,7 +11,7 @@ build=${DEXPLAN_FUZZ_BUILD:-$root/build-fuzz}
 seconds=${1:-1800}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(task_file original_folder surface_csv mesh plan_json suite manifest)
+[ ${#targets[@]} -gt 0 ] || targets=(task_file original_folder surface_csv mesh plan_json suite manifest urdf)
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 for t in "${targets[@]}"; do

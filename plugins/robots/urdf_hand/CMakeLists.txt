@@ -1,17 +1,22 @@
 # urdf_hand: any hand described in URDF plus a few lines of YAML. The URDF reading, kinematics and reach grids are
 # a static library of their own (urdf_hand_core), which the plugin, the unit tests and the IK benchmark link.
-find_package(ompl QUIET)
-if(NOT ompl_FOUND AND NOT OMPL_FOUND)
-  message(FATAL_ERROR "dexplan: OMPL is missing (the urdf_hand robot's relocation paths); install it with: "
-                      "apt-get install libompl-dev libboost-serialization1.74-dev")
-endif()
-
 add_library(urdf_hand_core STATIC model.cc kinematics.cc)
 set_target_properties(urdf_hand_core PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden
                                                 VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(urdf_hand_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(urdf_hand_core PUBLIC dexplan::sdk PRIVATE urdfdom::urdfdom_model assimp::assimp Ceres::ceres)
 dexplan_warnings(urdf_hand_core)
+
+# The fuzz preset builds no plugins, only the URDF reader for tests/fuzz/urdf_fuzzer.cc: the library alone.
+if(DEXPLAN_URDF_HAND_CORE_ONLY)
+  return()
+endif()
+
+find_package(ompl QUIET)
+if(NOT ompl_FOUND AND NOT OMPL_FOUND)
+  message(FATAL_ERROR "dexplan: OMPL is missing (the urdf_hand robot's relocation paths); install it with: "
+                      "apt-get install libompl-dev libboost-serialization1.74-dev")
+endif()
 
 dexplan_add_plugin(robot_urdf_hand KIND robot SOURCES urdf_hand.cc collision.cc relocation.cc PLUGINS urdf_hand
                    LINK_LIBRARIES urdf_hand_core fcl ${OMPL_LIBRARIES})
