@@ -64,9 +64,13 @@ foreach(t IN LISTS dexplan_fuzz_targets)
       add_test(NAME fuzz.${t}.replay COMMAND ${exe} ${corpus} ${regressions})
       if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/pending/${t})
         add_test(NAME fuzz.${t}.pending COMMAND ${exe} --pending ${CMAKE_CURRENT_SOURCE_DIR}/pending/${t})
-        set_tests_properties(fuzz.${t}.pending PROPERTIES SKIP_RETURN_CODE 77 LABELS unit TIMEOUT 300)
+        set_tests_properties(fuzz.${t}.pending PROPERTIES SKIP_RETURN_CODE 77 LABELS unit TIMEOUT 300
+                             ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
       endif()
     endif()
-    set_tests_properties(fuzz.${t}.replay PROPERTIES LABELS unit TIMEOUT 300)
+    # A sanitizer build's replays leave out the leaks of lsan.supp (a library's own, that no input of ours reaches
+    # but through the library's bug).
+    set_tests_properties(fuzz.${t}.replay PROPERTIES LABELS unit TIMEOUT 300
+                         ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
   endif()
 endforeach()

@@ -14,6 +14,8 @@ targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(task_file original_folder surface_csv mesh plan_json suite manifest urdf)
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+# Leaks in the libraries' own code on inputs they refuse, which we cannot fix (lsan_libraries.supp says which).
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$here/lsan_libraries.supp:print_suppressions=0}
 for t in "${targets[@]}"; do
   exe="$build/bin/fuzz_$t"
   [ -x "$exe" ] || { echo "run_fuzzers: $exe is not built (cmake --workflow --preset fuzz)" >&2; exit 2; }

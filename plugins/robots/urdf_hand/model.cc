@@ -64,6 +64,15 @@ std::string Folder(const std::string& file) {
 
 bool Finite(const Vector3& v) { return v.allFinite(); }
 
+// A library's reason as one short line: assimp's may quote the rest of the file, line breaks and all.
+std::string Shown(const std::string& reason) {
+  std::string out = reason.substr(0, 160);
+  for (char& ch : out) {
+    if (!std::isprint(static_cast<unsigned char>(ch))) ch = ' ';
+  }
+  return out + (reason.size() > 160 ? "..." : "");
+}
+
 struct XmlProblem {
   int line = 0;  ///< 0: none found
   std::string what;
@@ -182,6 +191,11 @@ std::vector<std::pair<std::string, std::string>> NamedElements(const std::string
   return out;
 }
 
+// An element by its tag and name, to find its line when a message needs it.
+struct Place {
+  std::string tag, name;
+};
+
 struct Reader {
   std::string file;
   SourceLocation where;
@@ -209,8 +223,12 @@ struct Reader {
     throw ConfigError(where, "URDF " + file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " +
                                  element + ": " + problem);
   }
+  /// The same at the line of <place.tag name="place.name">, looked for only then (a scan of the text).
+  [[noreturn]] void Fail(const std::string& element, const std::string& problem, const Place& place) const {
+    Fail(element, problem, LineOf(place.tag, place.name));
+  }
 
-  std::string ResolveMesh(const std::string& element, int line, const std::string& uri) const {
+  std::string ResolveMesh(const std::string& element, const Place& line, const std::string& uri) const {
     std::string path = uri;
     if (path.rfind("package://", 0) == 0) {
       Fail(element, "mesh '" + uri + "' is a package:// URI, which needs ROS to resolve; give a path relative to "
@@ -225,7 +243,7 @@ struct Reader {
     return absolute.empty() ? path : absolute.lexically_normal().string();
   }
 
-  Geometry Read(const std::string& element, int line, const urdf::GeometrySharedPtr& g,
+  Geometry Read(const std::string& element, const Place& line, const urdf::GeometrySharedPtr& g,
                const urdf::Pose& origin) const {
     if (!g) Fail(element, "has no geometry", line);
     Geometry out;
@@ -270,7 +288,7 @@ struct Reader {
         const aiScene* scene = importer.ReadFile(
             out.mesh_file, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices);
         if (scene == nullptr) {
-          Fail(element, "mesh '" + m.filename + "' is not a readable mesh: " + importer.GetErrorString(), line);
+          Fail(element, "mesh '" + m.filename + "' is not a readable mesh: " + Shown(importer.GetErrorString()), line);
         }
         Vector3 lo = Vector3::Constant(std::numeric_limits<double>::infinity());
         Vector3 hi = -lo;
@@ -367,6 +385,18 @@ std::vector<int> Model::PathTo(int link) const {
 Model ParseModel(const std::string& xml, const std::string& file, const SourceLocation& where) {
   const Reader reader{file, where, xml};
   urdf::ModelInterfaceSharedPtr urdf;
+  // urdfdom's links hold their child links by shared_ptr: a link that is its own child (or any loop it returns)
+  // would keep itself alive. Unhook them all whichever way this function ends.
+  struct Unhook {
+    urdf::ModelInterfaceSharedPtr& model;
+    ~Unhook() {
+      if (!model) return;
+      for (auto& entry : model->links_) {
+        entry.second->child_links.clear();
+        entry.second->child_joints.clear();
+      }
+    }
+  } unhook{urdf};
   std::string why;
   {
     CapturedLog log;
@@ -426,7 +456,7 @@ Model ParseModel(const std::string& xml, const std::string& file, const SourceLo
     model.links.back().name = l->name;
     model.links.back().parent_joint = parent_joint;
     Link link;
-    const int link_line = reader.LineOf("link", l->name);
+    const Place link_line{"link", l->name};
     for (std::size_t k = 0; k < l->collision_array.size(); ++k) {
       const auto& c = l->collision_array[k];
       link.collisions.push_back(reader.Read("link '" + l->name + "', collision " + std::to_string(k) +
@@ -443,7 +473,7 @@ Model ParseModel(const std::string& xml, const std::string& file, const SourceLo
     model.links[static_cast<std::size_t>(index)].visuals = std::move(link.visuals);
     for (const auto& uj : l->child_joints) {
       const std::string element = "joint '" + uj->name + "'";
-      const int line = reader.LineOf("joint", uj->name);
+      const Place line{"joint", uj->name};
       Joint j;
       j.name = uj->name;
       j.parent_link = index;
@@ -512,7 +542,7 @@ Model ParseModel(const std::string& xml, const std::string& file, const SourceLo
     if (j.mimic != -2) continue;
     const std::string& master = masters[static_cast<int>(i)];
     const int m = model.FindJoint(master);
-    const int line = reader.LineOf("joint", j.name);
+    const Place line{"joint", j.name};
     if (m < 0) {
       reader.Fail("joint '" + j.name + "'",
                   "mimics joint '" + master + "', which is not in the URDF" +

@@ -201,5 +201,21 @@ TEST(UrdfModel, ALinkWithTwoParentsOrApartFromTheTreeIsNamed) {
   EXPECT_NE(loop.find("variant.urdf:95: link 'a': is not below the root link 'palm'"), std::string::npos) << loop;
 }
 
+TEST(UrdfModel, AMeshReadersReasonIsOneShortLine) {
+  // assimp's STL reader quotes the rest of the file after a vertex that is not a number.
+  const std::string bad = ::testing::TempDir() + "/urdf_hand_bad_number.stl";
+  {
+    std::ofstream out(bad);
+    out << "solid t\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 x 0\n   vertex 0 1 0\n"
+        << "  endloop\n endfacet\n" << std::string(400, 'x') << "\nendsolid t\n";
+  }
+  const std::string e = ErrorOf(Variant("tip.stl", bad));
+  std::remove(bad.c_str());
+  EXPECT_NE(e.find("link 'index_mid', visual 0: mesh '" + bad + "' is not a readable mesh: "), std::string::npos) << e;
+  EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  const std::string reason = e.substr(e.find("is not a readable mesh: ") + 24);
+  EXPECT_LE(reason.size(), 163u) << reason;
+}
+
 }  // namespace
 }  // namespace urdf_hand
