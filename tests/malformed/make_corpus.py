@@ -1286,6 +1286,10 @@ def urdf_cases(c):
          urdf_data=urdf_text(joint=URDF_JOINT.replace('"revolute"', '"hinge"')))
     case("origin_not_number", "robot.config.urdf", in_urdf("origin_not_number", 6) + r"is not a valid URDF: .*\[zero\].*origin element for joint \[finger\]",
          urdf_data=urdf_text(joint=URDF_JOINT.replace('<origin xyz="0 0 0.05"/>', '<origin xyz="0 zero 0.05"/>')))
+    case("origin_far", "robot.config.urdf", in_urdf("origin_far", 6) + r"joint 'finger': has an <origin> .*farther than 1000",
+         urdf_data=urdf_text(joint=URDF_JOINT.replace('<origin xyz="0 0 0.05"/>', '<origin xyz="1e308 0 0.05"/>')))
+    case("limits_huge", "robot.config.urdf", in_urdf("limits_huge", 6) + r"joint 'finger': has limits .*within 1000",
+         urdf_data=urdf_text(joint=URDF_JOINT.replace('lower="-1" upper="1"', 'lower="-1.7e308" upper="1.7e308"')))
     case("mimic_unknown", "robot.config.urdf",
          in_urdf("mimic_unknown", 6) + r"joint 'finger': mimics joint 'fingr', which is not in the URDF; did you mean 'finger'",
          urdf_data=urdf_text(joint=URDF_JOINT.replace("  </joint>", '    <mimic joint="fingr"/>\n  </joint>')))

@@ -64,6 +64,13 @@ std::string Folder(const std::string& file) {
 
 bool Finite(const Vector3& v) { return v.allFinite(); }
 
+// The largest length (m) or joint value (rad, m) a hand's URDF may give: far past any hand, yet small enough that
+// no chain of them overflows (a joint 1e308 m from another put the fingertip at infinity).
+constexpr double kLargest = 1000.0;
+bool Within(double v) { return std::abs(v) <= kLargest; }  // false for NaN too
+bool Within(const Vector3& v) { return v.cwiseAbs().maxCoeff() <= kLargest; }
+const std::string kLargestText = "1000 (metres or radians)";
+
 // A library's reason as one short line: assimp's may quote the rest of the file, line breaks and all.
 std::string Shown(const std::string& reason) {
   std::string out = reason.substr(0, 160);
@@ -248,7 +255,9 @@ struct Reader {
     if (!g) Fail(element, "has no geometry", line);
     Geometry out;
     out.origin = ToTransform(origin);
-    if (!out.origin.matrix().allFinite()) Fail(element, "has an <origin> that is not finite", line);
+    if (!out.origin.matrix().allFinite() || !Within(Vector3(out.origin.translation()))) {
+      Fail(element, "has an <origin> that is not finite or farther than " + kLargestText, line);
+    }
     switch (g->type) {
       case urdf::Geometry::BOX: {
         const auto& d = static_cast<const urdf::Box&>(*g).dim;
@@ -308,6 +317,9 @@ struct Reader {
       }
     }
     if (!Finite(out.size) || (out.size.array() < 0).any()) Fail(element, "has a negative or non-finite size", line);
+    if (!Within(out.size) || !Within(out.mesh_center)) {
+      Fail(element, "is larger than " + kLargestText + " (is the mesh's scale right?)", line);
+    }
     return out;
   }
 };
@@ -479,7 +491,9 @@ Model ParseModel(const std::string& xml, const std::string& file, const SourceLo
       j.parent_link = index;
       j.origin = ToTransform(uj->parent_to_joint_origin_transform);
       j.axis = Vector3(uj->axis.x, uj->axis.y, uj->axis.z);
-      if (!j.origin.matrix().allFinite()) reader.Fail(element, "has an <origin> that is not finite", line);
+      if (!j.origin.matrix().allFinite() || !Within(Vector3(j.origin.translation()))) {
+        reader.Fail(element, "has an <origin> that is not finite or farther than " + kLargestText, line);
+      }
       switch (uj->type) {
         case urdf::Joint::REVOLUTE: j.type = Joint::Type::kRevolute; break;
         case urdf::Joint::CONTINUOUS: j.type = Joint::Type::kContinuous; break;
@@ -497,9 +511,10 @@ Model ParseModel(const std::string& xml, const std::string& file, const SourceLo
         if (!uj->limits) reader.Fail(element, "is revolute or prismatic but has no <limit lower=... upper=...>", line);
         j.lower = uj->limits->lower;
         j.upper = uj->limits->upper;
-        if (!std::isfinite(j.lower) || !std::isfinite(j.upper) || j.lower > j.upper) {
+        if (!Within(j.lower) || !Within(j.upper) || j.lower > j.upper) {
           reader.Fail(element, "has limits [" + std::to_string(j.lower) + ", " + std::to_string(j.upper) +
-                                   "]: give finite limits with lower <= upper", line);
+                                   "]: give finite limits with lower <= upper, each within " + kLargestText,
+                      line);
         }
       } else if (j.type == Joint::Type::kContinuous) {
         j.lower = -std::numeric_limits<double>::infinity();
@@ -509,8 +524,9 @@ Model ParseModel(const std::string& xml, const std::string& file, const SourceLo
       if (uj->mimic) {
         j.multiplier = uj->mimic->multiplier;
         j.offset = uj->mimic->offset;
-        if (!std::isfinite(j.multiplier) || !std::isfinite(j.offset)) {
-          reader.Fail(element, "has a <mimic> multiplier or offset that is not finite", line);
+        if (!Within(j.multiplier) || !Within(j.offset)) {
+          reader.Fail(element, "has a <mimic> multiplier or offset that is not finite or beyond " + kLargestText,
+                      line);
         }
         j.mimic = -2;  // resolved below, by name
         masters[joint_index] = uj->mimic->joint_name;

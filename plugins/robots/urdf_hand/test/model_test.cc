@@ -217,5 +217,21 @@ TEST(UrdfModel, AMeshReadersReasonIsOneShortLine) {
   EXPECT_LE(reason.size(), 163u) << reason;
 }
 
+TEST(UrdfModel, LengthsLimitsAndMimicFactorsBeyondAThousandAreRefused) {
+  // Two joints 1e308 m apart put a fingertip at infinity (the reach grid then cast NaN to int).
+  const std::string far = ErrorOf(Variant(R"(<origin xyz="0.02 0 0.01"/>)", R"(<origin xyz="1e308 0 0.01"/>)"));
+  EXPECT_NE(far.find("variant.urdf:10: joint 'index_yaw': has an <origin> that is not finite or farther than 1000"),
+            std::string::npos)
+      << far;
+  const std::string wide = ErrorOf(Variant(R"(<limit lower="-0.4" upper="0.4")", R"(<limit lower="-1e300" upper="0.4")"));
+  EXPECT_NE(wide.find("joint 'index_yaw': has limits"), std::string::npos) << wide;
+  const std::string big = ErrorOf(Variant(R"(<box size="0.06 0.04 0.02"/>)", R"(<box size="6000 0.04 0.02"/>)"));
+  EXPECT_NE(big.find("link 'palm', collision 0: is larger than 1000"), std::string::npos) << big;
+  const std::string mimic = ErrorOf(Variant(R"(multiplier="0.8")", R"(multiplier="1e9")"));
+  EXPECT_NE(mimic.find("joint 'thumb_distal': has a <mimic> multiplier or offset"), std::string::npos) << mimic;
+  // 1000 itself is allowed.
+  EXPECT_EQ(ErrorOf(Variant(R"(<origin xyz="0.02 0 0.01"/>)", R"(<origin xyz="1000 0 0.01"/>)")), "");
+}
+
 }  // namespace
 }  // namespace urdf_hand

@@ -1,0 +1,14 @@
+<?xml version="1.0"?>
+<robot name="hand">
+  <link name="palm">
+    <collision><geometry><box size="0.04 0.04 0.02"/></geometry></collision>
+  </link>
+  <joint name="finger" type="revolute">
+    <parent link="palm"/><child link="tip"/>
+    <origin xyz="1e308 0 0.05"/><axis xyz="0 1 0"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/>
+  </joint>
+  <link name="tip">
+    <collision><geometry><sphere radius="0.01"/></geometry></collision>
+  </link>
+</robot>
