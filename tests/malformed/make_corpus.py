@@ -1247,76 +1247,73 @@ def urdf_cases(c):
         """The message names the URDF file (and its line, when given) and then the element."""
         return rf"URDF .*{esc(name)}\.urdf" + (rf":{line}:? " if line else r"[:\s]")
 
-    # The URDF is not a URDF.
-    case("not_xml", "robot.config.urdf", in_urdf("not_xml", 1) + r"not well-formed XML: text 'this is not XML", urdf_data="this is not XML at all\n")
-    case("truncated", "robot.config.urdf",
-         in_urdf("truncated", 7) + r"not well-formed XML: a quoted value in the tag <child> is never closed", urdf_data=good[: len(good) // 2])
-    case("empty_file", "robot.config.urdf", in_urdf("empty_file", 1) + r"not well-formed XML: there is no XML element", urdf_data="")
-    case("binary", "robot.config.urdf", in_urdf("binary", 1) + r"not well-formed XML", urdf_data=bytes(range(256)).decode("latin-1"))
-    case("no_robot", "robot.config.urdf", in_urdf("no_robot") + r"is not a valid URDF: .*'robot' element",
-         urdf_data='<?xml version="1.0"?>\n<hand name="hand">\n' + URDF_PALM + '</hand>\n')
-    case("no_links", "robot.config.urdf", in_urdf("no_links") + r"is not a valid URDF: No link elements",
-         urdf_data='<?xml version="1.0"?>\n<robot name="hand">\n</robot>\n')
-    # The tree: two roots, a cycle, a link with two parents, a joint to a link that is not there, names twice.
-    case("disconnected", "robot.config.urdf", in_urdf("disconnected") + r"is not a valid URDF: .*Two root links found: \[palm\] and \[tip\]",
-         urdf_data=urdf_text(joint=""))
+    def joint(old, new):
+        return urdf_text(joint=URDF_JOINT.replace(old, new))
+
+    def tip(geometry):
+        return urdf_text(tip=visual(geometry))
+
+    no_limit = '    <limit lower="-1" upper="1" effort="1" velocity="1"/>\n'
     cycle = URDF_JOINT + URDF_JOINT.replace('"finger"', '"back"').replace(
         '<parent link="palm"/><child link="tip"/>', '<parent link="tip"/><child link="palm"/>')
-    case("cyclic", "robot.config.urdf", in_urdf("cyclic") + r"is not a valid URDF: .*No root link found", urdf_data=urdf_text(joint=cycle))
-    case("two_parents", "robot.config.urdf", in_urdf("two_parents", 14) + r"joint 'again': names the child link 'tip', which joint 'finger' has as its child",
-         urdf_data=urdf_text(extra=URDF_JOINT.replace('"finger"', '"again"')))
-    case("joint_child_missing", "robot.config.urdf", in_urdf("joint_child_missing", 6) + r"is not a valid URDF: .*child link \[nowhere\] of joint \[finger\]",
-         urdf_data=urdf_text(joint=URDF_JOINT.replace('<child link="tip"/>', '<child link="nowhere"/>')))
-    case("link_twice", "robot.config.urdf", in_urdf("link_twice", 3) + r"is not a valid URDF: link 'palm' is not unique",
-         urdf_data=urdf_text(extra=URDF_PALM))
-    # Joints: no limits, limits reversed, an axis of zero, a floating joint, a mimic of a joint not there.
-    case("no_limit", "robot.config.urdf", in_urdf("no_limit", 6) + r"is not a valid URDF: Joint \[finger\] .*does not specify limits",
-         urdf_data=urdf_text(joint=URDF_JOINT.replace(
-             '    <limit lower="-1" upper="1" effort="1" velocity="1"/>\n', "")))
-    case("limits_reversed", "robot.config.urdf", in_urdf("limits_reversed", 6) + r"joint 'finger': .*lower <= upper",
-         urdf_data=urdf_text(joint=URDF_JOINT.replace('lower="-1" upper="1"', 'lower="1" upper="-1"')))
-    case("prismatic_no_limit", "robot.config.urdf", in_urdf("prismatic_no_limit", 6) + r"is not a valid URDF: Joint \[finger\] .*without limits",
-         urdf_data=urdf_text(joint=URDF_JOINT.replace('"revolute"', '"prismatic"').replace(
-             '    <limit lower="-1" upper="1" effort="1" velocity="1"/>\n', "")))
-    case("axis_zero", "robot.config.urdf", in_urdf("axis_zero", 6) + r"joint 'finger': .*axis",
-         urdf_data=urdf_text(joint=URDF_JOINT.replace('<axis xyz="0 1 0"/>', '<axis xyz="0 0 0"/>')))
-    case("floating_joint", "robot.config.urdf", in_urdf("floating_joint", 6) + r"joint 'finger': .*floating",
-         urdf_data=urdf_text(joint=URDF_JOINT.replace('"revolute"', '"floating"')))
-    case("joint_type_unknown", "robot.config.urdf", in_urdf("joint_type_unknown", 6) + r"is not a valid URDF: Joint \[finger\] has no known type \[hinge\]",
-         urdf_data=urdf_text(joint=URDF_JOINT.replace('"revolute"', '"hinge"')))
-    case("origin_not_number", "robot.config.urdf", in_urdf("origin_not_number", 6) + r"is not a valid URDF: .*\[zero\].*origin element for joint \[finger\]",
-         urdf_data=urdf_text(joint=URDF_JOINT.replace('<origin xyz="0 0 0.05"/>', '<origin xyz="0 zero 0.05"/>')))
-    case("origin_far", "robot.config.urdf", in_urdf("origin_far", 6) + r"joint 'finger': has an <origin> .*farther than 1000",
-         urdf_data=urdf_text(joint=URDF_JOINT.replace('<origin xyz="0 0 0.05"/>', '<origin xyz="1e308 0 0.05"/>')))
-    case("limits_huge", "robot.config.urdf", in_urdf("limits_huge", 6) + r"joint 'finger': has limits .*within 1000",
-         urdf_data=urdf_text(joint=URDF_JOINT.replace('lower="-1" upper="1"', 'lower="-1.7e308" upper="1.7e308"')))
-    case("mimic_unknown", "robot.config.urdf",
-         in_urdf("mimic_unknown", 6) + r"joint 'finger': mimics joint 'fingr', which is not in the URDF; did you mean 'finger'",
-         urdf_data=urdf_text(joint=URDF_JOINT.replace("  </joint>", '    <mimic joint="fingr"/>\n  </joint>')))
-    case("mimic_itself", "robot.config.urdf", in_urdf("mimic_itself", 6) + r"joint 'finger': mimics joint 'finger'",
-         urdf_data=urdf_text(joint=URDF_JOINT.replace("  </joint>", '    <mimic joint="finger"/>\n  </joint>')))
-    # Geometry: an unknown shape, a negative size, meshes missing, not meshes, folders, package:// URIs.
-    case("geometry_unknown", "robot.config.urdf", in_urdf("geometry_unknown", 11) + r"is not a valid URDF: Unknown geometry type 'capsule'.*Link \[tip\]",
-         urdf_data=urdf_text(tip=visual('<capsule radius="0.01" length="0.02"/>')))
-    case("geometry_empty", "robot.config.urdf", in_urdf("geometry_empty", 11) + r"is not a valid URDF: Geometry tag contains no child.*Link \[tip\]",
-         urdf_data=urdf_text(tip=visual("")))
-    case("sphere_negative", "robot.config.urdf", in_urdf("sphere_negative", 11) + r"link 'tip', collision 0: has a negative",
-         urdf_data=urdf_text(tip=URDF_TIP.replace('radius="0.01"', 'radius="-0.01"')))
-    case("mesh_missing", "robot.config.urdf", in_urdf("mesh_missing", 11) + r"link 'tip', visual 0: mesh 'nothere\.stl'",
-         urdf_data=urdf_text(tip=visual('<mesh filename="nothere.stl"/>')))
     c.file("urdf/garbage.stl", "solid nonsense\n this is not a facet\n" + bytes(range(128, 256)).decode("latin-1"))
-    case("mesh_garbage", "robot.config.urdf", in_urdf("mesh_garbage", 11) + r"link 'tip', visual 0: mesh 'garbage\.stl'",
-         urdf_data=urdf_text(tip=visual('<mesh filename="garbage.stl"/>')))
     c.file("urdf/empty.stl", "")
-    case("mesh_empty", "robot.config.urdf", in_urdf("mesh_empty", 11) + r"link 'tip', visual 0: mesh 'empty\.stl'",
-         urdf_data=urdf_text(tip=visual('<mesh filename="empty.stl"/>')))
-    case("mesh_is_folder", "robot.config.urdf", in_urdf("mesh_is_folder", 11) +
-         r"link 'tip', visual 0: mesh 'meshes\.urdf' is not a file",
-         urdf_data=urdf_text(tip=visual('<mesh filename="meshes.urdf"/>')))
-    case("mesh_package_uri", "robot.config.urdf", in_urdf("mesh_package_uri", 11) + r"link 'tip', visual 0: .*package://",
-         urdf_data=urdf_text(tip=visual('<mesh filename="package://hand/tip.stl"/>')))
-    case("mesh_no_filename", "robot.config.urdf", in_urdf("mesh_no_filename", 11) + r"is not a valid URDF: Mesh must contain a filename.*Link \[tip\]",
-         urdf_data=urdf_text(tip=visual("<mesh/>")))
+    invalid = "is not a valid URDF: "
+    xml = "not well-formed XML: "
+    mesh = "link 'tip', visual 0: mesh "
+    # (case, the URDF line the message names or None, what it says after the file (and line), the URDF's text)
+    for name, line, words, data in [
+        # Not a URDF.
+        ("not_xml", 1, xml + "text 'this is not XML", "this is not XML at all\n"),
+        ("truncated", 7, xml + "a quoted value in the tag <child> is never closed", good[: len(good) // 2]),
+        ("empty_file", 1, xml + "there is no XML element", ""),
+        ("binary", 1, xml, bytes(range(256)).decode("latin-1")),
+        ("no_robot", None, invalid + ".*'robot' element",
+         '<?xml version="1.0"?>\n<hand name="hand">\n' + URDF_PALM + '</hand>\n'),
+        ("no_links", None, invalid + "No link elements", '<?xml version="1.0"?>\n<robot name="hand">\n</robot>\n'),
+        # The tree: two roots, a cycle, a link with two parents, a joint to a link that is not there, names twice.
+        ("disconnected", None, invalid + r".*Two root links found: \[palm\] and \[tip\]", urdf_text(joint="")),
+        ("cyclic", None, invalid + ".*No root link found", urdf_text(joint=cycle)),
+        ("two_parents", 14, "joint 'again': names the child link 'tip', which joint 'finger' has as its child",
+         urdf_text(extra=URDF_JOINT.replace('"finger"', '"again"'))),
+        ("joint_child_missing", 6, invalid + r".*child link \[nowhere\] of joint \[finger\]",
+         joint('<child link="tip"/>', '<child link="nowhere"/>')),
+        ("link_twice", 3, invalid + "link 'palm' is not unique", urdf_text(extra=URDF_PALM)),
+        # Joints: no limits, limits reversed or huge, a zero axis, floating and unknown types, origins that are not
+        # numbers or far away, a mimic of a joint not there and of itself.
+        ("no_limit", 6, invalid + r"Joint \[finger\] .*does not specify limits", joint(no_limit, "")),
+        ("limits_reversed", 6, "joint 'finger': .*lower <= upper",
+         joint('lower="-1" upper="1"', 'lower="1" upper="-1"')),
+        ("prismatic_no_limit", 6, invalid + r"Joint \[finger\] .*without limits",
+         joint(no_limit, "").replace('"revolute"', '"prismatic"')),
+        ("axis_zero", 6, "joint 'finger': .*axis", joint('<axis xyz="0 1 0"/>', '<axis xyz="0 0 0"/>')),
+        ("floating_joint", 6, "joint 'finger': .*floating", joint('"revolute"', '"floating"')),
+        ("joint_type_unknown", 6, invalid + r"Joint \[finger\] has no known type \[hinge\]",
+         joint('"revolute"', '"hinge"')),
+        ("origin_not_number", 6, invalid + r".*\[zero\].*origin element for joint \[finger\]",
+         joint('<origin xyz="0 0 0.05"/>', '<origin xyz="0 zero 0.05"/>')),
+        ("origin_far", 6, "joint 'finger': has an <origin> .*farther than 1000",
+         joint('<origin xyz="0 0 0.05"/>', '<origin xyz="1e308 0 0.05"/>')),
+        ("limits_huge", 6, "joint 'finger': has limits .*within 1000",
+         joint('lower="-1" upper="1"', 'lower="-1.7e308" upper="1.7e308"')),
+        ("mimic_unknown", 6, "joint 'finger': mimics joint 'fingr', which is not in the URDF; did you mean 'finger'",
+         joint("  </joint>", '    <mimic joint="fingr"/>\n  </joint>')),
+        ("mimic_itself", 6, "joint 'finger': mimics joint 'finger'",
+         joint("  </joint>", '    <mimic joint="finger"/>\n  </joint>')),
+        # Geometry: an unknown shape, a negative size, meshes missing, not meshes, folders, package:// URIs.
+        ("geometry_unknown", 11, invalid + r"Unknown geometry type 'capsule'.*Link \[tip\]",
+         tip('<capsule radius="0.01" length="0.02"/>')),
+        ("geometry_empty", 11, invalid + r"Geometry tag contains no child.*Link \[tip\]", tip("")),
+        ("sphere_negative", 11, "link 'tip', collision 0: has a negative",
+         urdf_text(tip=URDF_TIP.replace('radius="0.01"', 'radius="-0.01"'))),
+        ("mesh_missing", 11, mesh + r"'nothere\.stl'", tip('<mesh filename="nothere.stl"/>')),
+        ("mesh_garbage", 11, mesh + r"'garbage\.stl'", tip('<mesh filename="garbage.stl"/>')),
+        ("mesh_empty", 11, mesh + r"'empty\.stl'", tip('<mesh filename="empty.stl"/>')),
+        ("mesh_is_folder", 11, mesh + r"'meshes\.urdf' is not a file", tip('<mesh filename="meshes.urdf"/>')),
+        ("mesh_package_uri", 11, mesh + "'package://hand/tip.stl' is a package:// URI", tip('<mesh filename="package://hand/tip.stl"/>')),
+        ("mesh_no_filename", 11, invalid + r"Mesh must contain a filename.*Link \[tip\]", tip("<mesh/>")),
+    ]:
+        case(name, "robot.config.urdf", in_urdf(name, line) + words, urdf_data=data)
     # The urdf value: missing, empty, a file not there, a folder.
     case("urdf_missing", "robot.config.urdf", r".*urdf", drop=["urdf"])
     case("urdf_empty", "robot.config.urdf", r".*'urdf' is empty", urdf='""')
