@@ -1198,6 +1198,157 @@ def plugin_cases(c):
     c.file("plugin/task_with_truncated.yaml", text)
 
 
+# A one-finger URDF hand for the urdf group: a palm and a tip on one revolute joint. Each case changes one thing.
+URDF_PALM = ('  <link name="palm">\n'
+             '    <collision><geometry><box size="0.04 0.04 0.02"/></geometry></collision>\n'
+             '  </link>\n')
+URDF_JOINT = ('  <joint name="finger" type="revolute">\n'
+              '    <parent link="palm"/><child link="tip"/>\n'
+              '    <origin xyz="0 0 0.05"/><axis xyz="0 1 0"/>\n'
+              '    <limit lower="-1" upper="1" effort="1" velocity="1"/>\n'
+              '  </joint>\n')
+URDF_TIP = ('  <link name="tip">\n'
+            '    <collision><geometry><sphere radius="0.01"/></geometry></collision>\n'
+            '  </link>\n')
+TIP_STL = ("solid tip\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 0.01 0 0\n   vertex 0 0.01 0\n"
+           "  endloop\n endfacet\nendsolid tip\n")
+
+
+def urdf_text(palm=URDF_PALM, joint=URDF_JOINT, tip=URDF_TIP, extra=""):
+    return f'<?xml version="1.0"?>\n<robot name="hand">\n{palm}{joint}{tip}{extra}</robot>\n'
+
+
+def urdf_cases(c):
+    """The urdf_hand robot's inputs: its URDF (XML, tree, joints, limits, mimic joints, geometry, meshes) and the
+    config naming the URDF's links and joints."""
+    good = urdf_text()
+
+    def visual(geometry):
+        return URDF_TIP.replace("  </link>", f"    <visual><geometry>{geometry}</geometry></visual>\n  </link>")
+
+    c.file("urdf/hand.urdf", urdf_text(tip=visual('<mesh filename="tip.stl" scale="2 2 2"/>')))
+    c.file("urdf/tip.stl", TIP_STL)
+    c.file("urdf/meshes.urdf/README", "a folder named like a URDF file\n")
+
+    def task(name, urdf="hand.urdf", tips="[{link: tip, radius: 0.01}]", config_extra=None, drop=()):
+        t = base_task()
+        config = {"urdf": urdf, "base_pose": [0, 0, 3, 0, 0, 0, 1], "fingertips": Raw(tips), "reach_samples": 200}
+        config.update(config_extra or {})
+        for key in drop:
+            del config[key]
+        t["robot"] = {"plugin": "urdf_hand", "config": config}
+        text, lines = emit(t)
+        return c.file(f"urdf/{name}.yaml", text), lines
+
+    def case(name, lines_key, extra, urdf_file=None, urdf_data=None, code=2, pending=None, note=None, **kw):
+        if urdf_data is not None:
+            c.file(f"urdf/{urdf_file or name + '.urdf'}", urdf_data)
+            kw.setdefault("urdf", urdf_file or name + ".urdf")
+        file, lines = task(name, **kw)
+        line = lines.get(lines_key, lines["robot.config"])
+        wanted = [line, line + 1] if lines_key not in lines else [line]
+        c.case(f"urdf/{name}", ["{dexplan}", "plan", file, "--dry-run"], code,
+               CONFIG_ERROR + at_line(os.path.basename(file), wanted, extra), pending, note)
+
+    file, _ = task("valid")
+    c.case("urdf/valid", ["{dexplan}", "plan", file, "--dry-run"], 0, r"The task and its plugins are valid",
+           note="the base every urdf case changes one thing of")
+
+    def in_urdf(name, line=None):
+        """The message names the URDF file (and its line, when given) and then the element."""
+        return rf"URDF .*{esc(name)}\.urdf" + (rf":{line}:? " if line else r"[:\s]")
+
+    def joint(old, new):
+        return urdf_text(joint=URDF_JOINT.replace(old, new))
+
+    def tip(geometry):
+        return urdf_text(tip=visual(geometry))
+
+    no_limit = '    <limit lower="-1" upper="1" effort="1" velocity="1"/>\n'
+    cycle = URDF_JOINT + URDF_JOINT.replace('"finger"', '"back"').replace(
+        '<parent link="palm"/><child link="tip"/>', '<parent link="tip"/><child link="palm"/>')
+    c.file("urdf/garbage.stl", "solid nonsense\n this is not a facet\n" + bytes(range(128, 256)).decode("latin-1"))
+    c.file("urdf/empty.stl", "")
+    invalid = "is not a valid URDF: "
+    xml = "not well-formed XML: "
+    mesh = "link 'tip', visual 0: mesh "
+    # (case, the URDF line the message names or None, what it says after the file (and line), the URDF's text)
+    for name, line, words, data in [
+        # Not a URDF.
+        ("not_xml", 1, xml + "text 'this is not XML", "this is not XML at all\n"),
+        ("truncated", 7, xml + "a quoted value in the tag <child> is never closed", good[: len(good) // 2]),
+        ("empty_file", 1, xml + "there is no XML element", ""),
+        ("binary", 1, xml, bytes(range(256)).decode("latin-1")),
+        ("no_robot", None, invalid + ".*'robot' element",
+         '<?xml version="1.0"?>\n<hand name="hand">\n' + URDF_PALM + '</hand>\n'),
+        ("no_links", None, invalid + "No link elements", '<?xml version="1.0"?>\n<robot name="hand">\n</robot>\n'),
+        # The tree: two roots, a cycle, a link with two parents, a joint to a link that is not there, names twice.
+        ("disconnected", None, invalid + r".*Two root links found: \[palm\] and \[tip\]", urdf_text(joint="")),
+        ("cyclic", None, invalid + ".*No root link found", urdf_text(joint=cycle)),
+        ("two_parents", 14, "joint 'again': names the child link 'tip', which joint 'finger' has as its child",
+         urdf_text(extra=URDF_JOINT.replace('"finger"', '"again"'))),
+        ("joint_child_missing", 6, invalid + r".*child link \[nowhere\] of joint \[finger\]",
+         joint('<child link="tip"/>', '<child link="nowhere"/>')),
+        ("link_twice", 3, invalid + "link 'palm' is not unique", urdf_text(extra=URDF_PALM)),
+        # Joints: no limits, limits reversed or huge, a zero axis, floating and unknown types, origins that are not
+        # numbers or far away, a mimic of a joint not there and of itself.
+        ("no_limit", 6, invalid + r"Joint \[finger\] .*does not specify limits", joint(no_limit, "")),
+        ("limits_reversed", 6, "joint 'finger': .*lower <= upper",
+         joint('lower="-1" upper="1"', 'lower="1" upper="-1"')),
+        ("prismatic_no_limit", 6, invalid + r"Joint \[finger\] .*without limits",
+         joint(no_limit, "").replace('"revolute"', '"prismatic"')),
+        ("axis_zero", 6, "joint 'finger': .*axis", joint('<axis xyz="0 1 0"/>', '<axis xyz="0 0 0"/>')),
+        ("floating_joint", 6, "joint 'finger': .*floating", joint('"revolute"', '"floating"')),
+        ("joint_type_unknown", 6, invalid + r"Joint \[finger\] has no known type \[hinge\]",
+         joint('"revolute"', '"hinge"')),
+        ("origin_not_number", 6, invalid + r".*\[zero\].*origin element for joint \[finger\]",
+         joint('<origin xyz="0 0 0.05"/>', '<origin xyz="0 zero 0.05"/>')),
+        ("origin_far", 6, "joint 'finger': has an <origin> .*farther than 1000",
+         joint('<origin xyz="0 0 0.05"/>', '<origin xyz="1e308 0 0.05"/>')),
+        ("limits_huge", 6, "joint 'finger': has limits .*within 1000",
+         joint('lower="-1" upper="1"', 'lower="-1.7e308" upper="1.7e308"')),
+        ("mimic_unknown", 6, "joint 'finger': mimics joint 'fingr', which is not in the URDF; did you mean 'finger'",
+         joint("  </joint>", '    <mimic joint="fingr"/>\n  </joint>')),
+        ("mimic_itself", 6, "joint 'finger': mimics joint 'finger'",
+         joint("  </joint>", '    <mimic joint="finger"/>\n  </joint>')),
+        # Geometry: an unknown shape, a negative size, meshes missing, not meshes, folders, package:// URIs.
+        ("geometry_unknown", 11, invalid + r"Unknown geometry type 'capsule'.*Link \[tip\]",
+         tip('<capsule radius="0.01" length="0.02"/>')),
+        ("geometry_empty", 11, invalid + r"Geometry tag contains no child.*Link \[tip\]", tip("")),
+        ("sphere_negative", 11, "link 'tip', collision 0: has a negative",
+         urdf_text(tip=URDF_TIP.replace('radius="0.01"', 'radius="-0.01"'))),
+        ("mesh_missing", 11, mesh + r"'nothere\.stl'", tip('<mesh filename="nothere.stl"/>')),
+        ("mesh_garbage", 11, mesh + r"'garbage\.stl'", tip('<mesh filename="garbage.stl"/>')),
+        ("mesh_empty", 11, mesh + r"'empty\.stl'", tip('<mesh filename="empty.stl"/>')),
+        ("mesh_is_folder", 11, mesh + r"'meshes\.urdf' is not a file", tip('<mesh filename="meshes.urdf"/>')),
+        ("mesh_package_uri", 11, mesh + "'package://hand/tip.stl' is a package:// URI", tip('<mesh filename="package://hand/tip.stl"/>')),
+        ("mesh_no_filename", 11, invalid + r"Mesh must contain a filename.*Link \[tip\]", tip("<mesh/>")),
+    ]:
+        case(name, "robot.config.urdf", in_urdf(name, line) + words, urdf_data=data)
+    # The urdf value: missing, empty, a file not there, a folder.
+    case("urdf_missing", "robot.config.urdf", r".*urdf", drop=["urdf"])
+    case("urdf_empty", "robot.config.urdf", r".*'urdf' is empty", urdf='""')
+    case("urdf_not_there", "robot.config.urdf", r".*cannot read the URDF file .*nothere\.urdf", urdf="nothere.urdf")
+    case("urdf_is_folder", "robot.config.urdf", r".*meshes\.urdf is a folder", urdf="meshes.urdf")
+    # The config's names of links and joints, and the tip radius.
+    case("tip_not_in_urdf", "robot.config.fingertips",
+         r"fingertip link 'tipp' is not in .*hand\.urdf; did you mean 'tip'\?", tips="[{link: tipp, radius: 0.01}]")
+    case("tip_is_root", "robot.config.fingertips", r"fingertip 'palm' has no moving joint of its own in .*hand\.urdf",
+         tips="[{link: palm, radius: 0.01}]")
+    case("tip_radius_zero", "robot.config.fingertips", r".*radius", tips="[{link: tip, radius: 0}]")
+    case("tip_radius_negative", "robot.config.fingertips", r".*radius", tips="[{link: tip, radius: -0.01}]")
+    case("tips_on_one_chain", "robot.config.fingertips", r"fingertips 'tip' and 'tip' are on one chain of .*hand\.urdf",
+         tips="[{link: tip, radius: 0.01}, {link: tip, radius: 0.01}]")
+    case("joint_value_unknown", "robot.config.joint_values",
+         r"joint 'fingr' is not in .*hand\.urdf; did you mean 'finger'\?",
+         config_extra={"joint_values": Raw("[{joint: fingr, value: 0}]")})
+    case("joint_value_moved", "robot.config.joint_values", r"joint 'finger' is moved by fingertip 'tip'",
+         config_extra={"joint_values": Raw("[{joint: finger, value: 0}]")})
+    case("allowed_collision_unknown", "robot.config.allowed_collisions",
+         r"allowed_collisions: link 'plam' is not in .*hand\.urdf; did you mean 'palm'\?",
+         config_extra={"allowed_collisions": Raw("[{a: plam, b: tip}]")})
+
+
 def build():
     c = Corpus()
     task_cases(c)
@@ -1207,6 +1358,7 @@ def build():
     manifest_cases(c)
     argument_cases(c)
     plugin_cases(c)
+    urdf_cases(c)
     return c
 
 
