@@ -153,6 +153,6 @@ if(TARGET robot_urdf_hand)
     EXPECT "dexplan-plugin-check: config error: [^ ]*/urdf_missing_tip\\.yaml:5:5: fingertip link 'finger_3_tip' is not in [^ ]*three_finger_hand\\.urdf"
     ARGS $<TARGET_FILE:robot_urdf_hand> --config ${configs}/urdf_missing_tip.yaml)
   checker_test(urdf_hand_names_a_joint_without_limits STATUS 2
-    EXPECT "dexplan-plugin-check: config error: [^ ]*/urdf_no_limits\\.yaml:2:7: URDF [^ ]*/urdf_no_limits\\.urdf is not a valid URDF: Joint \\[finger_joint\\] is of type REVOLUTE but it does not specify limits"
+    EXPECT "dexplan-plugin-check: config error: [^ ]*/urdf_no_limits\\.yaml:2:7: URDF [^ ]*/urdf_no_limits\\.urdf:5 is not a valid URDF: Joint \\[finger_joint\\] is of type REVOLUTE but it does not specify limits"
     ARGS $<TARGET_FILE:robot_urdf_hand> --config ${configs}/urdf_no_limits.yaml)
 endif()
