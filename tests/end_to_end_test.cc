@@ -61,11 +61,19 @@ const ConfigCase kConfigCases[] = {
     {"ddhand_push_reorient", 1, 60},
     {"delta_planar_reorient", 1, 60},
     {"delta_pass_block", 1, 60},
+    {"four_finger_hand_cube", 1, 60},
+    {"three_finger_hand_pivot", 1, 60},
+    {"three_finger_hand_slide_pick", 14, 60},
 };
 
 // The robots that plan their fingers' paths and export joints: every relocation step carries its path, and
 // execution.csv has a row per step plus the waypoints.
-bool HasExecution(const std::string& name) { return name.rfind("ddhand", 0) == 0 || name.rfind("delta", 0) == 0; }
+bool HasExecution(const std::string& name) {
+  for (const char* prefix : {"ddhand", "delta", "four_finger_hand", "three_finger_hand"}) {
+    if (name.rfind(prefix, 0) == 0) return true;
+  }
+  return false;
+}
 
 void ExpectExecution(const fs::path& out) {
   const nlohmann::json json = ReadJson(out / "plan.json");
