@@ -272,6 +272,34 @@ TEST(UrdfHand, RelocationLiftsTravelsAndApproaches) {
   EXPECT_EQ(robot->PlanRelocation(request, world, Deadline::After(0)).status, RelocationStatus::kDeadline);
 }
 
+// A contact at the very edge of reach (the finger straight, the normal across it): no point straight out along
+// the normal is in reach, so the approach comes in from out and back towards the palm, still off the surface.
+TEST(UrdfHand, ApproachAtTheEdgeOfReachComesFromTowardsThePalm) {
+  Config c = HandConfig();
+  Config tip = Tip("index_tip", 0.004, "point", 4);
+  tip.Set("rest", Config::Vector((Eigen::VectorXd(4) << 0, 0.6, 0.6, 0.6).finished(), At(4)));
+  c.Set("fingertips", Config::List({tip}, At(4)));
+  Config thumb = Config::Map({}, At(8));
+  thumb.Set("joint", Config::String("thumb_rotation", At(8)));
+  thumb.Set("value", Config::Double(-0.8, At(8)));
+  c.Set("joint_values", Config::List({thumb}, At(8)));
+  const auto robot = Make("urdf_hand", c);
+  const Vector3 straight = robot->ForwardKinematics(VectorX::Zero(4))[0];  // the farthest the tip reaches
+  RelocationRequest request;
+  request.from = Contacts({std::nullopt});
+  request.to = Contacts({ContactPoint(straight, Vector3::UnitX())});  // the object is on the +x side
+  const EmptyWorld world;
+  ASSERT_TRUE(robot->IsReachable(request.to, Pose()));
+  const RelocationPath path = robot->PlanRelocation(request, world, Deadline::After(5));
+  ASSERT_TRUE(path.found()) << path.failure;
+  const auto& tips = path.fingertip_waypoints[0];
+  ASSERT_GE(tips.size(), 2u);
+  EXPECT_NEAR((tips.back() - straight).norm(), 0, 1e-8);
+  const Vector3 approach = tips[tips.size() - 2] - straight;
+  EXPECT_LT(approach.x(), -0.001) << approach.transpose();  // off the surface (the outward normal is -x)
+  EXPECT_LT(approach.z(), 0.0) << approach.transpose();     // and back down towards the palm
+}
+
 TEST(UrdfHand, RelocationGoesAroundAnObstacleOnTheLine) {
   // The index finger alone, the thumb (no fingertip now) turned out of its way.
   Config c = HandConfig();
