@@ -298,12 +298,13 @@ TEST_F(NewPluginCommand, AUrdfHandIsATaskFileThatPassesADryRun) {
             std::string::npos)
       << r.output;
   const std::string task = Read(dir_ / "my_hand/my_hand.yaml");
-  // The URDF's path relative to the new file, its four leaf links with the tip spheres' radii, centimetres.
+  // The URDF's path relative to the new file, its four leaf links with the tip spheres' centres (the links'
+  // origins in this hand) and radii, centimetres.
   const std::string relative =
       fs::weakly_canonical(urdf).lexically_relative(fs::weakly_canonical(dir_ / "my_hand")).string();
   EXPECT_NE(task.find("    urdf: " + relative + "   # relative to this file\n"), std::string::npos) << task;
   for (const char* tip : {"index_tip", "middle_tip", "ring_tip", "thumb_tip"}) {
-    EXPECT_NE(task.find(std::string("- {link: ") + tip + ", point: [0, 0, 0.012], radius: 0.012, model: point}\n"),
+    EXPECT_NE(task.find(std::string("- {link: ") + tip + ", point: [0, 0, 0], radius: 0.012, model: point}\n"),
               std::string::npos) << task;
   }
   EXPECT_NE(task.find("scale: 100 "), std::string::npos) << task;
@@ -315,7 +316,7 @@ TEST_F(NewPluginCommand, AUrdfHandIsATaskFileThatPassesADryRun) {
   // check.yaml is the same robot config as a map of its own.
   const std::string check = Read(dir_ / "my_hand/check.yaml");
   EXPECT_NE(check.find("\nurdf: " + relative + "   # relative to this file\n"), std::string::npos) << check;
-  EXPECT_NE(check.find("\n  - {link: thumb_tip, point: [0, 0, 0.012]"), std::string::npos) << check;
+  EXPECT_NE(check.find("\n  - {link: thumb_tip, point: [0, 0, 0]"), std::string::npos) << check;
   EXPECT_EQ(check.find("plugin:"), std::string::npos) << check;
   // The folder is not overwritten.
   const CommandResult again = NewHand(urdf);
