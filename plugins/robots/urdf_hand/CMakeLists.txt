@@ -33,8 +33,10 @@ if(DEXPLAN_BUILD_TESTS)
   target_compile_definitions(dexplan_urdf_hand_core_tests PRIVATE
                              URDF_HAND_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/test/fixtures")
   dexplan_warnings(dexplan_urdf_hand_core_tests)
+  # LSAN_OPTIONS: assimp leaks on some of the meshes it refuses (tests/fuzz/lsan_libraries.supp); ours stay checked.
   gtest_discover_tests(dexplan_urdf_hand_core_tests TEST_PREFIX "urdf_hand." DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS unit)
+                       PROPERTIES LABELS unit
+                       ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/fuzz/lsan_libraries.supp")
 endif()
 
 # The IK benchmark (Google Benchmark, not run by ctest): dexplan_urdf_hand_bench.

@@ -94,7 +94,7 @@ bool SegmentValid(const VectorX& a, const VectorX& b, double resolution,
 
 JointPath PlanJointPath(const VectorX& lower, const VectorX& upper, const VectorX& from, const VectorX& to,
                         const std::function<bool(const VectorX&)>& valid, double resolution,
-                        const dexplan::Deadline& deadline, double max_search_seconds, std::uint32_t seed) {
+                        const dexplan::Deadline& deadline, unsigned max_iterations, std::uint32_t seed) {
   JointPath path;
   if (deadline.Expired()) {
     path.status = JointPath::Status::kDeadline;
@@ -140,20 +140,23 @@ JointPath PlanJointPath(const VectorX& lower, const VectorX& upper, const Vector
   SeededRrtConnect planner(si, seed);
   planner.setProblemDefinition(pdef);
   planner.setup();
-  const double budget = std::min(max_search_seconds, deadline.RemainingSeconds());
-  const ob::PlannerTerminationCondition stop([&] { return deadline.Expired(); });
-  const ob::PlannerStatus status = planner.solve(ob::plannerOrTerminationCondition(stop, ob::timedPlannerTerminationCondition(budget)));
+  // RRTConnect asks once per iteration: an iteration budget, not a time (the result must not depend on speed).
+  unsigned asked = 0;
+  const ob::PlannerTerminationCondition stop([&] { return ++asked > max_iterations || deadline.Expired(); });
+  const ob::PlannerStatus status = planner.solve(stop);
   if (status != ob::PlannerStatus::EXACT_SOLUTION) {
     if (deadline.Expired()) {
       path.status = JointPath::Status::kDeadline;
       return path;
     }
-    path.failure = "no joint-space path found within " + std::to_string(budget) + " s (RRTConnect)";
+    path.failure = "no joint-space path found in " + std::to_string(max_iterations) + " RRTConnect iterations";
     return path;
   }
   auto& geometric = *pdef->getSolutionPath()->as<og::PathGeometric>();
   SeededSimplifier simplifier(si, seed + 1);
-  simplifier.simplify(geometric, std::min(0.05, std::max(0.0, deadline.RemainingSeconds())));
+  // Shortened by a bounded number of tries (OMPL's simplify(path, time) would stop at a time).
+  simplifier.reduceVertices(geometric);
+  simplifier.shortcutPath(geometric);
   // Keep the path's vertices; each segment is re-checked at our resolution.
   VectorX previous = from;
   for (std::size_t i = 1; i < geometric.getStateCount(); ++i) {

@@ -24,8 +24,12 @@ struct JointPath {
 /// True when every sample on the segment a-b (spaced at most `resolution` apart, both ends included) is valid.
 bool SegmentValid(const VectorX& a, const VectorX& b, double resolution, const std::function<bool(const VectorX&)>& valid);
 
+/// A joint-space path from `from` to `to` for `valid` samples: the straight line, else RRTConnect for at most
+/// `max_iterations` iterations, then shortened (vertex reduction and shortcuts, a bounded number of tries). Every
+/// limit is a count, not a time, so the same inputs give the same path on any machine and under any load; only
+/// `deadline` (the caller's) stops it early, as kDeadline.
 JointPath PlanJointPath(const VectorX& lower, const VectorX& upper, const VectorX& from, const VectorX& to,
                         const std::function<bool(const VectorX&)>& valid, double resolution,
-                        const dexplan::Deadline& deadline, double max_search_seconds, std::uint32_t seed);
+                        const dexplan::Deadline& deadline, unsigned max_iterations, std::uint32_t seed);
 
 }  // namespace urdf_hand

@@ -143,9 +143,10 @@ class UrdfHand final : public dexplan::Robot {
     schema.AddDouble("relocation_resolution", 0.05, "relocation: joint-space spacing of the samples checked")
         .Unit("rad")
         .Range(1e-4, 1.0);
-    schema.AddDouble("relocation_search_time", 0.05, "relocation: most time RRTConnect takes for one finger's travel")
-        .Unit("s")
-        .Range(0.0, 60.0);
+    schema.AddInt("relocation_search_iterations", 2000,
+                  "relocation: most RRTConnect iterations for one finger's travel (a count, not a time, so that a "
+                  "plan does not depend on the machine's speed)")
+        .Range(0, 10000000);
     schema.AddInt("reach_samples", 20000, "joint samples per finger for its reach grid and IK seeds").Range(100, 10000000);
   }
 
@@ -225,7 +226,7 @@ class UrdfHand final : public dexplan::Robot {
     contact_offset_ = scale_ * config.GetDouble("contact_force") / config.GetDouble("contact_stiffness");
     lift_ = scale_ * config.GetDouble("relocation_lift");
     resolution_ = config.GetDouble("relocation_resolution");
-    search_time_ = config.GetDouble("relocation_search_time");
+    search_iterations_ = static_cast<unsigned>(config.GetInt("relocation_search_iterations"));
   }
 
   int DoNumFingers() const override { return kinematics_.NumFingers(); }
@@ -434,7 +435,7 @@ class UrdfHand final : public dexplan::Robot {
       std::uint32_t seed = 17u + static_cast<std::uint32_t>(f);
       for (Eigen::Index k = 0; k < lift.size(); ++k) seed = Mix(Mix(seed, lift[k]), approach[k]);
       const urdf_hand::JointPath travel = urdf_hand::PlanJointPath(finger.lower, finger.upper, lift, approach,
-                                                                   travelling, resolution_, deadline, search_time_, seed);
+                                                                   travelling, resolution_, deadline, search_iterations_, seed);
       if (travel.status == urdf_hand::JointPath::Status::kDeadline) return dexplan::RelocationPath::DeadlinePassed();
       if (travel.status != urdf_hand::JointPath::Status::kFound) {
         return dexplan::RelocationPath::NoPath(who + ": " + travel.failure);
@@ -595,7 +596,7 @@ class UrdfHand final : public dexplan::Robot {
   double contact_offset_ = 1e-3;
   double lift_ = 0.02;
   double resolution_ = 0.05;
-  double search_time_ = 0.05;
+  unsigned search_iterations_ = 2000;
 };
 
 }  // namespace
