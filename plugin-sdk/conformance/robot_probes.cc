@@ -79,6 +79,11 @@ std::string Candidate(const Pass& pass, int i) {
   return "candidate " + std::to_string(i) + " (world " + Fmt(pass.world[static_cast<std::size_t>(i)]) + ")";
 }
 
+Vector3 ReferencePoint(const Pass& pass, int i, double standoff) {
+  const auto k = static_cast<std::size_t>(i);
+  return pass.world[k] - standoff * pass.pose.RotateVector(pass.points[k].normal);
+}
+
 EmptyWorld::EmptyWorld(const Pass& pass) : center_(pass.pose.Inverse().TransformPoint(Vector3::Zero())) {
   for (int i : pass.near_origin) surface_.push_back(pass.points[static_cast<std::size_t>(i)]);
 }

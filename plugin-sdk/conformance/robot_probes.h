@@ -40,6 +40,10 @@ std::vector<Pass> MakePasses();
 /// Candidate i of a pass, for messages: its index and world position.
 std::string Candidate(const Pass& pass, int i);
 
+/// Where a finger's reference point (what InverseKinematics places and ForwardKinematics returns) is when it holds
+/// candidate i of a pass: its world position moved out by the finger's standoff along the outward normal.
+Vector3 ReferencePoint(const Pass& pass, int i, double standoff);
+
 /// An empty world around the candidate cloud: nothing collides, everything is far from the environment, the object's
 /// surface is the candidates near the origin and its centre the world origin.
 class EmptyWorld final : public WorldView {

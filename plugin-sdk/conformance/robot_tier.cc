@@ -131,15 +131,14 @@ void InverseMatchesForward(const TierData& data, const Reach& reach, const Robot
   for (std::size_t p = 0; p < data.passes.size(); ++p) {
     const Pass& pass = data.passes[p];
     for (int f = 0; f < reach.fingers; ++f) {
+      // The finger's reference point sits FingertipStandoff outside the contact along its outward normal.
+      double standoff = 0.0;
+      if (!Try(forward, "FingertipStandoff, " + std::to_string(f), [&] { standoff = robot.FingertipStandoff(f); })) {
+        continue;
+      }
       for (int i : reach.Pick(p, f, reach.reachable[p][static_cast<std::size_t>(f)], cap)) {
         const RobotContacts contacts = Single(reach.fingers, f, pass.points[static_cast<std::size_t>(i)]);
-        // The finger's reference point sits FingertipStandoff outside the contact along its outward normal.
-        double standoff = 0.0;
-        if (!Try(forward, "FingertipStandoff, " + std::to_string(f), [&] { standoff = robot.FingertipStandoff(f); })) {
-          continue;
-        }
-        const Vector3 target = pass.world[static_cast<std::size_t>(i)] -
-                               standoff * pass.pose.RotateVector(pass.points[static_cast<std::size_t>(i)].normal);
+        const Vector3 target = ReferencePoint(pass, i, standoff);
         const std::string what = "finger " + std::to_string(f) + " on " + Candidate(pass, i) + " " + pass.name;
         bool ok = false;
         if (!Try(reachable, "IsReachable, " + what, [&] { ok = robot.IsReachable(contacts, pass.pose); })) continue;
@@ -483,11 +482,9 @@ void ExportsJointTrajectories(const TierData& data, const Reach& reach, const Ro
     if (r.empty()) continue;
     ExecutionStep free_step{data.passes[0].pose, RobotContacts(static_cast<std::size_t>(reach.fingers)), {}};
     free_step.free_fingertips.resize(static_cast<std::size_t>(reach.fingers));
-    // Where the finger's reference point is when it holds that contact (moved out by its standoff).
-    const auto i = static_cast<std::size_t>(r.back());
+    // Where the finger's reference point is when it holds that contact.
     free_step.free_fingertips[static_cast<std::size_t>(f)] =
-        data.passes[0].world[i] -
-        robot.FingertipStandoff(f) * data.passes[0].pose.RotateVector(data.passes[0].points[i].normal);
+        ReferencePoint(data.passes[0], r.back(), robot.FingertipStandoff(f));
     steps.push_back(free_step);
     break;
   }

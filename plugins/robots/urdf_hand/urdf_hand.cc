@@ -298,7 +298,7 @@ class UrdfHand final : public dexplan::Robot {
   }
 
   std::optional<VectorX> DoInverseKinematics(const RobotContacts& contacts, const Pose& object_pose) const override {
-    return HandJoints(contacts, object_pose, nullptr);
+    return HandJoints(contacts, object_pose);
   }
 
   std::vector<Vector3> DoForwardKinematics(const VectorX& joints) const override {
@@ -308,11 +308,11 @@ class UrdfHand final : public dexplan::Robot {
   }
 
   bool DoIsReachable(const RobotContacts& contacts, const Pose& object_pose) const override {
-    return HandJoints(contacts, object_pose, nullptr).has_value();
+    return HandJoints(contacts, object_pose).has_value();
   }
 
   bool DoInCollision(const RobotContacts& contacts, const Pose& object_pose, const dexplan::WorldView& world) const override {
-    const auto q = HandJoints(contacts, object_pose, nullptr);
+    const auto q = HandJoints(contacts, object_pose);
     if (!q) return true;  // the contacts cannot be held at all
     std::vector<bool> in_contact(static_cast<std::size_t>(kinematics_.NumFingers()), false);
     for (std::size_t f = 0; f < contacts.size(); ++f) in_contact[f] = contacts.fingers[f].has_value();
@@ -375,7 +375,7 @@ class UrdfHand final : public dexplan::Robot {
     if (deadline.Expired()) return dexplan::RelocationPath::DeadlinePassed();
     const int n = kinematics_.NumFingers();
     const Pose& pose = request.object_pose;
-    auto current = HandJoints(request.from, pose, nullptr);
+    auto current = HandJoints(request.from, pose);
     if (!current) return dexplan::RelocationPath::NoPath("the fingers cannot hold their current contacts");
     VectorX q = *current;
     std::vector<bool> in_contact(static_cast<std::size_t>(n), false);
@@ -541,19 +541,16 @@ class UrdfHand final : public dexplan::Robot {
     return std::nullopt;
   }
 
-  // The hand's joints holding these contacts (rest for fingers without one), or nothing.
-  std::optional<VectorX> HandJoints(const RobotContacts& contacts, const Pose& object_pose, const VectorX* seed) const {
+  // The hand's joints holding these contacts (rest for fingers without one), or nothing: the search's inverse
+  // kinematics (SolveCached), so that every check of one set of contacts sees the same joints.
+  std::optional<VectorX> HandJoints(const RobotContacts& contacts, const Pose& object_pose) const {
     VectorX q = kinematics_.Rest();
     for (std::size_t f = 0; f < contacts.size(); ++f) {
       if (!contacts.fingers[f]) continue;
-      const auto& finger = kinematics_.finger(static_cast<int>(f));
-      VectorX s;
-      if (seed != nullptr) s = seed->segment(finger.offset, finger.size());
-      const Vector3 target = RootOfWorld(TargetOf(static_cast<int>(f), object_pose, *contacts.fingers[f]));
-      const auto qf = seed != nullptr ? kinematics_.Solve(static_cast<int>(f), target, &s)
-                                      : SolveCached(static_cast<int>(f), target);
+      const int finger = static_cast<int>(f);
+      const auto qf = SolveCached(finger, RootOfWorld(TargetOf(finger, object_pose, *contacts.fingers[f])));
       if (!qf) return std::nullopt;
-      q.segment(finger.offset, finger.size()) = *qf;
+      q.segment(kinematics_.finger(finger).offset, kinematics_.finger(finger).size()) = *qf;
     }
     return q;
   }
