@@ -63,7 +63,7 @@ const ConfigCase kConfigCases[] = {
     {"delta_pass_block", 1, 60},
     {"four_finger_hand_cube", 1, 60},
     {"three_finger_hand_pivot", 1, 60},
-    {"three_finger_hand_slide_pick", 14, 60},
+    {"three_finger_hand_slide_pick", 10, 60},
 };
 
 // The robots that plan their fingers' paths and export joints: every relocation step carries its path, and

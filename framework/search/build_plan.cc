@@ -90,7 +90,7 @@ Plan BuildPlan(const FeasibilityChecker& checker, const SearchOutcome& outcome, 
   if (checker.robot().NumJoints() > 0) {
     plan.joints.joint_names = checker.robot().JointNames();
     for (const auto& step : plan.steps) {
-      const auto q = checker.robot().InverseKinematics(step.robot_contacts, step.object_pose);
+      const auto q = checker.robot().InverseKinematics(step.robot_contacts, step.object_pose, checker.world());
       plan.joints.positions.push_back(q ? *q : VectorX::Zero(checker.robot().NumJoints()));
     }
   }

@@ -143,37 +143,45 @@ void InverseMatchesForward(const TierData& data, const Reach& reach, const Robot
         bool ok = false;
         if (!Try(reachable, "IsReachable, " + what, [&] { ok = robot.IsReachable(contacts, pass.pose); })) continue;
         if (!ok) reachable.Add(what + ": listed by ReachableSurfacePoints, but IsReachable is false");
-        std::optional<VectorX> q;
-        if (!Try(inverse, "InverseKinematics, " + what, [&] { q = robot.InverseKinematics(contacts, pass.pose); })) {
-          continue;
-        }
-        if (!q) {
-          inverse.Add(what + ": listed by ReachableSurfacePoints, but InverseKinematics found no joints");
-          continue;
-        }
-        if (q->size() != reach.joints || !q->allFinite()) {
-          inverse.Add(what + ": InverseKinematics returned " + Fmt(*q) + " for " + std::to_string(reach.joints) +
-                      " joints");
-          continue;
-        }
-        std::vector<Vector3> tips;
-        if (!Try(forward, "ForwardKinematics, " + what, [&] { tips = robot.ForwardKinematics(*q); })) continue;
-        if (tips.size() != static_cast<std::size_t>(reach.fingers)) {
-          forward.Add(what + ": ForwardKinematics returned " + std::to_string(tips.size()) + " fingertips for " +
-                      std::to_string(reach.fingers) + " fingers");
-          continue;
-        }
-        const Vector3& tip = tips[static_cast<std::size_t>(f)];
-        const double error = (tip - target).norm();
-        const double tolerance = kRelativeTolerance * std::max(1.0, target.norm());
-        if (!(error <= tolerance)) {
-          forward.Add(what + ": ForwardKinematics(" + Fmt(*q) + ")[" + std::to_string(f) + "] = " + Fmt(tip) +
-                      " is " + Fmt(error) + " from " +
-                      (standoff == 0.0 ? "the contact's world position " + Fmt(target)
-                                       : Fmt(target) + ", the contact's world position moved out by the finger's "
-                                                       "standoff " + Fmt(standoff)) +
-                      " (tolerance " +
-                      Fmt(tolerance) + ")");
+        // Both forms: without the world, and in an empty one (where the robot's choice of a clear solution has
+        // nothing to avoid).
+        const EmptyWorld world(pass);
+        for (const bool in_world : {false, true}) {
+          const std::string call = in_world ? "InverseKinematics in an empty world" : "InverseKinematics";
+          std::optional<VectorX> q;
+          if (!Try(inverse, call + ", " + what, [&] {
+                q = in_world ? robot.InverseKinematics(contacts, pass.pose, world)
+                             : robot.InverseKinematics(contacts, pass.pose);
+              })) {
+            continue;
+          }
+          if (!q) {
+            inverse.Add(what + ": listed by ReachableSurfacePoints, but " + call + " found no joints");
+            continue;
+          }
+          if (q->size() != reach.joints || !q->allFinite()) {
+            inverse.Add(what + ": " + call + " returned " + Fmt(*q) + " for " + std::to_string(reach.joints) +
+                        " joints");
+            continue;
+          }
+          std::vector<Vector3> tips;
+          if (!Try(forward, "ForwardKinematics, " + what, [&] { tips = robot.ForwardKinematics(*q); })) continue;
+          if (tips.size() != static_cast<std::size_t>(reach.fingers)) {
+            forward.Add(what + ": ForwardKinematics returned " + std::to_string(tips.size()) + " fingertips for " +
+                        std::to_string(reach.fingers) + " fingers");
+            continue;
+          }
+          const Vector3& tip = tips[static_cast<std::size_t>(f)];
+          const double error = (tip - target).norm();
+          const double tolerance = kRelativeTolerance * std::max(1.0, target.norm());
+          if (!(error <= tolerance)) {
+            forward.Add(what + ": ForwardKinematics(" + Fmt(*q) + ")[" + std::to_string(f) + "] = " + Fmt(tip) +
+                        " is " + Fmt(error) + " from " +
+                        (standoff == 0.0 ? "the contact's world position " + Fmt(target)
+                                         : Fmt(target) + ", the contact's world position moved out by the finger's "
+                                                         "standoff " + Fmt(standoff)) +
+                        " (tolerance " + Fmt(tolerance) + "; the joints of " + call + ")");
+          }
         }
       }
     }

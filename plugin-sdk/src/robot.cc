@@ -233,14 +233,31 @@ std::optional<VectorX> Robot::InverseKinematics(const RobotContacts& contacts, c
   CheckContacts("InverseKinematics", contacts);
   if (!object_pose.IsValid()) ContractViolation("InverseKinematics", "invalid object pose " + PoseText(object_pose));
   auto q = Guarded("DoInverseKinematics", [&] { return DoInverseKinematics(contacts, object_pose); });
-  if (q) {
-    if (q->size() != NumJoints()) {
-      ContractViolation("InverseKinematics", "DoInverseKinematics returned " + std::to_string(q->size()) +
-                                                 " joint values for " + std::to_string(NumJoints()) + " joints");
-    }
-    if (!q->allFinite()) ContractViolation("InverseKinematics", "DoInverseKinematics returned non-finite joint values");
-  }
+  CheckJoints("DoInverseKinematics", q);
   return q;
+}
+
+std::optional<VectorX> Robot::InverseKinematics(const RobotContacts& contacts, const Pose& object_pose,
+                                                const WorldView& world) const {
+  CheckContacts("InverseKinematics", contacts);
+  if (!object_pose.IsValid()) ContractViolation("InverseKinematics", "invalid object pose " + PoseText(object_pose));
+  auto q = Guarded("DoInverseKinematicsInWorld", [&] { return DoInverseKinematicsInWorld(contacts, object_pose, world); });
+  CheckJoints("DoInverseKinematicsInWorld", q);
+  return q;
+}
+
+void Robot::CheckJoints(const char* method, const std::optional<VectorX>& q) const {
+  if (!q) return;
+  if (q->size() != NumJoints()) {
+    ContractViolation("InverseKinematics", std::string(method) + " returned " + std::to_string(q->size()) +
+                                               " joint values for " + std::to_string(NumJoints()) + " joints");
+  }
+  if (!q->allFinite()) ContractViolation("InverseKinematics", std::string(method) + " returned non-finite joint values");
+}
+
+std::optional<VectorX> Robot::DoInverseKinematicsInWorld(const RobotContacts& contacts, const Pose& object_pose,
+                                                         const WorldView&) const {
+  return DoInverseKinematics(contacts, object_pose);
 }
 
 std::vector<Vector3> Robot::ForwardKinematics(const VectorX& joints) const {

@@ -79,6 +79,31 @@ struct IkCache {
   std::array<Entry, kSlots> slots;
 };
 
+// Per thread: the joints chosen for a finger's contact at an object pose, clear of the object where some
+// solution is (UrdfHand::ClearJoints); keys are exact.
+struct ClearCache {
+  struct Entry {
+    std::uint64_t owner = 0;  // 0: empty
+    const void* world = nullptr;
+    int finger = -1;
+    Vector3 target = Vector3::Zero();
+    Pose object_pose;
+    std::optional<VectorX> joints;
+  };
+  static constexpr std::size_t kSlots = 2048;
+  std::array<Entry, kSlots> slots;
+};
+
+std::uint64_t HashDoubles(std::uint64_t h, const double* values, int n) {
+  for (int k = 0; k < n; ++k) {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &values[k], sizeof(bits));
+    h = (h ^ bits) * 0x100000001b3ull;
+    h ^= h >> 29;
+  }
+  return h;
+}
+
 std::uint64_t NextInstanceId() {
   static std::atomic<std::uint64_t> next{1};
   return next.fetch_add(1);
@@ -86,6 +111,7 @@ std::uint64_t NextInstanceId() {
 
 // Inverse kinematics solutions tried for a lift-off or approach point before it counts as colliding.
 constexpr int kOffContactSolutions = 4;
+constexpr int kClearSolutions = 6;  // tried for a contact whose first solution's links collide
 
 class UrdfHand final : public dexplan::Robot {
  protected:
@@ -301,6 +327,11 @@ class UrdfHand final : public dexplan::Robot {
     return HandJoints(contacts, object_pose);
   }
 
+  std::optional<VectorX> DoInverseKinematicsInWorld(const RobotContacts& contacts, const Pose& object_pose,
+                                                    const dexplan::WorldView& world) const override {
+    return HandJoints(contacts, object_pose, &world);
+  }
+
   std::vector<Vector3> DoForwardKinematics(const VectorX& joints) const override {
     std::vector<Vector3> tips;
     for (int f = 0; f < kinematics_.NumFingers(); ++f) tips.push_back(TipWorld(f, joints));
@@ -312,7 +343,7 @@ class UrdfHand final : public dexplan::Robot {
   }
 
   bool DoInCollision(const RobotContacts& contacts, const Pose& object_pose, const dexplan::WorldView& world) const override {
-    const auto q = HandJoints(contacts, object_pose);
+    const auto q = HandJoints(contacts, object_pose, &world);
     if (!q) return true;  // the contacts cannot be held at all
     std::vector<bool> in_contact(static_cast<std::size_t>(kinematics_.NumFingers()), false);
     for (std::size_t f = 0; f < contacts.size(); ++f) in_contact[f] = contacts.fingers[f].has_value();
@@ -375,7 +406,7 @@ class UrdfHand final : public dexplan::Robot {
     if (deadline.Expired()) return dexplan::RelocationPath::DeadlinePassed();
     const int n = kinematics_.NumFingers();
     const Pose& pose = request.object_pose;
-    auto current = HandJoints(request.from, pose);
+    auto current = HandJoints(request.from, pose, &world);
     if (!current) return dexplan::RelocationPath::NoPath("the fingers cannot hold their current contacts");
     VectorX q = *current;
     std::vector<bool> in_contact(static_cast<std::size_t>(n), false);
@@ -410,7 +441,7 @@ class UrdfHand final : public dexplan::Robot {
       VectorX goal = finger.rest;
       if (after) {
         const Vector3 target = RootOfWorld(TargetOf(f, pose, *after));
-        auto g = SolveCached(f, target);
+        auto g = ClearJoints(f, target, pose, world);
         if (!g) g = kinematics_.Solve(f, target, &start);
         if (!g) return dexplan::RelocationPath::NoPath(who + ": the new contact is out of reach");
         goal = *g;
@@ -481,16 +512,13 @@ class UrdfHand final : public dexplan::Robot {
     return options;
   }
 
+  // The start of a cache key for finger f of this configuration.
+  std::uint64_t Seed(int f) const { return instance_ * 0x9e3779b97f4a7c15ull + static_cast<std::uint64_t>(f); }
+
   // kinematics_.Solve(f, target, nullptr, SearchIk()) through this thread's cache.
   std::optional<VectorX> SolveCached(int f, const Vector3& target) const {
     thread_local IkCache cache;
-    std::uint64_t h = instance_ * 0x9e3779b97f4a7c15ull + static_cast<std::uint64_t>(f);
-    for (int k = 0; k < 3; ++k) {
-      std::uint64_t bits = 0;
-      std::memcpy(&bits, &target[k], sizeof(bits));
-      h = (h ^ bits) * 0x100000001b3ull;
-      h ^= h >> 29;
-    }
+    const std::uint64_t h = HashDoubles(Seed(f), target.data(), 3);
     IkCache::Entry& e = cache.slots[h % IkCache::kSlots];
     if (e.owner == instance_ && e.finger == f && e.target == target) return e.joints;
     e.joints = kinematics_.Solve(f, target, nullptr, SearchIk());
@@ -498,6 +526,56 @@ class UrdfHand final : public dexplan::Robot {
     e.finger = f;
     e.target = target;
     return e.joints;
+  }
+
+  // Finger f's joints for its reference point at `target` (root frame) with the object at object_pose: the
+  // search's solution (SolveCached) where finger f's links but its tip are clear of the object and the
+  // environment there, else the first of a few other solutions that is (a finger can often reach a point on the
+  // object's far side around it as well as through it), else the search's solution. Through this thread's cache.
+  std::optional<VectorX> ClearJoints(int f, const Vector3& target, const Pose& object_pose,
+                                     const dexplan::WorldView& world) const {
+    thread_local ClearCache cache;
+    std::uint64_t h = HashDoubles(Seed(f), target.data(), 3);
+    h = HashDoubles(h, object_pose.position.data(), 3);
+    h = HashDoubles(h, object_pose.orientation.coeffs().data(), 4);
+    ClearCache::Entry& e = cache.slots[h % ClearCache::kSlots];
+    if (e.owner == instance_ && e.world == &world && e.finger == f && e.target == target &&
+        e.object_pose.position == object_pose.position &&
+        e.object_pose.orientation.coeffs() == object_pose.orientation.coeffs()) {
+      return e.joints;
+    }
+    std::optional<VectorX> joints = SolveCached(f, target);
+    if (joints && !FingerClear(f, *joints, object_pose, world)) {
+      for (const VectorX& q : kinematics_.Solutions(f, target, nullptr, kClearSolutions, SearchIk())) {
+        if (FingerClear(f, q, object_pose, world)) {
+          joints = q;
+          break;
+        }
+      }
+    }
+    e.owner = instance_;
+    e.world = &world;
+    e.finger = f;
+    e.target = target;
+    e.object_pose = object_pose;
+    e.joints = joints;
+    return joints;
+  }
+
+  // Whether finger f's links but its tip, at its joints qf (the others at rest), are clear of the object and the
+  // environment.
+  bool FingerClear(int f, const VectorX& qf, const Pose& object_pose, const dexplan::WorldView& world) const {
+    VectorX q = kinematics_.Rest();
+    const auto& finger = kinematics_.finger(f);
+    q.segment(finger.offset, finger.size()) = qf;
+    for (const auto& s : collision_.Place(kinematics_, kinematics_.ModelValues(q))) {
+      if (collision_.FingerOf(s.link) != f || s.link == tip_links_[static_cast<std::size_t>(f)]) continue;
+      if (world.ShapeCollidesWithEnvironment(s.shape, s.pose) ||
+          world.ShapeCollidesWithObject(s.shape, s.pose, object_pose)) {
+        return false;
+      }
+    }
+    return true;
   }
 
   // Finger f's reference point for holding contact c (object frame) at object_pose, world frame: the contact
@@ -542,13 +620,16 @@ class UrdfHand final : public dexplan::Robot {
   }
 
   // The hand's joints holding these contacts (rest for fingers without one), or nothing: the search's inverse
-  // kinematics (SolveCached), so that every check of one set of contacts sees the same joints.
-  std::optional<VectorX> HandJoints(const RobotContacts& contacts, const Pose& object_pose) const {
+  // kinematics (SolveCached), so that every check of one set of contacts sees the same joints; in a world, each
+  // finger's ClearJoints (what InCollision, PlanRelocation and a plan's joints use).
+  std::optional<VectorX> HandJoints(const RobotContacts& contacts, const Pose& object_pose,
+                                    const dexplan::WorldView* world = nullptr) const {
     VectorX q = kinematics_.Rest();
     for (std::size_t f = 0; f < contacts.size(); ++f) {
       if (!contacts.fingers[f]) continue;
       const int finger = static_cast<int>(f);
-      const auto qf = SolveCached(finger, RootOfWorld(TargetOf(finger, object_pose, *contacts.fingers[f])));
+      const Vector3 target = RootOfWorld(TargetOf(finger, object_pose, *contacts.fingers[f]));
+      const auto qf = world != nullptr ? ClearJoints(finger, target, object_pose, *world) : SolveCached(finger, target);
       if (!qf) return std::nullopt;
       q.segment(kinematics_.finger(finger).offset, kinematics_.finger(finger).size()) = *qf;
     }

@@ -165,11 +165,10 @@ class DEXPLAN_SDK_API Robot : public Plugin {
  public:
   static constexpr const char* kInterfaceName = "dexplan::Robot";
   /// 2: ExecutionStep::free_fingertips; 3: RelocationPath::order and RelocationPath::status; 4: the optional
-  /// visual geometry (Capabilities::visual_geometry, VisualGeometry, VisualElement); 5: FingertipStandoff. The host
-  /// loads only plugins
-  /// of its own interface version: a robot built against version 4 is refused, naming both versions, until it is
-  /// rebuilt (the vtable changed).
-  static constexpr std::uint32_t kInterfaceVersion = 5;
+  /// visual geometry (Capabilities::visual_geometry, VisualGeometry, VisualElement); 5: FingertipStandoff; 6:
+  /// InverseKinematics with the world. The host loads only plugins of its own interface version: a robot built
+  /// against version 5 is refused, naming both versions, until it is rebuilt (the vtable changed).
+  static constexpr std::uint32_t kInterfaceVersion = 6;
 
   /// Which optional parts a robot provides.
   struct Capabilities {
@@ -205,6 +204,11 @@ class DEXPLAN_SDK_API Robot : public Plugin {
   /// point FingertipStandoff outside the contact along the normal), or nothing when
   /// the contacts cannot be reached. Inactive fingers take a rest posture.
   std::optional<VectorX> InverseKinematics(const RobotContacts& contacts, const Pose& object_pose) const;
+  /// The same in a world: the joints InCollision and PlanRelocation judge these contacts by, for a robot that
+  /// picks, among several solutions, one whose links are clear of the object and the environment (the default is
+  /// InverseKinematics without the world). A plan's joints come from this one.
+  std::optional<VectorX> InverseKinematics(const RobotContacts& contacts, const Pose& object_pose,
+                                           const WorldView& world) const;
   /// World positions of every fingertip for these joint values. @pre joints.size() == NumJoints().
   std::vector<Vector3> ForwardKinematics(const VectorX& joints) const;
   /// True when the robot can hold these contacts at object_pose (IK exists, or the fingertips are inside their
@@ -254,6 +258,9 @@ class DEXPLAN_SDK_API Robot : public Plugin {
   virtual double DoFingertipStandoff(int finger) const;
   virtual std::vector<ContactPoint> DoPointContacts(const RobotContacts& contacts, const Pose& object_pose) const = 0;
   virtual std::optional<VectorX> DoInverseKinematics(const RobotContacts& contacts, const Pose& object_pose) const = 0;
+  /// Default: DoInverseKinematics.
+  virtual std::optional<VectorX> DoInverseKinematicsInWorld(const RobotContacts& contacts, const Pose& object_pose,
+                                                            const WorldView& world) const;
   virtual std::vector<Vector3> DoForwardKinematics(const VectorX& joints) const = 0;
   /// Default: InverseKinematics succeeds.
   virtual bool DoIsReachable(const RobotContacts& contacts, const Pose& object_pose) const;
@@ -271,6 +278,7 @@ class DEXPLAN_SDK_API Robot : public Plugin {
 
  private:
   void CheckContacts(const char* method, const RobotContacts& contacts) const;
+  void CheckJoints(const char* method, const std::optional<VectorX>& q) const;
   void CheckFinger(const char* method, int finger) const;
 };
 

@@ -333,6 +333,63 @@ TEST(UrdfHand, RelocationGoesAroundAnObstacleOnTheLine) {
       << "the search is not deterministic";
 }
 
+// No environment, and an object that is a small ball at a fixed point: a shape meets it when the shape's origin
+// is within its radius (none with radius 0).
+class BallObjectWorld : public EmptyWorld {
+ public:
+  Vector3 centre = Vector3::Zero();
+  double radius = 0.0;
+  double DistanceToEnvironment(const Shape&, const Pose&) const override { return 1e6; }
+  bool ShapeCollidesWithObject(const Shape&, const Pose& p, const Pose&) const override {
+    return (p.position - centre).norm() < radius;
+  }
+};
+
+// In a world, a finger whose first inverse kinematics solution passes a link through the object reaches its
+// contact with another solution that goes around it where there is one: InCollision, PlanRelocation and a plan's
+// joints (InverseKinematics in the world) use that one; without the world the search's own solution stays.
+TEST(UrdfHand, InAWorldAContactIsHeldWithJointsClearOfTheObject) {
+  const auto robot = Make("urdf_hand", HandConfig());
+  const Pose object;
+  std::vector<ContactPoint> candidates;
+  for (double x = -0.03; x <= 0.03; x += 0.004) {
+    for (double z = -0.06; z <= 0.03; z += 0.004) candidates.emplace_back(Vector3(x, 0.01, z), Vector3::UnitX());
+  }
+  const BallObjectWorld empty;
+  int checked = 0, around = 0;
+  for (const int i : robot->ReachableSurfacePoints(0, object, candidates)) {
+    const RobotContacts contact = Contacts({candidates[static_cast<std::size_t>(i)], std::nullopt});
+    if (robot->InCollision(contact, object, empty)) continue;
+    ++checked;
+    const auto first = robot->InverseKinematics(contact, object);
+    ASSERT_TRUE(first);
+    EXPECT_TRUE(robot->InverseKinematics(contact, object, empty)->isApprox(*first));
+    // A small ball where the first solution has its middle link.
+    BallObjectWorld world;
+    world.radius = 0.0015;
+    for (const auto& e : robot->VisualGeometry(*first)) {
+      if (e.link == "index_mid") world.centre = e.pose.position;
+    }
+    const auto clear = robot->InverseKinematics(contact, object, world);
+    ASSERT_TRUE(clear);
+    if (clear->isApprox(*first)) {
+      EXPECT_TRUE(robot->InCollision(contact, object, world));  // no way around: the contact collides
+      continue;
+    }
+    ++around;
+    EXPECT_LT((robot->ForwardKinematics(*clear)[0] - robot->ForwardKinematics(*first)[0]).norm(), 1e-8);
+    for (const auto& e : robot->VisualGeometry(*clear)) {
+      if (e.link == "index_mid") {
+        EXPECT_GT((e.pose.position - world.centre).norm(), world.radius);
+      }
+    }
+    EXPECT_FALSE(robot->InCollision(contact, object, world));
+    EXPECT_TRUE(robot->InverseKinematics(contact, object)->isApprox(*first));
+  }
+  EXPECT_GT(checked, 5);
+  EXPECT_GT(around, 0) << "of " << checked << " contacts";
+}
+
 TEST(UrdfHand, DrawsItsLinksFromTheUrdfsVisualElements) {
   const auto robot = Make("urdf_hand", HandConfig());
   ASSERT_TRUE(robot->GetCapabilities().visual_geometry);
