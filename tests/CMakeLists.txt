@@ -133,7 +133,8 @@ if(DEXPLAN_BUILD_PLUGINS)
   add_dependencies(dexplan_end_to_end_tests dexplan robot_free_spheres mechanics_quasistatic mechanics_quasidynamic
                    mechanics_force_closure task_extrinsic_dexterity task_inhand)
   dexplan_warnings(dexplan_end_to_end_tests)
-  gtest_discover_tests(dexplan_end_to_end_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS e2e TIMEOUT 120)
+  # (TIMEOUT: the slide and pick plans in about 155 s under ASan; the others within seconds.)
+  gtest_discover_tests(dexplan_end_to_end_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS e2e TIMEOUT 1000)
 
   # dexplan bench and batch through the binary: worker isolation (a crash, a hang), resuming, and a manifest spread
   # over GNU parallel merging into the same results as one process.

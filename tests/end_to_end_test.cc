@@ -31,8 +31,9 @@ nlohmann::json ReadJson(const fs::path& p) {
 }
 
 // One shipped task file, with a seed for which the search finds a plan. The budget is far above what the search
-// needs (well under a second in a release build): the run ends by its own iteration limits, never by the clock, so
-// the result depends on the seed only, on a loaded machine or in a sanitizer build as well.
+// needs (well under a second in a release build for most; the slide and pick about 6 s, 155 s under ASan): the run
+// ends by its own iteration limits, never by the clock, so the result depends on the seed only, on a loaded
+// machine or in a sanitizer build as well.
 struct ConfigCase {
   const char* name;  // configs/<name>.yaml
   int seed;
@@ -63,7 +64,7 @@ const ConfigCase kConfigCases[] = {
     {"delta_pass_block", 1, 60},
     {"four_finger_hand_cube", 1, 60},
     {"three_finger_hand_pivot", 1, 60},
-    {"three_finger_hand_slide_pick", 10, 60},
+    {"three_finger_hand_slide_pick", 10, 900},
 };
 
 // The robots that plan their fingers' paths and export joints: every relocation step carries its path, and
