@@ -24,6 +24,7 @@ tasks:
         box: null
         mesh: {file: ../../../shared/hidex-tasks/inhand/assets/cylindar_l_2_r_1.stl, scale: 1.9}
         surface_points_file: ../../../shared/hidex-tasks/inhand/assets/cylindar_l_2_r_1.csv
+        negate_normals: true    # the normals in this file point out of the cylinder
   - name: 4fh_tuna_fish_can
     task: ../four_finger_hand_cube.yaml
     random: {orientations: so3}

@@ -26,6 +26,7 @@ tasks:
         cylinder: null
         mesh: {file: ../../../shared/hidex-tasks/inhand/assets/cylindar_l_2_r_1.stl}
         surface_points_file: ../../../shared/hidex-tasks/inhand/assets/cylindar_l_2_r_1.csv
+        negate_normals: true    # the normals in this file point out of the cylinder
   - name: 3f_tuna_fish_can
     task: ../inhand_protocol_3_fingers.yaml
     random: {orientations: so3}

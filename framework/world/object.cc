@@ -331,6 +331,7 @@ std::vector<ContactPoint> ReadCheckedSurfacePoints(const ObjectDescription& spec
   on_surface.tolerance_doc = "the larger of 2.5 contact thresholds and 5% of the object's size";
   on_surface.off_object = off_object;
   on_surface.drop_limit = (mesh.Max() - mesh.Min()).norm();
+  on_surface.normal_probe = 0.01 * (mesh.Max() - mesh.Min()).norm();
   return ReadSurfacePointCsv(spec.surface_points_file, UnitCsvScale(g), spec.negate_normals,
                              spec.disabled_normal_directions, &on_surface);
 }
@@ -376,6 +377,9 @@ std::vector<ContactPoint> ReadSurfacePointCsv(const std::string& file, const Vec
   SourceLocation where;
   where.file = file;
   std::size_t rows = 0;
+  std::size_t probed = 0;   // normals checked against the surface, and those of them pointing out
+  std::size_t outward = 0;
+  SourceLocation first_outward;
   while (std::getline(in, line)) {
     ++where.line;
     if (where.line == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // a UTF-8 byte order mark
@@ -410,8 +414,23 @@ std::vector<ContactPoint> ReadSurfacePointCsv(const std::string& file, const Vec
     if (negate) n = -n;
     n = n.cwiseProduct(inverse_scale);
     n /= n.norm();
+    if (on_surface != nullptr && on_surface->normal_probe > 0.0) {
+      // Into the object: the signed distance falls along the normal.
+      const double h = on_surface->normal_probe;
+      ++probed;
+      if (on_surface->signed_distance(position + h * n) > on_surface->signed_distance(position - h * n)) {
+        if (outward++ == 0) first_outward = where;
+      }
+    }
     if (IsDisabled(n, disabled_normal_directions)) continue;
     out.emplace_back(position, n);
+  }
+  if (2 * outward > probed) {
+    throw ConfigError(first_outward, std::to_string(outward) + " of the " + std::to_string(probed) +
+                                         " points' normals point out of the object (the first on this line); they "
+                                         "must point into it: " +
+                                         (negate ? "remove negate_normals: true from" : "set negate_normals: true in") +
+                                         " the object");
   }
   if (in.bad()) throw InputError("cannot read the surface points file " + file + ": the read failed part way");
   if (out.empty()) {

@@ -531,6 +531,7 @@ def task_cases(c):
     c.file("task/assets/non_unit_normals.csv", "0.5, 0, 0, -7, 0, 0\n-0.5, 0, 0, 0.01, 0, 0\n")
     c.file("task/assets/nan_row.csv", "0.5, 0, 0, -1, 0, 0\nnan, 0, 0, -1, 0, 0\n")
     c.file("task/assets/zero_normal.csv", "0.5, 0, 0, -1, 0, 0\n0.5, 0, 0, 0, 0, 0\n")
+    c.file("task/assets/outward_normals.csv", "0.5, 0, 0, 1, 0, 0\n-0.5, 0, 0, -1, 0, 0\n0, 0.5, 0, 0, 1, 0\n")
     mesh_cases = [
         ("mesh_missing_file", {"mesh": Flow(file="assets/no_such.stl")}, 2, r".*no_such\.stl", None),
         ("mesh_garbage", {"mesh": Flow(file="assets/garbage.stl")}, 2, r".*garbage\.stl", DRYRUN_PENDING),
@@ -555,6 +556,8 @@ def task_cases(c):
         ("csv_non_unit_normals", "assets/non_unit_normals.csv", r".*non_unit_normals\.csv:1", None, None),
         ("csv_nan_row", "assets/nan_row.csv", r".*nan_row\.csv:2", None, None),
         ("csv_zero_normal", "assets/zero_normal.csv", r".*zero_normal\.csv:2", None, None),
+        ("csv_outward_normals", "assets/outward_normals.csv", r".*outward_normals\.csv:1: .*set negate_normals: true",
+         None, None),
     ]
     for name, csv, extra, pending, line_of in csv_cases:
         t = base_task()

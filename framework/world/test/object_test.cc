@@ -220,6 +220,48 @@ TEST(WorldObject, CsvPointsMustLieOnTheObject) {
   EXPECT_EQ(ObjectModel::Build(spec, PhysicsDescription(), rng).surface_points().size(), 2u);
 }
 
+// The original's in-hand cylinder file is the one shipped CSV whose normals point out of its object (the suites
+// negate them).
+bool HasOutwardNormals(const std::string& csv) { return csv.find("cylindar_l_2_r_1.csv") != std::string::npos; }
+
+TEST(WorldObject, CsvNormalsMustPointIntoTheObject) {
+  const auto dir = TempDir("csv_normals");
+  const std::string file = (dir / "points.csv").string();
+  ObjectDescription spec = ObjectOf(Box(Vector3(1, 4, 4)), 50);
+  spec.surface_points_file = file;
+  Rng rng(1);
+  // Outward normals on the unit cube's faces but one: the first outward line is named, with what to set.
+  std::ofstream(file) << "0.5,0,0,-1,0,0\n-0.5,0.1,0.2,-1,0,0\n0,0,0.5,0,0,1\n0,0.5,0,0,1,0\n";
+  try {
+    ObjectModel::Build(spec, PhysicsDescription(), rng);
+    FAIL() << "outward normals were taken";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.location().line, 2) << e.what();
+    EXPECT_NE(e.problem().find("3 of the 4 points' normals point out of the object (the first on this line); they "
+                               "must point into it: set negate_normals: true in the object"),
+              std::string::npos)
+        << e.what();
+  }
+  // Negated, they point in: the points are taken, their normals flipped.
+  spec.negate_normals = true;
+  const ObjectModel flipped = ObjectModel::Build(spec, PhysicsDescription(), rng);
+  ASSERT_EQ(flipped.surface_points().size(), 4u);
+  EXPECT_GT(flipped.surface_points()[1].normal.x(), 0.0);  // on the -x face, into the cube
+  // Inward normals negated point out: the message says to take the setting away.
+  std::ofstream(file) << "0.5,0,0,-1,0,0\n-0.5,0.1,0.2,1,0,0\n";
+  try {
+    ObjectModel::Build(spec, PhysicsDescription(), rng);
+    FAIL() << "negated inward normals were taken";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.location().line, 1) << e.what();
+    EXPECT_NE(e.problem().find("remove negate_normals: true from the object"), std::string::npos) << e.what();
+  }
+  // A minority pointing out (a concave part, a stray point) is not an error.
+  spec.negate_normals = false;
+  std::ofstream(file) << "0.5,0,0,-1,0,0\n-0.5,0.1,0.2,1,0,0\n0,0,0.5,0,0,1\n";
+  EXPECT_EQ(ObjectModel::Build(spec, PhysicsDescription(), rng).surface_points().size(), 3u);
+}
+
 TEST(WorldObject, ShippedCsvsLieOnTheirObjects) {
   DEXPLAN_REQUIRE_SHARED(tasks);
   // The unit box files on boxes of several sizes, the unit ellipsoid and cylinder files on theirs.
@@ -244,6 +286,11 @@ TEST(WorldObject, ShippedCsvsLieOnTheirObjects) {
       ObjectDescription spec = ObjectOf(Mesh(mesh, scale), 1000);
       spec.surface_points_file = mesh.substr(0, mesh.size() - 4) + ".csv";
       if (!std::ifstream(spec.surface_points_file).good()) continue;
+      const bool outward = HasOutwardNormals(spec.surface_points_file);
+      if (outward) {
+        EXPECT_THROW(SurfacePointsOffTheObject(spec, 0.02), ConfigError) << spec.surface_points_file;
+      }
+      spec.negate_normals = outward;
       EXPECT_TRUE(SurfacePointsOffTheObject(spec, 0.02).empty()) << spec.surface_points_file << " at scale " << scale;
     }
   }
@@ -489,6 +536,7 @@ TEST(WorldObject, EveryOriginalMeshBuildsAnObject) {
     const std::string csv = file.substr(0, file.size() - 4) + ".csv";
     if (std::ifstream(csv).good()) {
       spec.surface_points_file = csv;
+      spec.negate_normals = HasOutwardNormals(csv);
       EXPECT_GT(ObjectModel::Build(spec, PhysicsDescription(), rng).surface_points().size(), 0u);
     }
   }

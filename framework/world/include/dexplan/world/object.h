@@ -35,6 +35,9 @@ struct SurfacePointCheck {
   /// object, or its numbers are broken).
   std::vector<ConfigError>* off_object = nullptr;
   double drop_limit = 0.0;
+  /// > 0: each normal is also checked to point into the object (the signed distance falls along it, over this
+  /// distance each side of the point); when most point out, the file needs negate (or does not), a ConfigError.
+  double normal_probe = 0.0;
 };
 
 /// Reads surface points in the original planner's CSV format: one `x, y, z, nx, ny, nz` per line in the object
@@ -43,7 +46,7 @@ struct SurfacePointCheck {
 /// `scale` per axis; normals are normalised after `negate` flips them (the file's normals point into the object
 /// unless negate is needed); points with n . d > 0.9 for a disabled direction d are dropped.
 /// Every other line must be 6 finite numbers with a unit normal (within kSurfaceNormalTolerance), and, with
-/// `on_surface`, a position on the object's surface within its tolerance.
+/// `on_surface`, a position on the object's surface within its tolerance, and most normals pointing into it.
 /// @throws ConfigError (the file, line and column) for a line that breaks these rules; InputError when the file
 ///         cannot be read or yields no point.
 std::vector<ContactPoint> ReadSurfacePointCsv(const std::string& file, const Vector3& scale, bool negate,
