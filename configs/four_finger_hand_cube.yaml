@@ -1,7 +1,9 @@
 # In-hand reorientation with the shipped four-finger hand (configs/robots/four_finger_hand, 16 joints, URDF): a
 # 5 cm cube held in the air by the fingertips, in front of the palm, is turned 90 degrees about the world y axis by
-# finger gaiting. Task units are centimetres (the hand's URDF is in metres: scale 100). The hand's base frame is
-# the world's: the palm faces +x, the fingers point up (+z), gravity is -z.
+# finger gaiting. The cube is held where the thumb's reach and the fingers' overlap: 8 cm out from the palm, 3 cm
+# towards the thumb's side, 3 cm above the knuckles (further up, the thumb touches few points of the cube, and
+# random reorientations plan about half as often). Task units are centimetres (the hand's URDF is in metres:
+# scale 100). The hand's base frame is the world's: the palm faces +x, the fingers point up (+z), gravity is -z.
 object:
   box: {size: [5, 5, 5]}
   surface_points: 150
@@ -21,8 +23,8 @@ robot:
       - {link: thumb_tip, radius: 0.012, model: patch}
 mechanics: {plugin: quasistatic}
 task: {plugin: inhand}
-start: [9, 1, 16, 0, 0, 0, 1]
-goal: [9, 1, 16, 0, 0.7071068, 0, 0.7071068]    # +90 degrees about y, same place
+start: [8, 3, 13, 0, 0, 0, 1]
+goal: [8, 3, 13, 0, 0.7071068, 0, 0.7071068]    # +90 degrees about y, same place
 search:
   seed: 1
   time_budget_s: 5
@@ -32,5 +34,5 @@ search:
     goal_threshold: 0.08
     extend_translation: 0.5
     extend_rotation_deg: 20
-    bounds: {lower: [8, 0, 15], upper: [10, 2, 17]}
+    bounds: {lower: [7, 2, 12], upper: [9, 4, 14]}
   mcts: {level1_iterations: 1, level2_first_iterations: 10, level2_iterations: 1, final_level2_first_iterations: 20}
