@@ -397,6 +397,9 @@ std::vector<ContactPoint> ReadSurfacePointCsv(const std::string& file, const Vec
                                    NumberText(kSurfaceNormalTolerance) + ")");
     }
     const Vector3 position = Vector3(v[0], v[1], v[2]).cwiseProduct(scale);
+    if (negate) n = -n;
+    n = n.cwiseProduct(inverse_scale);
+    n /= n.norm();
     if (on_surface != nullptr) {
       const double distance = on_surface->signed_distance(position);
       if (!(std::abs(distance) <= on_surface->tolerance)) {
@@ -410,16 +413,12 @@ std::vector<ContactPoint> ReadSurfacePointCsv(const std::string& file, const Vec
         on_surface->off_object->push_back(off);
         continue;
       }
-    }
-    if (negate) n = -n;
-    n = n.cwiseProduct(inverse_scale);
-    n /= n.norm();
-    if (on_surface != nullptr && on_surface->normal_probe > 0.0) {
       // Into the object: the signed distance falls along the normal.
-      const double h = on_surface->normal_probe;
-      ++probed;
-      if (on_surface->signed_distance(position + h * n) > on_surface->signed_distance(position - h * n)) {
-        if (outward++ == 0) first_outward = where;
+      if (on_surface->normal_probe > 0.0) {
+        ++probed;
+        if (on_surface->signed_distance(position + on_surface->normal_probe * n) > distance) {
+          if (outward++ == 0) first_outward = where;
+        }
       }
     }
     if (IsDisabled(n, disabled_normal_directions)) continue;

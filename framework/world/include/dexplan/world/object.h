@@ -35,8 +35,8 @@ struct SurfacePointCheck {
   /// object, or its numbers are broken).
   std::vector<ConfigError>* off_object = nullptr;
   double drop_limit = 0.0;
-  /// > 0: each normal is also checked to point into the object (the signed distance falls along it, over this
-  /// distance each side of the point); when most point out, the file needs negate (or does not), a ConfigError.
+  /// > 0: each normal is also checked to point into the object (the signed distance this far along it is below
+  /// the point's own); when most point out, the file needs negate (or does not), a ConfigError.
   double normal_probe = 0.0;
 };
 
