@@ -180,6 +180,38 @@ TEST(UnreachableGoal, EndsWithoutAPlanWithinTheBudget) {
   EXPECT_FALSE(fs::exists(dir.path() / "plan" / "plan.json"));
   // A loose bound (start-up, loading plugins, a slow machine), not a speed test.
   EXPECT_LT(r.seconds, budget_s + 5.0) << r.output;
+  // Why: no RRT path got into the cage, said on the command line and in no-plan.json where the plan would be.
+  EXPECT_NE(r.output.find("cause        the RRT never reached the goal region: the closest object pose was "),
+            std::string::npos)
+      << r.output;
+  const fs::path no_plan = dir.path() / "plan" / "no-plan.json";
+  ASSERT_TRUE(fs::exists(no_plan)) << r.output;
+  std::ifstream in(no_plan);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["format"], "dexplan-no-plan");
+  EXPECT_EQ(j["rrt"]["paths_to_goal"], 0);
+  EXPECT_EQ(j["level2"]["searches"], 0);
+  EXPECT_GT(j["closest"]["distance_to_goal"].get<double>(), j["goal_threshold"].get<double>());
+  EXPECT_GT(j["rrt"]["contact_checks"]["checked"].get<long>(), 0);
+  EXPECT_EQ(j["cause"].get<std::string>().rfind("the RRT never reached the goal region", 0), 0u) << j["cause"];
+
+  // --explain prints the counts as the search goes, every second.
+  const CommandResult explained =
+      Dexplan("plan " + Quote(task) + " --explain --time-budget 2 --out " + Quote(dir.path() / "plan"));
+  EXPECT_EQ(explained.status, 1) << explained.output;
+  EXPECT_NE(explained.output.find(" s: "), std::string::npos) << explained.output;
+  EXPECT_NE(explained.output.find(" RRT nodes, 0 at the goal, closest "), std::string::npos) << explained.output;
+  EXPECT_NE(explained.output.find("      RRT contacts "), std::string::npos) << explained.output;
+  EXPECT_NE(explained.output.find("      level-2 candidates 0 checked, none refused"), std::string::npos)
+      << explained.output;
+
+  // A plan written into the folder later replaces the explanation.
+  const fs::path open = dir.path() / "goal_in_the_open.yaml";
+  std::ofstream(open) << TableTask("", "[1, 0, 0.5, 0, 0, 0, 1]");
+  const CommandResult planned = Dexplan("plan " + Quote(open) + " -q --out " + Quote(dir.path() / "plan"));
+  ASSERT_EQ(planned.status, 0) << planned.output;
+  EXPECT_TRUE(fs::exists(dir.path() / "plan" / "plan.json"));
+  EXPECT_FALSE(fs::exists(no_plan));
 }
 
 TEST(UnreachableGoal, AGoalInsideTheEnvironmentIsAnInputError) {

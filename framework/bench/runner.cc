@@ -92,7 +92,8 @@ RunRecord RunProblemInProcess(const Problem& problem) {
     if (!plan.found) {
       r.status = RunStatus::kNoPlan;
       r.exit_code = 1;
-      r.message = "no plan within the budget";
+      r.message = "no plan within the budget: " + plan.stats.diagnosis.Cause();
+      WriteNoPlanFile(plan, problem.out);
     } else if (const PlanningSetup::Written written = setup.VerifyAndWrite(plan, problem.out, page); !written.ok) {
       r.status = RunStatus::kPluginError;
       r.exit_code = 3;

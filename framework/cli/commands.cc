@@ -5,11 +5,13 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <sstream>
 
 #include "dexplan/config/hidex_import.h"
@@ -211,6 +213,30 @@ std::string Fixed(double v, int digits) {
   return s.str();
 }
 
+// "12 checked; refused: 3 unreachable (finger 0: 2, finger 2: 1 of 3 sampled), 5 in collision, ..." (what was
+// refused only).
+std::string RefusalText(const RejectionCounts& c) {
+  auto by_finger = [&](const std::vector<std::uint64_t>& counts) {
+    std::string text;
+    for (std::size_t f = 0; f < counts.size(); ++f) {
+      if (counts[f] == 0) continue;
+      text += (text.empty() ? "" : ", ") + std::string("finger ") + std::to_string(f) + ": " + std::to_string(counts[f]);
+    }
+    return text.empty() ? text : " (" + text + " of " + std::to_string(c.sampled) + " sampled)";
+  };
+  std::string text = std::to_string(c.checked) + " checked";
+  if (c.refused() == 0) return text + ", none refused";
+  std::vector<std::string> parts;
+  if (c.unreachable > 0) parts.push_back(std::to_string(c.unreachable) + " unreachable" + by_finger(c.unreachable_by_finger));
+  if (c.in_collision > 0) parts.push_back(std::to_string(c.in_collision) + " in collision" + by_finger(c.collision_by_finger));
+  if (c.mechanics > 0) parts.push_back(std::to_string(c.mechanics) + " mechanics infeasible");
+  if (c.relocation_not_held > 0) parts.push_back(std::to_string(c.relocation_not_held) + " regrasps not held still");
+  if (c.relocation_no_path > 0) parts.push_back(std::to_string(c.relocation_no_path) + " regrasps without a finger path");
+  text += "; refused: ";
+  for (std::size_t i = 0; i < parts.size(); ++i) text += (i > 0 ? ", " : "") + parts[i];
+  return text;
+}
+
 }  // namespace
 
 int RunPlan(const PlanOptions& options) {
@@ -243,9 +269,23 @@ int RunPlan(const PlanOptions& options) {
             << std::flush;
 
   // Progress on one line, rewritten, only on a terminal (never in files or pipes).
-  const bool show_progress = !options.quiet && isatty(STDOUT_FILENO) != 0;
+  const bool show_progress = !options.quiet && !options.explain && isatty(STDOUT_FILENO) != 0;
   ProgressCallback progress;
-  if (show_progress) {
+  if (options.explain) {
+    auto next = std::make_shared<double>(1.0);
+    progress = [next](const SearchProgress& p) {
+      if (p.elapsed_s < *next) return;
+      *next = std::floor(p.elapsed_s) + 1.0;
+      const SearchDiagnosis& d = p.diagnosis;
+      std::cout << "  " << Fixed(p.elapsed_s, 1) << " s: " << p.rrt_nodes << " RRT nodes, " << d.goal_paths
+                << " at the goal, closest " << NumberText(std::round(d.closest_distance * 1e4) / 1e4)
+                << "; level 2: " << d.level2_searches << " searches, at best "
+                << static_cast<int>(std::lround(100 * d.level2_best_held)) << " % of a path held\n"
+                << "      RRT contacts " << RefusalText(d.rrt) << "\n"
+                << "      level-2 candidates " << RefusalText(d.level2) << "\n"
+                << std::flush;
+    };
+  } else if (show_progress) {
     progress = [](const SearchProgress& p) {
       std::cout << "\r  " << Fixed(p.elapsed_s, 1) << " s: " << p.level1_iterations << " level-1 iterations, "
                 << p.rrt_nodes << " RRT nodes, " << p.plans_evaluated << " paths evaluated, best reward "
@@ -261,8 +301,21 @@ int RunPlan(const PlanOptions& options) {
             << " level-2 searches, " << setup.checker().counters().mechanics_calls << " mechanics checks"
             << (st.stopped_by_budget ? " (stopped by the time budget)" : "") << "\n";
   if (!plan.found) {
-    std::cout << "result       no plan found within " << NumberText(task.search.time_budget_s)
-              << " s; try a larger --time-budget, another --seed, or check that the goal is reachable\n";
+    const SearchDiagnosis& d = st.diagnosis;
+    std::cout << "result       no plan found within " << NumberText(task.search.time_budget_s) << " s\n"
+              << "closest      " << NumberText(std::round(d.closest_distance * 1e4) / 1e4)
+              << " from the goal (goal threshold " << NumberText(d.goal_threshold) << "), at "
+              << PoseText(d.closest_pose) << "\n"
+              << "rrt          " << d.goal_paths << " path" << (d.goal_paths == 1 ? "" : "s")
+              << " reached the goal region; contacts " << RefusalText(d.rrt) << "\n"
+              << "level 2      " << d.level2_searches << " search" << (d.level2_searches == 1 ? "" : "es")
+              << ", at best " << static_cast<int>(std::lround(100 * d.level2_best_held))
+              << " % of a path held; candidates " << RefusalText(d.level2) << "\n"
+              << "cause        " << d.Cause() << "\n";
+    const std::string file = WriteNoPlanFile(plan, out);
+    std::cout << "written      " << file;
+    if (fs::exists(fs::path(out) / "plan.json")) std::cout << " (the plan.json there is an earlier run's)";
+    std::cout << "\n";
     return 1;
   }
   PlanningSetup::MoreFiles page;

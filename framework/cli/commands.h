@@ -23,6 +23,7 @@ struct PlanOptions {
   std::optional<double> time_budget_s;   ///< overrides search.time_budget_s
   std::string out;                       ///< output folder; default: <task folder>/<task name>.plan
   bool quiet = false;                    ///< no progress line
+  bool explain = false;                  ///< a line per second of the search's diagnosis counts
 };
 int RunPlan(const PlanOptions& options);
 

@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
       plan_cmd->add_option("--time-budget", plan_budget, "Seconds to search (default: the task's search.time_budget_s)");
   plan_cmd->add_option("-o,--out", plan.out, "Folder for plan.json and output.csv (default: <task name>.plan beside the task)");
   plan_cmd->add_flag("-q,--quiet", plan.quiet, "No progress line");
+  plan_cmd->add_flag("--explain", plan.explain,
+                     "Print, every second, how far the search has come and why it refused contacts (by cause)");
 
   dexplan::cli::VerifyOptions verify;
   auto* verify_cmd = app.add_subcommand("verify", "Check a plan.json again, step by step, independently of the search");

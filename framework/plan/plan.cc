@@ -1,10 +1,88 @@
 #include "dexplan/plan/plan.h"
 
 #include <algorithm>
+#include <cmath>
+#include <utility>
 
+#include "dexplan/sdk/errors.h"
 #include "dexplan/sdk/math.h"
 
 namespace dexplan {
+
+namespace {
+
+std::string Percent(std::uint64_t part, std::uint64_t whole) {
+  return std::to_string(whole == 0 ? 0 : static_cast<int>(std::lround(100.0 * static_cast<double>(part) /
+                                                                      static_cast<double>(whole)))) +
+         " %";
+}
+
+// The finger most often refused on its own, as ", most often finger F (P % of the sampled)", or nothing.
+std::string WorstFinger(const std::vector<std::uint64_t>& by_finger, std::uint64_t sampled) {
+  if (by_finger.empty() || sampled == 0) return "";
+  const auto worst = std::max_element(by_finger.begin(), by_finger.end());
+  if (*worst == 0) return "";
+  return ", most often finger " + std::to_string(worst - by_finger.begin()) + " (" + Percent(*worst, sampled) +
+         " of those sampled)";
+}
+
+// The most common refusal of `counts`: what it is, with its share and the finger most often at fault, and
+// what to try. Empty when nothing was refused.
+std::pair<std::string, std::string> MainRefusal(const RejectionCounts& c) {
+  const std::uint64_t total = c.refused();
+  if (total == 0) return {"", ""};
+  const std::pair<std::uint64_t, int> kinds[] = {{c.unreachable, 0},         {c.in_collision, 1},
+                                                 {c.mechanics, 2},           {c.relocation_not_held, 3},
+                                                 {c.relocation_no_path, 4}};
+  const auto main = *std::max_element(std::begin(kinds), std::end(kinds),
+                                      [](const auto& a, const auto& b) { return a.first < b.first; });
+  const std::string share = " (" + Percent(main.first, total) + " of " + std::to_string(total) + ")";
+  switch (main.second) {
+    case 0:
+      return {"a finger could not reach its contact" + share + WorstFinger(c.unreachable_by_finger, c.sampled),
+              "hold the object where every finger reaches it (move the object, or the robot's base), or widen the "
+              "joint limits"};
+    case 1: {
+      std::string who = WorstFinger(c.collision_by_finger, c.sampled);
+      if (who.empty() && c.collision_between_fingers > 0) who = ", mostly fingers against each other";
+      return {"the robot collided with the environment, the object or itself" + share + who,
+              "give the fingers room: move the object away from walls, or check the robot's collision geometry"};
+    }
+    case 2:
+      return {"the contacts could not make the object move as planned" + share,
+              "more fingers, more robot friction, or a lighter object; or let the search change contacts more "
+              "often (search.rrt.refine_distance)"};
+    case 3:
+      return {"a regrasp was refused because the fingers that stay could not hold the object still" + share,
+              "a hand needs fingers to spare for a regrasp: more fingers, more friction, or an environment to rest "
+              "the object on"};
+    default:
+      return {"the robot found no path to move a finger to its new contact" + share,
+              "raise the relocation planner's iterations, or give the fingers room to travel"};
+  }
+}
+
+}  // namespace
+
+std::string SearchDiagnosis::Cause() const {
+  if (goal_paths == 0) {
+    std::string line = "the RRT never reached the goal region";
+    if (closest_distance >= 0.0) {
+      line += ": the closest object pose was " + NumberText(closest_distance) + " from the goal (threshold " +
+              NumberText(goal_threshold) + ")";
+    }
+    const auto [what, advice] = MainRefusal(rrt);
+    if (!what.empty()) line += "; of its contact checks, most often " + what;
+    return line + "; try a larger time budget, wider search.rrt.bounds, or check that the goal can be reached";
+  }
+  std::string line = std::to_string(goal_paths) + " RRT path" + (goal_paths == 1 ? "" : "s") +
+                     " reached the goal, but Level 2 found no finger contacts along " +
+                     (goal_paths == 1 ? "it" : "any") + " (at best " +
+                     std::to_string(static_cast<int>(std::lround(100.0 * level2_best_held))) + " % of a path held)";
+  const auto [what, advice] = MainRefusal(level2);
+  if (what.empty()) return line;
+  return line + "; most often " + what + "; " + advice;
+}
 
 RobotContacts ContactsBefore(const Plan& plan, std::size_t i) {
   return i > 0 ? plan.steps[i - 1].robot_contacts : RobotContacts(static_cast<std::size_t>(plan.num_fingers));

@@ -237,4 +237,49 @@ std::string PlanJsonText(const Plan& plan, bool include_timings) {
   return PlanToJson(plan, include_timings).dump(1) + "\n";
 }
 
+namespace {
+
+json RejectionsToJson(const RejectionCounts& c) {
+  return {{"checked", c.checked},
+          {"refused", c.refused()},
+          {"unreachable", c.unreachable},
+          {"in_collision", c.in_collision},
+          {"mechanics_infeasible", c.mechanics},
+          {"relocation_not_held_still", c.relocation_not_held},
+          {"relocation_no_path", c.relocation_no_path},
+          {"sampled_per_finger",
+           {{"sampled", c.sampled},
+            {"unreachable", c.unreachable_by_finger},
+            {"in_collision", c.collision_by_finger},
+            {"collision_between_fingers", c.collision_between_fingers}}}};
+}
+
+}  // namespace
+
+nlohmann::json NoPlanToJson(const Plan& plan) {
+  const SearchDiagnosis& d = plan.stats.diagnosis;
+  json j;
+  j["format"] = "dexplan-no-plan";
+  j["format_version"] = 1;
+  j["dexplan_version"] = plan.dexplan_version;
+  j["task_file"] = plan.task_file;
+  j["seed"] = plan.seed;
+  j["time_budget_s"] = plan.time_budget_s;
+  j["start"] = Vec(plan.start.ToVector());
+  j["goal"] = Vec(plan.goal.ToVector());
+  j["goal_threshold"] = plan.goal_threshold;
+  j["cause"] = d.Cause();
+  j["closest"] = {{"object_pose", Vec(d.closest_pose.ToVector())}, {"distance_to_goal", d.closest_distance}};
+  j["rrt"] = {{"nodes", plan.stats.rrt_nodes}, {"paths_to_goal", d.goal_paths}, {"contact_checks", RejectionsToJson(d.rrt)}};
+  j["level2"] = {{"searches", d.level2_searches},
+                 {"best_share_of_path_held", d.level2_best_held},
+                 {"candidates", RejectionsToJson(d.level2)}};
+  j["search"] = {{"level1_iterations", plan.stats.level1_iterations},
+                 {"total_time_s", plan.stats.total_time_s},
+                 {"stopped_by_budget", plan.stats.stopped_by_budget}};
+  return j;
+}
+
+std::string NoPlanJsonText(const Plan& plan) { return NoPlanToJson(plan).dump(1) + "\n"; }
+
 }  // namespace dexplan

@@ -36,11 +36,54 @@ bool FeasibilityChecker::IsEmpty(const Placement& placement) const {
   return std::all_of(placement.begin(), placement.end(), [](int p) { return p < 0; });
 }
 
+void FeasibilityChecker::ResetCounters() const { counters_ = Counters(); }
+
+RejectionCounts& FeasibilityChecker::Rejections() const {
+  RejectionCounts& counts = phase_ == Phase::kLevel2 ? counters_.level2 : counters_.rrt;
+  if (counts.unreachable_by_finger.empty()) {
+    counts.unreachable_by_finger.assign(static_cast<std::size_t>(num_fingers_), 0);
+    counts.collision_by_finger.assign(static_cast<std::size_t>(num_fingers_), 0);
+  }
+  return counts;
+}
+
+void FeasibilityChecker::AttributeRefusal(const Pose& pose, const Placement& placement, bool unreachable) const {
+  RejectionCounts& counts = Rejections();
+  const std::uint64_t n = unreachable ? counts.unreachable : counts.in_collision;
+  if (n > 64 && n % 16 != 0) return;
+  ++counts.sampled;
+  bool alone = false;
+  for (std::size_t f = 0; f < placement.size(); ++f) {
+    if (placement[f] < 0) continue;
+    Placement one(placement.size(), -1);
+    one[f] = placement[f];
+    const RobotContacts contacts = ToRobotContacts(one);
+    if (unreachable ? !robot_.IsReachable(contacts, pose)
+                    : robot_.IsReachable(contacts, pose) && robot_.InCollision(contacts, pose, world_)) {
+      ++(unreachable ? counts.unreachable_by_finger : counts.collision_by_finger)[f];
+      alone = true;
+    }
+  }
+  if (!unreachable && !alone) ++counts.collision_between_fingers;
+}
+
 bool FeasibilityChecker::RobotHolds(const Pose& pose, const Placement& placement) const {
   if (IsEmpty(placement)) return true;
   ++counters_.robot_calls;
+  RejectionCounts& counts = Rejections();
+  ++counts.checked;
   const RobotContacts contacts = ToRobotContacts(placement);
-  return robot_.IsReachable(contacts, pose) && !robot_.InCollision(contacts, pose, world_);
+  if (!robot_.IsReachable(contacts, pose)) {
+    ++counts.unreachable;
+    AttributeRefusal(pose, placement, true);
+    return false;
+  }
+  if (robot_.InCollision(contacts, pose, world_)) {
+    ++counts.in_collision;
+    AttributeRefusal(pose, placement, false);
+    return false;
+  }
+  return true;
 }
 
 bool FeasibilityChecker::MechanicsAllow(const Pose& pose, const Twist& twist,
@@ -56,6 +99,7 @@ bool FeasibilityChecker::MechanicsAllow(const Pose& pose, const Twist& twist,
   query.need_forces = forces != nullptr;
   MechanicsResult result = mechanics_.CheckStep(query, object_);
   if (forces != nullptr) *forces = result;
+  if (!result.feasible) ++Rejections().mechanics;
   return result.feasible;
 }
 
@@ -97,7 +141,10 @@ bool FeasibilityChecker::RelocationFeasible(const Pose& pose, const std::vector<
   if (!RobotHolds(pose, after)) return false;
   // Placing fingers holds the object still too (the verifier checks every relocation step so): the step before may
   // have moved it in a mode that cannot hold it at rest, e.g. quasi-dynamically in the air from one finger.
-  if (changes && !HeldStill(pose, environment, present)) return false;
+  if (changes && !HeldStill(pose, environment, present)) {
+    ++Rejections().relocation_not_held;
+    return false;
+  }
   // A robot with a relocation planner must also find the fingers' path, placing new fingers included.
   if (has_relocation_planner_ && changes) {
     RelocationRequest request;
@@ -105,10 +152,14 @@ bool FeasibilityChecker::RelocationFeasible(const Pose& pose, const std::vector<
     request.from = ToRobotContacts(before);
     request.to = ToRobotContacts(after);
     const RelocationPath path = robot_.PlanRelocation(request, world_, Deadline::Never());
-    if (!path.found()) return false;
+    if (!path.found()) {
+      ++Rejections().relocation_no_path;
+      return false;
+    }
     // Fingers lifted before new ones are placed: those that stay hold the object alone meanwhile.
     if (relocates && !path.order.empty() && LiftsBeforePlacing(request, path.order) &&
         !HeldStill(pose, environment, staying)) {
+      ++Rejections().relocation_not_held;
       return false;
     }
   }

@@ -149,7 +149,10 @@ int Level1Search::ExploreNew(int mode_node, Rng& rng, const Deadline& deadline) 
     pose.parent = attach;
     pose.leaf = k + 1 == path.size();
     const int pose_index = AddNode(pose);
-    if (pose.leaf) return pose_index;
+    if (pose.leaf) {
+      ++goal_paths_;
+      return pose_index;
+    }
     // The pose's mode children, in mode order; the path continues from the one it leaves the pose in.
     SelectMode(pose_index);
     const int leaving = rrt_.node(path[k + 1]).edge_cs_index;
@@ -171,6 +174,7 @@ double Level1Search::Evaluate(int leaf, Rng& rng, const Deadline& deadline) {
   std::vector<int> states;
   for (int n : pose_nodes) states.push_back(nodes_[static_cast<std::size_t>(n)].rrt_node);
   auto trajectory = MakeTrajectory(rrt_, states, options_.refine_distance);
+  const FeasibilityChecker::PhaseScope phase(checker_, FeasibilityChecker::Phase::kLevel2);
   auto level2 = std::make_shared<Level2Search>(checker_, trajectory, options_.level2, initial_);
   // The contacts the RRT held each timestep's edge with (the last timestep: those of the last edge). Level 2
   // tries them first at each timestep; with keep_contacts they are a candidate plan as they stand.
@@ -190,6 +194,9 @@ double Level1Search::Evaluate(int leaf, Rng& rng, const Deadline& deadline) {
 
   // Value estimates: the states up to the furthest one a placement sequence reached are "passed".
   const int furthest = level2->furthest_timestep();
+  if (trajectory->size() > 1) {
+    level2_best_held_ = std::max(level2_best_held_, std::max(furthest, 0) / (trajectory->size() - 1.0));
+  }
   const int passed_state = furthest >= 0 ? trajectory->level1_state[static_cast<std::size_t>(furthest)] : -1;
   for (std::size_t i = 0; i < pose_nodes.size(); ++i) {
     const double v = checker_.task().Level1ValueEstimate(static_cast<int>(i) <= passed_state);
@@ -282,7 +289,7 @@ void Level1Search::Grow(int from, int iterations, Rng& rng, const Deadline& dead
         {iterations_, reward, std::max(reward, best_.found ? best_.reward : 0.0), Seconds(started_)});
     if (progress_ && Seconds(last_progress_) > 0.25) {
       last_progress_ = Deadline::Clock::now();
-      progress_({Seconds(started_), iterations_, rrt_.size(), evaluated_, best_.reward});
+      progress_({Seconds(started_), iterations_, rrt_.size(), evaluated_, best_.reward, Diagnose()});
     }
   }
 }
@@ -316,6 +323,7 @@ SearchOutcome Level1Search::Run(Rng& rng, const Deadline& deadline, const Progre
   best_.stats.stopped_by_budget = deadline.Expired();
   // Search more for the robot contacts of the best plan (the final Level-2 budget).
   if (best_level2_ && !deadline.Expired()) {
+    const FeasibilityChecker::PhaseScope phase(checker_, FeasibilityChecker::Phase::kLevel2);
     const RobotPlan improved = best_level2_->Search(options_.final_level2_first_iterations,
                                                     options_.final_level2_iterations, rng, deadline);
     if (improved.found) best_.robot_plan = improved;
@@ -325,7 +333,28 @@ SearchOutcome Level1Search::Run(Rng& rng, const Deadline& deadline, const Progre
   best_.stats.level1_nodes = static_cast<int>(nodes_.size());
   best_.stats.rrt_nodes = rrt_.size();
   best_.stats.level2_searches = evaluated_;
+  best_.stats.diagnosis = Diagnose();
   return best_;
+}
+
+SearchDiagnosis Level1Search::Diagnose() const {
+  SearchDiagnosis d;
+  d.goal_threshold = rrt_.options().goal_threshold;
+  for (int n = 0; n < rrt_.size(); ++n) {
+    const double distance = rrt_.Distance(rrt_.node(n).pose, rrt_.goal());
+    if (d.closest_distance < 0.0 || distance < d.closest_distance) {
+      d.closest_distance = distance;
+      d.closest_pose = rrt_.node(n).pose;
+    }
+  }
+  // The start already at the goal is a path too.
+  d.goal_paths = goal_paths_ + (d.closest_distance >= 0.0 && rrt_.Distance(rrt_.node(0).pose, rrt_.goal()) <=
+                                                                 d.goal_threshold);
+  d.level2_searches = evaluated_;
+  d.level2_best_held = level2_best_held_;
+  d.rrt = checker_.counters().rrt;
+  d.level2 = checker_.counters().level2;
+  return d;
 }
 
 }  // namespace dexplan

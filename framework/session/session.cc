@@ -53,6 +53,7 @@ Plan PlanningSetup::MakePlan(const TaskSpec& task, const ProgressCallback& progr
   plan.plugins = PluginRecords(*plugins_);
   plan.seed = task.search.seed;
   plan.time_budget_s = task.search.time_budget_s;
+  if (!plan.found) plan.start = task.start;
   if (!plan.found || !plugins_->optimizer) return plan;
 
   // Level 3: the optimizer refines the robot's motion along the plan; what it returns must still verify.

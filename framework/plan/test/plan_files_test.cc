@@ -432,3 +432,47 @@ TEST_F(PlanFiles, OutputFoldersThatCannotBeAreNamedWithTheReason) {
 
 }  // namespace
 }  // namespace dexplan
+
+namespace dexplan {
+namespace {
+
+// The one-line cause names the most common refusal of the level that failed, its share, and the finger most
+// often at fault in the sample.
+TEST(SearchDiagnosis, TheCauseNamesTheMostCommonRefusalOfTheLevelThatFailed) {
+  SearchDiagnosis d;
+  d.goal_threshold = 0.1;
+  d.closest_distance = 0.75;
+  d.rrt.unreachable = 5;
+  d.rrt.mechanics = 20;
+  d.level2.in_collision = 30;  // not used while no RRT path reached the goal
+  const std::string lost = d.Cause();
+  EXPECT_EQ(lost.rfind("the RRT never reached the goal region: the closest object pose was 0.75 from the goal "
+                       "(threshold 0.1); of its contact checks, most often the contacts could not make the object "
+                       "move as planned (80 % of 25)",
+                       0),
+            0u)
+      << lost;
+
+  d.goal_paths = 3;
+  d.level2_best_held = 0.4;
+  d.level2.unreachable = 10;
+  d.level2.relocation_not_held = 20;
+  d.level2.sampled = 8;
+  d.level2.collision_by_finger = {1, 0, 6};
+  const std::string stuck = d.Cause();
+  EXPECT_EQ(stuck.rfind("3 RRT paths reached the goal, but Level 2 found no finger contacts along any (at best 40 % "
+                        "of a path held); most often the robot collided with the environment, the object or itself "
+                        "(50 % of 60), most often finger 2 (75 % of those sampled); ",
+                        0),
+            0u)
+      << stuck;
+
+  d.level2.in_collision = 0;
+  EXPECT_NE(d.Cause().find("a regrasp was refused because the fingers that stay could not hold the object still "
+                           "(67 % of 30)"),
+            std::string::npos)
+      << d.Cause();
+}
+
+}  // namespace
+}  // namespace dexplan

@@ -28,6 +28,40 @@ struct RewardSample {
   double seconds = 0.0;  ///< since the start of the search
 };
 
+/// Why the search's feasibility checks refused candidate robot contacts, counted by cause.
+struct RejectionCounts {
+  std::uint64_t checked = 0;              ///< placements with fingers checked for the robot holding them
+  std::uint64_t unreachable = 0;          ///< a finger cannot reach its contact
+  std::uint64_t in_collision = 0;         ///< reachable, but the robot collides (world, object or itself)
+  std::uint64_t mechanics = 0;            ///< held, but the task mechanics refuse the motion with these contacts
+  std::uint64_t relocation_not_held = 0;  ///< a regrasp: the fingers present meanwhile cannot hold the object still
+  std::uint64_t relocation_no_path = 0;   ///< a regrasp: the robot's relocation planner finds no path
+  /// From a sample of the robot's refusals (the first 64 of each kind, then every 16th): how often each finger
+  /// on its own (the others free) could not reach its contact, or collided; and collisions no finger has on its
+  /// own (fingers against each other).
+  std::uint64_t sampled = 0;
+  std::vector<std::uint64_t> unreachable_by_finger;
+  std::vector<std::uint64_t> collision_by_finger;
+  std::uint64_t collision_between_fingers = 0;
+  std::uint64_t refused() const {
+    return unreachable + in_collision + mechanics + relocation_not_held + relocation_no_path;
+  }
+};
+
+/// Why a search found no plan (or how close it came): written as no-plan.json, printed by `dexplan plan`.
+struct SearchDiagnosis {
+  double closest_distance = -1.0;  ///< the pose metric from the goal to the closest object pose reached
+  Pose closest_pose;
+  double goal_threshold = 0.0;
+  int goal_paths = 0;                ///< RRT paths that reached the goal region
+  int level2_searches = 0;           ///< Level-2 searches for finger contacts along those paths
+  double level2_best_held = 0.0;     ///< the largest share of a path's timesteps a finger sequence held (0 to 1)
+  RejectionCounts rrt;               ///< the RRT's contact checks while extending
+  RejectionCounts level2;            ///< Level 2's candidates
+  /// One line naming the most common cause, with what to try.
+  std::string Cause() const;
+};
+
 /// What the search did to find a plan: its counts and timings, recorded in plan.json.
 struct SearchStats {
   double time_to_first_plan_s = -1.0;
@@ -39,6 +73,7 @@ struct SearchStats {
   bool stopped_by_budget = false;
   /// One sample per Level-1 iteration, in order.
   std::vector<RewardSample> reward_history;
+  SearchDiagnosis diagnosis;
 };
 
 struct PluginRecord {

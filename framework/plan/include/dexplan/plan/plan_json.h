@@ -21,6 +21,12 @@ nlohmann::json PlanToJson(const Plan& plan, bool include_timings = true);
 /// PlanToJson as the text plan.json holds.
 std::string PlanJsonText(const Plan& plan, bool include_timings = true);
 
+/// no-plan.json, what a search that found no plan writes where the plan would go: the task, the closest object
+/// pose reached, the RRT's paths to the goal, Level 2's searches, the refusals of both by cause (per finger from a
+/// sample), and one line naming the most common cause (SearchDiagnosis).
+nlohmann::json NoPlanToJson(const Plan& plan);
+std::string NoPlanJsonText(const Plan& plan);
+
 /// A plan from plan.json's value, every field checked (type, size, range: num_fingers in [0, 1024], unit
 /// quaternions and normals, a robot contact per finger, modes that match their contacts, indices in range).
 /// @throws InputError "<file>: <JSON path> <problem>; <what to do>", e.g. "plan.json: steps[3].object_pose must be

@@ -88,16 +88,40 @@ class FeasibilityChecker {
 
   const ContactSampling& sampling() const { return sampling_; }
 
-  /// Counters, for the run summary.
+  /// Counters, for the run summary and the no-plan diagnosis: calls, and refusals by cause, counted apart for the
+  /// RRT's checks and Level 2's (the phase the checks run in).
   struct Counters {
     std::uint64_t mechanics_calls = 0;
     std::uint64_t robot_calls = 0;
+    RejectionCounts rrt;
+    RejectionCounts level2;
   };
   const Counters& counters() const { return counters_; }
+  /// Starts the counts again (a new search).
+  void ResetCounters() const;
+
+  enum class Phase { kRrt, kLevel2 };
+  /// Counts the checks made while it lives as Level 2's (or the RRT's).
+  class PhaseScope {
+   public:
+    PhaseScope(const FeasibilityChecker& checker, Phase phase) : checker_(checker), before_(checker.phase_) {
+      checker_.phase_ = phase;
+    }
+    ~PhaseScope() { checker_.phase_ = before_; }
+    PhaseScope(const PhaseScope&) = delete;
+    PhaseScope& operator=(const PhaseScope&) = delete;
+
+   private:
+    const FeasibilityChecker& checker_;
+    Phase before_;
+  };
 
  private:
   /// These contacts and the environment hold the object still at pose (a relocation's check).
   bool HeldStill(const Pose& pose, const std::vector<ContactPoint>& environment, const Placement& placement) const;
+  RejectionCounts& Rejections() const;
+  /// For a sample of the robot's refusals: which fingers are refused on their own.
+  void AttributeRefusal(const Pose& pose, const Placement& placement, bool unreachable) const;
 
   const WorldView& world_;
   ObjectProperties object_;
@@ -109,6 +133,7 @@ class FeasibilityChecker {
   bool has_relocation_planner_;
   bool has_contact_sampler_;
   mutable Counters counters_;
+  mutable Phase phase_ = Phase::kRrt;
 };
 
 }  // namespace dexplan

@@ -41,6 +41,8 @@ struct SearchProgress {
   int rrt_nodes = 0;
   int plans_evaluated = 0;
   double best_reward = 0.0;
+  /// How far the search has come, and what it refused so far.
+  SearchDiagnosis diagnosis;
 };
 using ProgressCallback = std::function<void(const SearchProgress&)>;
 
@@ -96,6 +98,7 @@ class Level1Search {
   void Grow(int from, int iterations, Rng& rng, const Deadline& deadline);
   int BestChild(int node) const;
   double Lambda() const;
+  SearchDiagnosis Diagnose() const;
 
   const FeasibilityChecker& checker_;
   ContactRrt& rrt_;
@@ -108,6 +111,8 @@ class Level1Search {
   Deadline::Clock::time_point started_;
   int iterations_ = 0;
   int evaluated_ = 0;
+  int goal_paths_ = 0;
+  double level2_best_held_ = 0.0;
   ProgressCallback progress_;
   Deadline::Clock::time_point last_progress_;
 };
