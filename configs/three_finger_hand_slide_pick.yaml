@@ -1,7 +1,10 @@
 # Sliding a flat object to the table's edge to pick it, with the shipped three-finger hand
 # (configs/robots/three_finger_hand, 9 joints, URDF) mounted palm down: the fingertips slide the object over the
-# edge until it overhangs, then hold it from above and below and lift it off, turned upright. Task units are
-# centimetres (the URDF is in metres: scale 100).
+# edge until it overhangs, then pinch it (on two opposite side faces, or from above and below) and lift it 1 cm
+# clear of the table, its far end 7 cm past the edge. Task units are centimetres (the URDF is in metres: scale 100).
+# Why 1 cm (dexplan bench, 8 seeds, 10 s): lifted 1 cm, 100 % plan, median 0.9 s; 2 cm, 38 %; 3.25 cm, 0 %: the
+# higher the lift, the longer the object is carried in the air by a 3-joint finger pinch, and Level 2 finds no
+# finger sequence whose links clear the object and each other all along (dexplan plan says so when it fails).
 object:
   box: {size: [8, 6, 1.5]}
   surface_points: 150
@@ -25,7 +28,7 @@ robot:
 mechanics: {plugin: quasistatic}
 task: {plugin: extrinsic_dexterity, config: {grasp_characteristic_length: 1}}
 start: [2, 0, 0.75, 0, 0, 0, 1]
-goal: [10, 0, 4, 0, 0, 0, 1]          # lifted 3.25 cm, past the edge
+goal: [11, 0, 1.75, 0, 0, 0, 1]       # past the edge (it spans x 7 to 15), lifted 1 cm off the table
 search:
   seed: 1
   time_budget_s: 10

@@ -31,7 +31,7 @@ nlohmann::json ReadJson(const fs::path& p) {
 }
 
 // One shipped task file, with a seed for which the search finds a plan. The budget is far above what the search
-// needs (well under a second in a release build for most; the slide and pick about 6 s, 155 s under ASan): the run
+// needs (well under a second in a release build for most; the slide and pick about 3 s): the run
 // ends by its own iteration limits, never by the clock, so the result depends on the seed only, on a loaded
 // machine or in a sanitizer build as well.
 struct ConfigCase {

@@ -237,6 +237,14 @@ std::string RefusalText(const RejectionCounts& c) {
   return text;
 }
 
+// "[x, y, z, qx, qy, qz, qw]" to 4 decimals (a pose for reading, not for copying back exactly).
+std::string RoundedPoseText(const Pose& pose) {
+  const Vector7 v = pose.ToVector();
+  std::string text = "[";
+  for (int i = 0; i < 7; ++i) text += (i > 0 ? ", " : "") + NumberText(std::round(v[i] * 1e4) / 1e4 + 0.0);
+  return text + "]";
+}
+
 }  // namespace
 
 int RunPlan(const PlanOptions& options) {
@@ -305,7 +313,7 @@ int RunPlan(const PlanOptions& options) {
     std::cout << "result       no plan found within " << NumberText(task.search.time_budget_s) << " s\n"
               << "closest      " << NumberText(std::round(d.closest_distance * 1e4) / 1e4)
               << " from the goal (goal threshold " << NumberText(d.goal_threshold) << "), at "
-              << PoseText(d.closest_pose) << "\n"
+              << RoundedPoseText(d.closest_pose) << "\n"
               << "rrt          " << d.goal_paths << " path" << (d.goal_paths == 1 ? "" : "s")
               << " reached the goal region; contacts " << RefusalText(d.rrt) << "\n"
               << "level 2      " << d.level2_searches << " search" << (d.level2_searches == 1 ? "" : "es")
