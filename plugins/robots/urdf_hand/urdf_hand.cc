@@ -89,6 +89,7 @@ struct ClearCache {
     Vector3 target = Vector3::Zero();
     Pose object_pose;
     std::optional<VectorX> joints;
+    bool clear = false;  // the joints' links (but the tip) are clear of the object and the environment
   };
   static constexpr std::size_t kSlots = 2048;
   std::array<Entry, kSlots> slots;
@@ -343,11 +344,13 @@ class UrdfHand final : public dexplan::Robot {
   }
 
   bool DoInCollision(const RobotContacts& contacts, const Pose& object_pose, const dexplan::WorldView& world) const override {
-    const auto q = HandJoints(contacts, object_pose, &world);
+    std::vector<bool> clear;
+    const auto q = HandJoints(contacts, object_pose, &world, &clear);
     if (!q) return true;  // the contacts cannot be held at all
     std::vector<bool> in_contact(static_cast<std::size_t>(kinematics_.NumFingers()), false);
     for (std::size_t f = 0; f < contacts.size(); ++f) in_contact[f] = contacts.fingers[f].has_value();
-    if (HandCollides(*q, in_contact, object_pose, world, -1)) return true;
+    // The links ClearJoints found clear of the world are not tested against it again.
+    if (HandCollides(*q, in_contact, object_pose, world, -1, false, &clear)) return true;
     // The tips in contact: their spheres, outside the object, against the environment.
     for (std::size_t f = 0; f < contacts.size(); ++f) {
       if (!contacts.fingers[f]) continue;
@@ -533,7 +536,7 @@ class UrdfHand final : public dexplan::Robot {
   // environment there, else the first of a few other solutions that is (a finger can often reach a point on the
   // object's far side around it as well as through it), else the search's solution. Through this thread's cache.
   std::optional<VectorX> ClearJoints(int f, const Vector3& target, const Pose& object_pose,
-                                     const dexplan::WorldView& world) const {
+                                     const dexplan::WorldView& world, bool* clear = nullptr) const {
     thread_local ClearCache cache;
     std::uint64_t h = HashDoubles(Seed(f), target.data(), 3);
     h = HashDoubles(h, object_pose.position.data(), 3);
@@ -542,17 +545,22 @@ class UrdfHand final : public dexplan::Robot {
     if (e.owner == instance_ && e.world == &world && e.finger == f && e.target == target &&
         e.object_pose.position == object_pose.position &&
         e.object_pose.orientation.coeffs() == object_pose.orientation.coeffs()) {
+      if (clear != nullptr) *clear = e.clear;
       return e.joints;
     }
     std::optional<VectorX> joints = SolveCached(f, target);
-    if (joints && !FingerClear(f, *joints, object_pose, world)) {
+    bool is_clear = joints && FingerClear(f, *joints, object_pose, world);
+    if (joints && !is_clear) {
       for (const VectorX& q : kinematics_.Solutions(f, target, nullptr, kClearSolutions, SearchIk())) {
         if (FingerClear(f, q, object_pose, world)) {
           joints = q;
+          is_clear = true;
           break;
         }
       }
     }
+    if (clear != nullptr) *clear = is_clear;
+    e.clear = is_clear;
     e.owner = instance_;
     e.world = &world;
     e.finger = f;
@@ -622,14 +630,21 @@ class UrdfHand final : public dexplan::Robot {
   // The hand's joints holding these contacts (rest for fingers without one), or nothing: the search's inverse
   // kinematics (SolveCached), so that every check of one set of contacts sees the same joints; in a world, each
   // finger's ClearJoints (what InCollision, PlanRelocation and a plan's joints use).
+  // `clear`, in a world: per finger, whether its links (but the tip) are known clear of the object and the
+  // environment at these joints (ClearJoints tested them).
   std::optional<VectorX> HandJoints(const RobotContacts& contacts, const Pose& object_pose,
-                                    const dexplan::WorldView* world = nullptr) const {
+                                    const dexplan::WorldView* world = nullptr,
+                                    std::vector<bool>* clear = nullptr) const {
     VectorX q = kinematics_.Rest();
+    if (clear != nullptr) clear->assign(static_cast<std::size_t>(kinematics_.NumFingers()), false);
     for (std::size_t f = 0; f < contacts.size(); ++f) {
       if (!contacts.fingers[f]) continue;
       const int finger = static_cast<int>(f);
       const Vector3 target = RootOfWorld(TargetOf(finger, object_pose, *contacts.fingers[f]));
-      const auto qf = world != nullptr ? ClearJoints(finger, target, object_pose, *world) : SolveCached(finger, target);
+      bool finger_clear = false;
+      const auto qf = world != nullptr ? ClearJoints(finger, target, object_pose, *world, &finger_clear)
+                                       : SolveCached(finger, target);
+      if (clear != nullptr) (*clear)[f] = finger_clear;
       if (!qf) return std::nullopt;
       q.segment(kinematics_.finger(finger).offset, kinematics_.finger(finger).size()) = *qf;
     }
@@ -639,13 +654,16 @@ class UrdfHand final : public dexplan::Robot {
   // Whether the hand at joints q collides: links against the environment, links against the object (but the tips
   // of fingers in contact), links of different fingers against each other. With `only` >= 0, only that finger's
   // links are tested against the world (the others hold still and were checked); `tip_free`: that finger's tip is
-  // travelling, so its tip sphere is tested against the object too.
+  // travelling, so its tip sphere is tested against the object too. `known_clear`: per finger, links already
+  // found clear of the world at these joints (ClearJoints), tested for self-collision only.
   bool HandCollides(const VectorX& q, const std::vector<bool>& in_contact, const Pose& object_pose,
-                    const dexplan::WorldView& world, int only, bool tip_free = false) const {
+                    const dexplan::WorldView& world, int only, bool tip_free = false,
+                    const std::vector<bool>* known_clear = nullptr) const {
     const std::vector<urdf_hand::PlacedShape> placed = collision_.Place(kinematics_, kinematics_.ModelValues(q));
     for (const auto& s : placed) {
       const int group = collision_.FingerOf(s.link);
       if (only >= 0 && group != only) continue;
+      if (group >= 0 && known_clear != nullptr && (*known_clear)[static_cast<std::size_t>(group)]) continue;
       const bool tip = group >= 0 && s.link == tip_links_[static_cast<std::size_t>(group)];
       const bool tip_in_contact = tip && in_contact[static_cast<std::size_t>(group)];
       // The tip link of a finger in contact is represented by its tip sphere outside the object instead.
