@@ -18,7 +18,8 @@ if(NOT ompl_FOUND AND NOT OMPL_FOUND)
                       "apt-get install libompl-dev libboost-serialization1.74-dev")
 endif()
 
-dexplan_add_plugin(robot_urdf_hand KIND robot SOURCES urdf_hand.cc collision.cc relocation.cc PLUGINS urdf_hand
+dexplan_add_plugin(robot_urdf_hand KIND robot SOURCES urdf_hand.cc collision.cc relocation.cc parameters.cc visual.cc
+                   PLUGINS urdf_hand
                    LINK_LIBRARIES urdf_hand_core fcl ${OMPL_LIBRARIES})
 target_include_directories(robot_urdf_hand SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 dexplan_warnings(robot_urdf_hand)

@@ -37,10 +37,13 @@
 #include <dexplan/sdk/contact.h>
 #include <dexplan/sdk/robot.h>
 
+#include "caches.h"
 #include "collision.h"
 #include "kinematics.h"
 #include "model.h"
+#include "parameters.h"
 #include "relocation.h"
+#include "visual.h"
 
 namespace {
 
@@ -48,6 +51,10 @@ using dexplan::ConfigError;
 using dexplan::ContactPoint;
 using dexplan::Pose;
 using dexplan::RobotContacts;
+using urdf_hand::ClearCache;
+using urdf_hand::HashDoubles;
+using urdf_hand::IkCache;
+using urdf_hand::NextInstanceId;
 using urdf_hand::VectorX;
 using Vector3 = Eigen::Vector3d;
 
@@ -64,118 +71,13 @@ std::uint32_t Mix(std::uint32_t h, double v) {
   return h;
 }
 
-// Each thread's most recent unseeded inverse kinematics results, so that the IsReachable, InCollision and
-// InverseKinematics calls the search makes on one set of contacts (and ReachableSurfacePoints on one pose) solve
-// each finger once. Keys are exact (the configured instance, the finger, the target's bits) and Solve is
-// deterministic, so the cache changes no result; it is per thread, so it needs no lock.
-struct IkCache {
-  struct Entry {
-    std::uint64_t owner = 0;  // 0: empty
-    int finger = -1;
-    Vector3 target = Vector3::Zero();
-    std::optional<VectorX> joints;
-  };
-  static constexpr std::size_t kSlots = 2048;
-  std::array<Entry, kSlots> slots;
-};
-
-// Per thread: the joints chosen for a finger's contact at an object pose, clear of the object where some
-// solution is (UrdfHand::ClearJoints); keys are exact.
-struct ClearCache {
-  struct Entry {
-    std::uint64_t owner = 0;  // 0: empty
-    const void* world = nullptr;
-    int finger = -1;
-    Vector3 target = Vector3::Zero();
-    Pose object_pose;
-    std::optional<VectorX> joints;
-    bool clear = false;  // the joints' links (but the tip) are clear of the object and the environment
-  };
-  static constexpr std::size_t kSlots = 2048;
-  std::array<Entry, kSlots> slots;
-};
-
-std::uint64_t HashDoubles(std::uint64_t h, const double* values, int n) {
-  for (int k = 0; k < n; ++k) {
-    std::uint64_t bits = 0;
-    std::memcpy(&bits, &values[k], sizeof(bits));
-    h = (h ^ bits) * 0x100000001b3ull;
-    h ^= h >> 29;
-  }
-  return h;
-}
-
-std::uint64_t NextInstanceId() {
-  static std::atomic<std::uint64_t> next{1};
-  return next.fetch_add(1);
-}
-
 // Inverse kinematics solutions tried for a lift-off or approach point before it counts as colliding.
 constexpr int kOffContactSolutions = 4;
 constexpr int kClearSolutions = 6;  // tried for a contact whose first solution's links collide
 
 class UrdfHand final : public dexplan::Robot {
  protected:
-  void DoDeclareParameters(dexplan::ParameterSchema& schema) const override {
-    schema.AddString("urdf", "", "the hand's URDF file, relative to the task file; there is no default hand")
-        .Required();
-    schema.AddVector("base_pose", (Eigen::VectorXd(7) << 0, 0, 0, 0, 0, 0, 1).finished(),
-                     "world pose [x y z qx qy qz qw] of the URDF root link")
-        .Unit("task units")
-        .Size(7)
-        .Range(-1e9, 1e9);
-    schema.AddDouble("scale", 1.0, "task units per URDF metre (100 when the task is in centimetres)")
-        .Unit("task units/m")
-        .Range(1e-6, 1e9);
-    dexplan::ParameterSchema tip;
-    tip.AddString("link", "", "the URDF link of the fingertip").Required();
-    tip.AddVector("point", Eigen::Vector3d::Zero(),
-                  "in the link's frame: the tip sphere's centre (touch: sphere), or the one point that touches, on "
-                  "the tip's surface (touch: end)")
-        .Unit("m")
-        .Size(3)
-        .Range(-100, 100);
-    tip.AddDouble("radius", 0.01, "tip radius: its contact patch and its collision sphere").Unit("m").Range(1e-9, 100);
-    tip.AddString("touch", "sphere",
-                  "sphere: the tip touches with any point of its sphere (centre one radius outside the contact); "
-                  "end: only with `point`, which is put on the contact")
-        .Choices({"sphere", "end"});
-    tip.AddString("model", "point", "contact force model: the point itself, or 3 points on the tip radius")
-        .Choices({"point", "patch"});
-    tip.AddVector("rest", Eigen::VectorXd(), "the finger's joints when it touches nothing, in chain order (empty: 0 "
-                                             "clamped into the limits); it must be clear of the scene")
-        .Unit("rad or m")
-        .Range(-1e6, 1e6);
-    schema.AddMapList("fingertips", std::move(tip),
-                      "one entry per finger, finger 0 first: its tip link, point, radius, model, rest joints")
-        .Required();
-    dexplan::ParameterSchema value;
-    value.AddString("joint", "", "a URDF joint no fingertip's chain moves").Required();
-    value.AddDouble("value", 0.0, "its value (rad for revolute joints, m for prismatic ones)").Unit("rad or m").Range(-1e6, 1e6);
-    schema.AddMapList("joint_values", std::move(value),
-                      "values of the joints no finger moves (default: 0 clamped into the joint's limits)");
-    dexplan::ParameterSchema pair;
-    pair.AddString("a", "", "a URDF link").Required();
-    pair.AddString("b", "", "another URDF link").Required();
-    schema.AddMapList("allowed_collisions", std::move(pair),
-                      "link pairs exempt from self-collision (links joined by a joint always are)");
-    schema.AddDouble("contact_force", 1.0, "joint export: desired contact force (appendix equation 7)").Unit("N").Range(0.0, 1e6);
-    schema.AddDouble("contact_stiffness", 1000.0,
-                     "joint export: finger stiffness; a contact is commanded force/stiffness inside the object")
-        .Unit("N/m")
-        .Range(1e-9, 1e12);
-    schema.AddDouble("relocation_lift", 0.02, "relocation: a finger lifts off and approaches along the normal by this")
-        .Unit("m")
-        .Range(0.0, 100.0);
-    schema.AddDouble("relocation_resolution", 0.05, "relocation: joint-space spacing of the samples checked")
-        .Unit("rad")
-        .Range(1e-4, 1.0);
-    schema.AddInt("relocation_search_iterations", 2000,
-                  "relocation: most RRTConnect iterations for one finger's travel (a count, not a time, so that a "
-                  "plan does not depend on the machine's speed)")
-        .Range(0, 10000000);
-    schema.AddInt("reach_samples", 20000, "joint samples per finger for its reach grid and IK seeds").Range(100, 10000000);
-  }
+  void DoDeclareParameters(dexplan::ParameterSchema& schema) const override { urdf_hand::DeclareParameters(schema); }
 
   void DoConfigure(const dexplan::Config& config) override {
     const dexplan::Config& urdf_value = config.At("urdf");
@@ -268,40 +170,8 @@ class UrdfHand final : public dexplan::Robot {
     return c;
   }
 
-  // The URDF's visual elements (a link without any: its collision elements), world frame: primitives as shapes,
-  // meshes as their files, scaled. The same elements in the same order for any joints.
   std::vector<dexplan::VisualElement> DoVisualGeometry(const VectorX& joints) const override {
-    const urdf_hand::Model& m = kinematics_.model();
-    const std::vector<urdf_hand::Transform> frames = kinematics_.LinkFrames(kinematics_.ModelValues(joints));
-    std::vector<dexplan::VisualElement> elements;
-    for (std::size_t l = 0; l < m.links.size(); ++l) {
-      const auto& link = m.links[l];
-      const auto& geometry = link.visuals.empty() ? link.collisions : link.visuals;
-      const int finger = collision_.FingerOf(static_cast<int>(l));
-      const std::uint32_t color = finger < 0 ? 0x8c96a0u : 0x6f8fb8u;
-      for (const auto& g : geometry) {
-        const urdf_hand::Transform local = frames[l] * g.origin;
-        const Pose pose = base_ * Pose(scale_ * local.translation(), Eigen::Quaterniond(local.linear()).normalized());
-        if (g.kind == urdf_hand::Geometry::Kind::kMesh) {
-          dexplan::VisualElement e;
-          e.kind = dexplan::VisualElement::Kind::kMeshFile;
-          e.link = link.name;
-          e.finger = finger;
-          e.pose = pose;
-          e.mesh_file = g.mesh_file;
-          e.mesh_scale = scale_ * g.mesh_scale;
-          e.color = color;
-          elements.push_back(std::move(e));
-          continue;
-        }
-        dexplan::Shape shape = g.kind == urdf_hand::Geometry::Kind::kSphere   ? dexplan::Shape::Sphere(scale_ * g.size.x())
-                               : g.kind == urdf_hand::Geometry::Kind::kCylinder ? dexplan::Shape::Cylinder(scale_ * g.size.x(), scale_ * g.size.z())
-                                                                                 : dexplan::Shape::Box(scale_ * g.size);
-        shape.size = shape.size.cwiseMax(1e-9);
-        elements.push_back(dexplan::VisualElement::Primitive(link.name, finger, shape, pose, color));
-      }
-    }
-    return elements;
+    return urdf_hand::VisualElements(kinematics_, collision_, base_, scale_, joints);
   }
 
   dexplan::ContactModel DoFingerContactModel(int finger) const override {
