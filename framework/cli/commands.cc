@@ -237,12 +237,20 @@ std::string RefusalText(const RejectionCounts& c) {
   return text;
 }
 
+// A number to 4 decimals, for reading (-0 as 0).
+std::string Rounded(double v) { return NumberText(std::round(v * 1e4) / 1e4 + 0.0); }
+
 // "[x, y, z, qx, qy, qz, qw]" to 4 decimals (a pose for reading, not for copying back exactly).
 std::string RoundedPoseText(const Pose& pose) {
   const Vector7 v = pose.ToVector();
   std::string text = "[";
-  for (int i = 0; i < 7; ++i) text += (i > 0 ? ", " : "") + NumberText(std::round(v[i] * 1e4) / 1e4 + 0.0);
+  for (int i = 0; i < 7; ++i) text += (i > 0 ? ", " : "") + Rounded(v[i]);
   return text + "]";
+}
+
+// "at best 40 % of a path held".
+std::string HeldText(const SearchDiagnosis& d) {
+  return "at best " + std::to_string(std::lround(100 * d.level2_best_held)) + " % of a path held";
 }
 
 }  // namespace
@@ -286,9 +294,8 @@ int RunPlan(const PlanOptions& options) {
       *next = std::floor(p.elapsed_s) + 1.0;
       const SearchDiagnosis& d = p.diagnosis;
       std::cout << "  " << Fixed(p.elapsed_s, 1) << " s: " << p.rrt_nodes << " RRT nodes, " << d.goal_paths
-                << " at the goal, closest " << NumberText(std::round(d.closest_distance * 1e4) / 1e4)
-                << "; level 2: " << d.level2_searches << " searches, at best "
-                << static_cast<int>(std::lround(100 * d.level2_best_held)) << " % of a path held\n"
+                << " at the goal, closest " << Rounded(d.closest_distance) << "; level 2: " << d.level2_searches
+                << " searches, " << HeldText(d) << "\n"
                 << "      RRT contacts " << RefusalText(d.rrt) << "\n"
                 << "      level-2 candidates " << RefusalText(d.level2) << "\n"
                 << std::flush;
@@ -311,14 +318,12 @@ int RunPlan(const PlanOptions& options) {
   if (!plan.found) {
     const SearchDiagnosis& d = st.diagnosis;
     std::cout << "result       no plan found within " << NumberText(task.search.time_budget_s) << " s\n"
-              << "closest      " << NumberText(std::round(d.closest_distance * 1e4) / 1e4)
-              << " from the goal (goal threshold " << NumberText(d.goal_threshold) << "), at "
+              << "closest      " << Rounded(d.closest_distance) << " from the goal (goal threshold " << NumberText(d.goal_threshold) << "), at "
               << RoundedPoseText(d.closest_pose) << "\n"
               << "rrt          " << d.goal_paths << " path" << (d.goal_paths == 1 ? "" : "s")
               << " reached the goal region; contacts " << RefusalText(d.rrt) << "\n"
               << "level 2      " << d.level2_searches << " search" << (d.level2_searches == 1 ? "" : "es")
-              << ", at best " << static_cast<int>(std::lround(100 * d.level2_best_held))
-              << " % of a path held; candidates " << RefusalText(d.level2) << "\n"
+              << ", " << HeldText(d) << "; candidates " << RefusalText(d.level2) << "\n"
               << "cause        " << d.Cause() << "\n";
     const std::string file = WriteNoPlanFile(plan, out);
     std::cout << "written      " << file;

@@ -142,15 +142,29 @@ json ConfigToJson(const Config& c) {
   return nullptr;
 }
 
-json PlanToJson(const Plan& plan, bool include_timings) {
+namespace {
+
+// What plan.json and no-plan.json both begin with: the format, the run (version, task, seed, budget) and the
+// problem (start, goal, goal threshold). Keys are sorted on output, so the order here is free.
+json RunHeaderJson(const Plan& plan, const char* format) {
   json j;
-  j["format"] = "dexplan-plan";
+  j["format"] = format;
   j["format_version"] = 1;
   j["dexplan_version"] = plan.dexplan_version;
-  j["sdk_version"] = plan.sdk_version;
   j["task_file"] = plan.task_file;
   j["seed"] = plan.seed;
   j["time_budget_s"] = plan.time_budget_s;
+  j["start"] = Vec(plan.start.ToVector());
+  j["goal"] = Vec(plan.goal.ToVector());
+  j["goal_threshold"] = plan.goal_threshold;
+  return j;
+}
+
+}  // namespace
+
+json PlanToJson(const Plan& plan, bool include_timings) {
+  json j = RunHeaderJson(plan, "dexplan-plan");
+  j["sdk_version"] = plan.sdk_version;
   json plugins = json::array();
   for (const auto& p : plan.plugins) {
     plugins.push_back({{"kind", p.kind}, {"id", p.id}, {"version", p.version}, {"config", ConfigToJson(p.config)}});
@@ -158,9 +172,6 @@ json PlanToJson(const Plan& plan, bool include_timings) {
   j["plugins"] = plugins;
   j["found"] = plan.found;
   j["num_fingers"] = plan.num_fingers;
-  j["start"] = Vec(plan.start.ToVector());
-  j["goal"] = Vec(plan.goal.ToVector());
-  j["goal_threshold"] = plan.goal_threshold;
   j["metric"] = {{"translation_weight", plan.translation_weight}, {"rotation_weight", plan.rotation_weight}};
   json steps = json::array();
   for (std::size_t i = 0; i < plan.steps.size(); ++i) {
@@ -258,16 +269,7 @@ json RejectionsToJson(const RejectionCounts& c) {
 
 nlohmann::json NoPlanToJson(const Plan& plan) {
   const SearchDiagnosis& d = plan.stats.diagnosis;
-  json j;
-  j["format"] = "dexplan-no-plan";
-  j["format_version"] = 1;
-  j["dexplan_version"] = plan.dexplan_version;
-  j["task_file"] = plan.task_file;
-  j["seed"] = plan.seed;
-  j["time_budget_s"] = plan.time_budget_s;
-  j["start"] = Vec(plan.start.ToVector());
-  j["goal"] = Vec(plan.goal.ToVector());
-  j["goal_threshold"] = plan.goal_threshold;
+  json j = RunHeaderJson(plan, "dexplan-no-plan");
   j["cause"] = d.Cause();
   j["closest"] = {{"object_pose", Vec(d.closest_pose.ToVector())}, {"distance_to_goal", d.closest_distance}};
   j["rrt"] = {{"nodes", plan.stats.rrt_nodes}, {"paths_to_goal", d.goal_paths}, {"contact_checks", RejectionsToJson(d.rrt)}};

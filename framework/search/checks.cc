@@ -17,7 +17,9 @@ FeasibilityChecker::FeasibilityChecker(const WorldView& world, const ObjectPrope
                                        const Mechanics& mechanics, const Task& task, ContactSampling sampling)
     : world_(world), object_(object), robot_(robot), mechanics_(mechanics), task_(task), sampling_(sampling),
       num_fingers_(robot.NumFingers()), has_relocation_planner_(robot.GetCapabilities().relocation_planner),
-      has_contact_sampler_(robot.GetCapabilities().contact_sampler) {}
+      has_contact_sampler_(robot.GetCapabilities().contact_sampler) {
+  ResetCounters();
+}
 
 RobotContacts FeasibilityChecker::ToRobotContacts(const Placement& placement) const {
   RobotContacts contacts(static_cast<std::size_t>(num_fingers_));
@@ -36,15 +38,16 @@ bool FeasibilityChecker::IsEmpty(const Placement& placement) const {
   return std::all_of(placement.begin(), placement.end(), [](int p) { return p < 0; });
 }
 
-void FeasibilityChecker::ResetCounters() const { counters_ = Counters(); }
+void FeasibilityChecker::ResetCounters() const {
+  counters_ = Counters();
+  for (RejectionCounts* counts : {&counters_.rrt, &counters_.level2}) {
+    counts->unreachable_by_finger.assign(static_cast<std::size_t>(num_fingers_), 0);
+    counts->collision_by_finger.assign(static_cast<std::size_t>(num_fingers_), 0);
+  }
+}
 
 RejectionCounts& FeasibilityChecker::Rejections() const {
-  RejectionCounts& counts = phase_ == Phase::kLevel2 ? counters_.level2 : counters_.rrt;
-  if (counts.unreachable_by_finger.empty()) {
-    counts.unreachable_by_finger.assign(static_cast<std::size_t>(num_fingers_), 0);
-    counts.collision_by_finger.assign(static_cast<std::size_t>(num_fingers_), 0);
-  }
-  return counts;
+  return phase_ == Phase::kLevel2 ? counters_.level2 : counters_.rrt;
 }
 
 void FeasibilityChecker::AttributeRefusal(const Pose& pose, const Placement& placement, bool unreachable) const {
