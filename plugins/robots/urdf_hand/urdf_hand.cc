@@ -23,8 +23,6 @@
 // holding (straight line, else OMPL RRTConnect + simplification, relocation.h) and approaches along the new normal.
 // The joint export pushes contacts in by contact_force / contact_stiffness (equation 7).
 #include <algorithm>
-#include <array>
-#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
