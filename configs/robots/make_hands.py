@@ -287,7 +287,7 @@ def add_chain(urdf, prefix, parent, xyz, rpy, joints, lengths, radius, tip_radiu
 FOUR_PALM = (0.03, 0.1, 0.1)              # x thick, y wide, z tall; from the wrist (z 0) to the knuckles (z 0.1)
 FOUR_FINGER_Y = {"index": 0.045, "middle": 0.0, "ring": -0.045}
 FOUR_FINGER_LENGTHS = (0.016, 0.054, 0.038, 0.044)   # knuckle, proximal, middle, distal (to the tip's centre)
-FOUR_THUMB_XYZ = (0.025, 0.04, 0.03)      # thumb's rotation joint: in front of the palm, on the index side, low
+FOUR_THUMB_XYZ = (0.025, 0.02, 0.03)      # thumb's rotation joint: in front of the palm, on the index side, low
 FOUR_THUMB_LENGTHS = (0.02, 0.05, 0.044, 0.04)
 FOUR_LINK_RADIUS = 0.0095
 FOUR_TIP_RADIUS = 0.012

@@ -335,7 +335,7 @@
   <joint name="thumb_joint_0" type="revolute">
     <parent link="palm"/>
     <child link="thumb_link_0"/>
-    <origin xyz="0.025 0.04 0.03" rpy="0 -1.570796327 -1.570796327"/>
+    <origin xyz="0.025 0.02 0.03" rpy="0 -1.570796327 -1.570796327"/>
     <axis xyz="-1 0 0"/>
     <limit lower="0.3" upper="1.5" effort="0.7" velocity="6"/>
   </joint>
