@@ -37,5 +37,5 @@ search:
     extend_translation: 2
     extend_rotation_deg: 120
     bounds: {lower: [-6, 0, 0], upper: [0, 0, 6]}    # y stays 0: the motion is planar
-    refine_distance: 1
+    refine_distance: 0.5     # Level 2 gets a state every 0.5: 37 of 40 seeds plan in 10 s, against 31 with 1
   mcts: {level1_first_iterations: 10, level1_iterations: 2, final_level2_first_iterations: 20}
