@@ -1,9 +1,9 @@
 # In-hand reorientation with the shipped four-finger hand (configs/robots/four_finger_hand, 16 joints, URDF): a
 # 5 cm cube held in the air by the fingertips, in front of the palm, is turned 90 degrees about the world y axis by
 # finger gaiting. The cube is held where the thumb's reach and the fingers' overlap: 8 cm out from the palm, 3 cm
-# towards the thumb's side, 3 cm above the knuckles (further up, the thumb touches few points of the cube, and
-# random reorientations plan about half as often). Task units are centimetres (the hand's URDF is in metres:
-# scale 100). The hand's base frame is the world's: the palm faces +x, the fingers point up (+z), gravity is -z.
+# towards the thumb's side, 3 cm above the knuckles (further up, the thumb touches few points of the cube; see
+# configs/robots/README.md). Task units are centimetres (the hand's URDF is in metres: scale 100). The hand's
+# base frame is the world's: the palm faces +x, the fingers point up (+z), gravity is -z.
 object:
   box: {size: [5, 5, 5]}
   surface_points: 150
