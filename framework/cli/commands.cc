@@ -318,8 +318,8 @@ int RunPlan(const PlanOptions& options) {
   if (!plan.found) {
     const SearchDiagnosis& d = st.diagnosis;
     std::cout << "result       no plan found within " << NumberText(task.search.time_budget_s) << " s\n"
-              << "closest      " << Rounded(d.closest_distance) << " from the goal (goal threshold " << NumberText(d.goal_threshold) << "), at "
-              << RoundedPoseText(d.closest_pose) << "\n"
+              << "closest      " << Rounded(d.closest_distance) << " from the goal (goal threshold "
+              << NumberText(d.goal_threshold) << "), at " << RoundedPoseText(d.closest_pose) << "\n"
               << "rrt          " << d.goal_paths << " path" << (d.goal_paths == 1 ? "" : "s")
               << " reached the goal region; contacts " << RefusalText(d.rrt) << "\n"
               << "level 2      " << d.level2_searches << " search" << (d.level2_searches == 1 ? "" : "es")
