@@ -21,6 +21,7 @@ add_library(dexplan_sdk SHARED
   src/random.cc
   src/robot.cc
   src/task.cc
+  src/timing.cc
   src/types.cc
 )
 add_library(dexplan::sdk ALIAS dexplan_sdk)

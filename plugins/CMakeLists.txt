@@ -2,3 +2,4 @@
 add_subdirectory(mechanics)
 add_subdirectory(robots)
 add_subdirectory(tasks)
+add_subdirectory(optimizers)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "dexplan/sdk/math.h"
 #include "dexplan/sdk/version.h"
 #include "dexplan/plan/plan_io.h"
 #include "dexplan/search/build_plan.h"
@@ -63,6 +64,11 @@ Plan PlanningSetup::MakePlan(const TaskSpec& task, const ProgressCallback& progr
   problem.robot = plugins_->robot.get();
   problem.mechanics = plugins_->mechanics.get();
   problem.world = world_.get();
+  problem.translation_weight = options.rrt.motion.translation_weight;
+  problem.rotation_weight = options.rrt.motion.rotation_weight;
+  problem.max_step = verify_options_.max_step;
+  problem.penetration_limit = verify_options_.penetration_limit;
+  problem.contact_gap_limit = verify_options_.contact_gap_limit;
   // What is left of the budget, and never less than a tenth of it: the plan is already found.
   const double seconds = std::max(deadline.RemainingSeconds(), 0.1 * task.search.time_budget_s);
   const OptimizationResult result = plugins_->optimizer->Optimize(problem, Deadline::After(seconds));
@@ -87,7 +93,19 @@ Plan PlanningSetup::MakePlan(const TaskSpec& task, const ProgressCallback& progr
     optimised.joints = result.joints;
     optimised.visual = ExportVisual(*plugins_->robot, optimised);
   }
+  // The execution follows the new poses; the relocation paths stay valid where the relocations did not move.
+  bool relocations_moved = false;
+  for (const RelocationMotion& m : plan.relocation_motions) {
+    const auto k = static_cast<std::size_t>(m.step);
+    relocations_moved = relocations_moved || PoseDistance(plan.steps[k].object_pose, optimised.steps[k].object_pose, 1, 1) > 0.0;
+  }
+  if (relocations_moved) optimised.relocation_motions = PlanRelocationMotions(*plugins_->robot, *world_, optimised);
+  optimised.execution = ExportExecution(*plugins_->robot, optimised);
   optimised.step_times = result.times;
+  optimised.relocation_times = result.relocation_times;
+  if (!optimised.step_times.empty() && optimised.relocation_times.empty()) {
+    optimised.relocation_times.assign(optimised.step_times.size(), 0.0);
+  }
   const VerifyReport report = Verify(optimised);
   if (!report.ok) {
     plan.optimizer_message = id + "'s result fails verification (" + report.Summary(3) + "); the plan is the search's own";

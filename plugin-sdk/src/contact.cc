@@ -78,6 +78,12 @@ std::vector<ContactPoint> LineContactPoints(const ContactPoint& contact, const V
           ContactPoint(contact.position + 0.5 * length * a, contact.normal, contact.signed_distance)};
 }
 
+double FrictionConeMargin(const Vector3& force, const Vector3& normal, double mu) {
+  const double fn = force.dot(normal);
+  const double ft = (force - fn * normal).norm();
+  return std::atan(mu) - std::atan2(ft, fn);
+}
+
 Wrench WorldWrenchInObjectFrame(const Wrench& world, const Pose& object_pose) {
   const Matrix3 rt = object_pose.Rotation().transpose();
   Wrench w;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "dexplan/sdk/contact.h"
+
 DEXPLAN_SDK_NAMESPACE_BEGIN
 
 Mechanics::Mechanics() : Plugin(kInterfaceName) {}
@@ -55,6 +57,34 @@ Mechanics::Capabilities Mechanics::GetCapabilities() const {
 }
 
 Mechanics::Capabilities Mechanics::DoGetCapabilities() const { return {}; }
+
+Wrench Mechanics::BalanceResidual(const MechanicsQuery& query, const ObjectProperties& object,
+                                  const std::vector<Vector3>& environment_forces,
+                                  const std::vector<Vector3>& robot_forces) const {
+  CheckQuery("BalanceResidual", query, object);
+  if (!environment_forces.empty() && environment_forces.size() != query.environment_contacts.size()) {
+    ContractViolation("BalanceResidual", std::to_string(environment_forces.size()) + " environment forces for " +
+                                             std::to_string(query.environment_contacts.size()) + " contacts");
+  }
+  if (robot_forces.size() != query.robot_contacts.size()) {
+    ContractViolation("BalanceResidual", std::to_string(robot_forces.size()) + " robot forces for " +
+                                             std::to_string(query.robot_contacts.size()) + " contacts");
+  }
+  const Capabilities capabilities = GetCapabilities();
+  Wrench residual = Wrench::Zero();
+  if (capabilities.balance == Balance::kNone) return residual;
+  auto add = [&residual](const ContactPoint& c, const Vector3& f) {
+    residual.head<3>() += f;
+    residual.tail<3>() += c.position.cross(f);
+  };
+  for (std::size_t k = 0; k < environment_forces.size(); ++k) add(query.environment_contacts[k], environment_forces[k]);
+  for (std::size_t k = 0; k < robot_forces.size(); ++k) add(query.robot_contacts[k], robot_forces[k]);
+  residual += WorldWrenchInObjectFrame(object.external_wrench_world, query.object_pose);
+  if (capabilities.balance == Balance::kQuasiDynamic && capabilities.step_duration > 0.0) {
+    residual -= object.inertia * query.object_twist / capabilities.step_duration;
+  }
+  return residual;
+}
 
 MechanicsResult Mechanics::CheckStep(const MechanicsQuery& query, const ObjectProperties& object) const {
   CheckQuery("CheckStep", query, object);

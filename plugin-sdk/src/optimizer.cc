@@ -1,5 +1,8 @@
 #include "dexplan/sdk/optimizer.h"
 
+#include <algorithm>
+#include <cmath>
+
 DEXPLAN_SDK_NAMESPACE_BEGIN
 
 Optimizer::Optimizer() : Plugin(kInterfaceName) {}
@@ -19,8 +22,24 @@ OptimizationResult Optimizer::Optimize(const OptimizationProblem& problem, const
       ContractViolation("Optimize", "DoOptimize returned " + std::to_string(r.times.size()) + " times for " +
                                         std::to_string(r.steps.size()) + " steps");
     }
-    for (std::size_t i = 1; i < r.times.size(); ++i) {
-      if (!(r.times[i] >= r.times[i - 1])) ContractViolation("Optimize", "DoOptimize returned decreasing times");
+    for (std::size_t i = 0; i < r.times.size(); ++i) {
+      if (!std::isfinite(r.times[i]) || r.times[i] < 0.0) {
+        ContractViolation("Optimize", "DoOptimize returned a time that is negative or not finite");
+      }
+      if (i > 0 && !(r.times[i] >= r.times[i - 1])) ContractViolation("Optimize", "DoOptimize returned decreasing times");
+    }
+    if (!r.relocation_times.empty()) {
+      if (r.relocation_times.size() != r.times.size()) {
+        ContractViolation("Optimize", "DoOptimize returned " + std::to_string(r.relocation_times.size()) +
+                                          " relocation times for " + std::to_string(r.times.size()) + " times");
+      }
+      for (std::size_t i = 0; i < r.relocation_times.size(); ++i) {
+        const double room = i == 0 ? r.times[0] : r.times[i] - r.times[i - 1];
+        if (!(r.relocation_times[i] >= 0.0) || r.relocation_times[i] > room + 1e-9 * std::max(1.0, r.times[i])) {
+          ContractViolation("Optimize", "DoOptimize returned a relocation time at step " + std::to_string(i) +
+                                            " that is negative or longer than the interval before it");
+        }
+      }
     }
     if (!r.joints.positions.empty() && r.joints.positions.size() != r.steps.size()) {
       ContractViolation("Optimize", "DoOptimize returned a joint trajectory of another length than its steps");

@@ -1,12 +1,15 @@
 // @NAME@: a dexplan Level-3 optimiser plugin, made from the dexplan optimizer template.
 //
-// As it stands it times the plan (each step takes as long as the object needs at the given speeds, a relocation
-// takes a fixed time) and computes the robot's joint trajectory by inverse kinematics at every step, failing
-// clearly where a step cannot be reached. Replace DoOptimize with your trajectory optimisation. Build, then check:
+// As it stands it times the plan at fixed speeds (each step takes as long as the object needs at the given speeds,
+// a relocation at least a fixed time; dexplan::FixedSpeedTiming) and computes the robot's joint trajectory by
+// inverse kinematics at every step, failing clearly where a step cannot be reached. Replace DoOptimize with your
+// trajectory optimisation (plugins/optimizers/ceres_trajectory in dexplan's sources is a complete one). Build,
+// then check:
 //   cmake -S . -B build && cmake --build build && ctest --test-dir build
-#include <algorithm>
+#include <string>
 
 #include <dexplan/sdk/optimizer.h>
+#include <dexplan/sdk/timing.h>
 
 namespace {
 
@@ -33,31 +36,24 @@ class @CLASS@ : public dexplan::Optimizer {
     result.steps = problem.steps;
     const dexplan::Robot& robot = *problem.robot;
     result.joints.joint_names = robot.JointNames();
-    double t = 0.0;
-    for (std::size_t i = 0; i < problem.steps.size(); ++i) {
+    for (std::size_t i = 0; i < problem.steps.size() && robot.NumJoints() > 0; ++i) {
       if (deadline.Expired()) {
         result.message = "the deadline passed at step " + std::to_string(i);
         return result;
       }
       const dexplan::PlanStep& step = problem.steps[i];
-      if (i > 0) {
-        const dexplan::Pose& before = problem.steps[i - 1].object_pose;
-        const double move = std::max((step.object_pose.position - before.position).norm() / speed_,
-                                     step.object_pose.orientation.angularDistance(before.orientation) / angular_speed_);
-        t += step.relocation ? std::max(move, relocation_time_) : move;
+      const auto q = robot.InverseKinematics(step.robot_contacts, step.object_pose, *problem.world);
+      if (!q) {
+        result.message = "step " + std::to_string(i) + ": the robot cannot reach its contacts";
+        return result;
       }
-      result.times.push_back(t);
-      if (robot.NumJoints() > 0) {
-        const auto q = robot.InverseKinematics(step.robot_contacts, step.object_pose);
-        if (!q) {
-          result.message = "step " + std::to_string(i) + ": the robot cannot reach its contacts";
-          return result;
-        }
-        result.joints.positions.push_back(*q);
-      }
+      result.joints.positions.push_back(*q);
     }
+    const dexplan::StepTiming timing = dexplan::FixedSpeedTiming(problem.steps, speed_, angular_speed_, relocation_time_);
+    result.times = timing.times;
+    result.relocation_times = timing.relocation;
     result.success = true;
-    result.message = "timed " + std::to_string(problem.steps.size()) + " steps over " + std::to_string(t) + " s";
+    result.message = "timed " + std::to_string(problem.steps.size()) + " steps over " + std::to_string(timing.Total()) + " s";
     return result;
   }
 

@@ -21,6 +21,12 @@ namespace dm = dexplan::mechanics;
 
 class ForceClosure : public dexplan::Mechanics {
  protected:
+  Capabilities DoGetCapabilities() const override {
+    Capabilities capabilities;
+    capabilities.environment_forces = include_environment_;
+    return capabilities;
+  }
+
   void DoDeclareParameters(dexplan::ParameterSchema& schema) const override {
     dm::ForceParameters::Declare(schema, /*sliding=*/false);
     schema.AddBool("include_environment", false,

@@ -10,6 +10,7 @@ class NoMechanics : public dexplan::Mechanics {
   Capabilities DoGetCapabilities() const override {
     Capabilities capabilities;
     capabilities.checks_forces = false;
+    capabilities.balance = Balance::kNone;
     return capabilities;
   }
 

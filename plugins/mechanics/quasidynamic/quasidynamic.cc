@@ -32,6 +32,13 @@ class Quasidynamic : public dexplan::Mechanics {
   static constexpr double kRest = 1e-9;
 
  protected:
+  Capabilities DoGetCapabilities() const override {
+    Capabilities capabilities;
+    capabilities.balance = Balance::kQuasiDynamic;
+    capabilities.step_duration = step_duration_;
+    return capabilities;
+  }
+
   void DoDeclareParameters(dexplan::ParameterSchema& schema) const override {
     dm::ForceParameters::Declare(schema, /*sliding=*/true);
     schema.AddDouble("step_duration", 10.0, "duration h of one step in the discrete dynamics M v / h").Unit("s").Range(1e-6, 1e6);

@@ -49,6 +49,10 @@ DEXPLAN_SDK_API std::vector<ContactPoint> PatchContactPoints(const ContactPoint&
 DEXPLAN_SDK_API std::vector<ContactPoint> LineContactPoints(const ContactPoint& contact, const Vector3& axis,
                                                             double length);
 
+/// How far a contact force is from slipping: atan(mu) - atan2(|f_t|, f_n), radians, with f_n = f . normal and f_t
+/// the rest (normal into the object). Positive inside the Coulomb cone, zero on it, negative outside (or pulling).
+DEXPLAN_SDK_API double FrictionConeMargin(const Vector3& force, const Vector3& normal, double mu);
+
 /// The world wrench rotated into the object frame at `object_pose` (the torque stays about the object origin).
 DEXPLAN_SDK_API Wrench WorldWrenchInObjectFrame(const Wrench& world, const Pose& object_pose);
 

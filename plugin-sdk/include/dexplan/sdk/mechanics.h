@@ -40,12 +40,29 @@ struct DEXPLAN_SDK_API MechanicsResult {
 class DEXPLAN_SDK_API Mechanics : public Plugin {
  public:
   static constexpr const char* kInterfaceName = "dexplan::Mechanics";
-  static constexpr std::uint32_t kInterfaceVersion = 2;  // 2: MechanicsQuery::need_forces
+  /// 2: MechanicsQuery::need_forces; 3: the balance form (Capabilities::balance, BalanceResidual).
+  static constexpr std::uint32_t kInterfaceVersion = 3;
+
+  /// The equation a model's contact forces satisfy at a step, for Level-3 optimisers and for the verifier's check
+  /// of a plan's recorded forces. With G the contact wrenches (f, p x f) of the forces and F the external wrench,
+  /// both in the object frame:
+  enum class Balance : std::uint8_t {
+    kNone = 0,         ///< forces are not modelled (kinematic-only models)
+    kQuasiStatic = 1,  ///< sum G + F = 0 (appendix equation 2)
+    /// sum G + F = M xi / h, xi the object's body twist over the step and h Capabilities::step_duration (equation 3
+    /// with zero previous velocity). A model may also accept a step quasi-statically (xi taken as zero).
+    kQuasiDynamic = 2,
+  };
 
   /// What a mechanics model decides.
   struct Capabilities {
     /// False only for kinematic-only models ("none"), which accept every step without looking at forces.
     bool checks_forces = true;
+    Balance balance = Balance::kQuasiStatic;
+    /// h of kQuasiDynamic, seconds (> 0 there); unused otherwise.
+    double step_duration = 0.0;
+    /// False when environment contacts carry no force in this model (a grasp by the fingers alone).
+    bool environment_forces = true;
   };
 
   ~Mechanics() override;
@@ -60,6 +77,13 @@ class DEXPLAN_SDK_API Mechanics : public Plugin {
   /// The relocation check (appendix II-A.3): can the contacts in the query (the fingers that stay, plus the
   /// environment contacts, all sticking) hold the object still while the other fingers move?
   MechanicsResult CheckRelocation(const MechanicsQuery& query, const ObjectProperties& object) const;
+
+  /// The residual of the model's balance (Capabilities::balance) for these forces at the query's step, object
+  /// frame: sum of the contact wrenches + external wrench, minus M xi / h for kQuasiDynamic (xi the query's twist);
+  /// zero for kNone. Forces are one per environment contact (none at all for a model without environment forces
+  /// is also accepted) and one per robot contact, object frame. @throws ContractError for other counts.
+  Wrench BalanceResidual(const MechanicsQuery& query, const ObjectProperties& object,
+                         const std::vector<Vector3>& environment_forces, const std::vector<Vector3>& robot_forces) const;
 
  protected:
   Mechanics();

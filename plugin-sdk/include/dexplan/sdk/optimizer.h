@@ -10,6 +10,7 @@
 #include "dexplan/sdk/plugin.h"
 #include "dexplan/sdk/robot.h"
 #include "dexplan/sdk/termination.h"
+#include "dexplan/sdk/timing.h"
 #include "dexplan/sdk/types.h"
 #include "dexplan/sdk/world.h"
 
@@ -22,6 +23,15 @@ struct DEXPLAN_SDK_API OptimizationProblem {
   const Robot* robot = nullptr;
   const Mechanics* mechanics = nullptr;
   const WorldView* world = nullptr;
+  /// The plan's pose metric (PoseDistance weights) and the verifier's tolerances for this task, which a refined
+  /// plan must keep: no step moves the object further than max_step in that metric, nothing penetrates the
+  /// environment deeper than penetration_limit, and each recorded environment contact stays within
+  /// contact_gap_limit of the environment.
+  double translation_weight = 1.0;
+  double rotation_weight = 1.0;
+  double max_step = 1e9;
+  double penetration_limit = 0.05;
+  double contact_gap_limit = 0.05;
 };
 
 struct DEXPLAN_SDK_API OptimizationResult {
@@ -32,14 +42,18 @@ struct DEXPLAN_SDK_API OptimizationResult {
   std::vector<PlanStep> steps;
   /// Joint values per step, where the robot has joints.
   JointTrajectory joints;
-  /// The time of each step in seconds from the start, non-decreasing.
+  /// The time of each step in seconds from the start, non-decreasing (timing.h), or empty for an untimed plan.
   std::vector<double> times;
+  /// With times: the seconds of finger travel at each relocation step, within the interval before it (0 for the
+  /// other steps; timing.h). Empty means none.
+  std::vector<double> relocation_times;
 };
 
 class DEXPLAN_SDK_API Optimizer : public Plugin {
  public:
   static constexpr const char* kInterfaceName = "dexplan::Optimizer";
-  static constexpr std::uint32_t kInterfaceVersion = 1;
+  /// 2: OptimizationProblem's metric and tolerances, OptimizationResult::relocation_times.
+  static constexpr std::uint32_t kInterfaceVersion = 2;
 
   ~Optimizer() override;
 

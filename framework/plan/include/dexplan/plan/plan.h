@@ -159,6 +159,9 @@ struct Plan {
   std::vector<int> timesteps;         ///< the Level-2 timestep each step belongs to
   JointTrajectory joints;             ///< robot joint values per step (empty when the robot has none)
   std::vector<double> step_times;     ///< seconds from the start per step, where a Level-3 optimizer timed the plan
+  /// With step_times: seconds of finger travel at each relocation step, at the end of the interval before it (0 for
+  /// the other steps; dexplan/sdk/timing.h).
+  std::vector<double> relocation_times;
   std::vector<RelocationMotion> relocation_motions;  ///< per relocation step, for robots with a relocation planner
   ExecutionTrajectory execution;      ///< for robots with a joint export
   RobotVisual visual;                 ///< per step, from `joints`, for robots with visual geometry

@@ -1,0 +1,232 @@
+// Known-answer tests of the ceres_trajectory stages: a jagged straight push becomes straight and evenly timed, a
+// symmetric two-finger grasp gets symmetric forces away from slipping, and the time scaling meets its limits
+// exactly.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include <dexplan/sdk/contact.h>
+#include <dexplan/sdk/math.h>
+
+#include "trajectory.h"
+
+namespace dexplan::ceres_trajectory {
+namespace {
+
+/// A box of half-size 0.05 resting on the plane z = 0 (its centre at z = 0.05), its four bottom corners touching.
+std::vector<ContactPoint> BottomCorners() {
+  std::vector<ContactPoint> c;
+  for (double x : {-0.05, 0.05}) {
+    for (double y : {-0.05, 0.05}) c.emplace_back(Vector3(x, y, -0.05), Vector3::UnitZ(), 0.0);
+  }
+  return c;
+}
+
+/// A push along x by `steps` steps of 0.01, its poses alternately `jag` to either side of the line y = 0.
+std::vector<PlanStep> JaggedPush(int steps, double jag) {
+  std::vector<PlanStep> plan;
+  for (int i = 0; i <= steps; ++i) {
+    PlanStep s;
+    const double y = (i == 0 || i == steps) ? 0.0 : (i % 2 == 0 ? jag : -jag);
+    s.object_pose = Pose(Vector3(0.01 * i, y, 0.05), Eigen::Quaterniond::Identity());
+    s.environment_contacts = BottomCorners();
+    s.robot_contacts = RobotContacts(1);
+    s.robot_contacts.fingers[0] = ContactPoint(Vector3(-0.05, 0, 0), Vector3::UnitX());
+    plan.push_back(s);
+  }
+  return plan;
+}
+
+TEST(SmoothPoses, AJaggedStraightPushBecomesStraightAndEven) {
+  const std::vector<PlanStep> plan = JaggedPush(20, 0.004);
+  const SmoothingResult smoothed = SmoothPoses(plan, 1.0, 1.0, SmoothingOptions{}, Deadline::After(10));
+  ASSERT_TRUE(smoothed.solved) << smoothed.message;
+  ASSERT_EQ(smoothed.poses.size(), plan.size());
+  // The ends stay.
+  EXPECT_LT(PoseDistance(smoothed.poses.front(), plan.front().object_pose, 1, 1), 1e-12);
+  EXPECT_LT(PoseDistance(smoothed.poses.back(), plan.back().object_pose, 1, 1), 1e-12);
+  double worst_y = 0.0, worst_z = 0.0, worst_angle = 0.0;
+  double shortest = 1e9, longest = 0.0;
+  for (std::size_t i = 0; i < smoothed.poses.size(); ++i) {
+    const Pose& p = smoothed.poses[i];
+    worst_y = std::max(worst_y, std::abs(p.position.y()));
+    worst_z = std::max(worst_z, std::abs(p.position.z() - 0.05));
+    worst_angle = std::max(worst_angle, AngleBetween(p.orientation, Eigen::Quaterniond::Identity()));
+    if (i > 0) {
+      const double d = (p.position - smoothed.poses[i - 1].position).norm();
+      shortest = std::min(shortest, d);
+      longest = std::max(longest, d);
+    }
+  }
+  EXPECT_LT(worst_y, 0.1 * 0.004) << "the path is not straight";
+  EXPECT_LT(worst_z, 1e-6) << "the box leaves the table";
+  EXPECT_LT(worst_angle, 1e-6) << "the box tips";
+  EXPECT_LT(longest / shortest, 1.1) << "the steps are not even";
+
+  // Timed at the limits, the straight push cruises at the speed limit with a symmetric profile.
+  TimingLimits limits;
+  limits.speed = 0.1;
+  limits.acceleration = 0.5;
+  const TimingResult timed = TimeSteps(IntervalMotions(smoothed.poses, {}), std::vector<double>(plan.size(), 0.0),
+                                       limits, Deadline::After(10));
+  const std::vector<double>& t = timed.timing.times;
+  const std::size_t m = t.size() - 1;
+  for (std::size_t i = 0; i < m / 2; ++i) {
+    EXPECT_NEAR(t[i + 1] - t[i], t[m - i] - t[m - i - 1], 1e-3 * t.back()) << "interval " << i;
+  }
+  EXPECT_LE(timed.peak_speed_ratio, 1.0 + 1e-9);
+  EXPECT_LE(timed.peak_acceleration_ratio, 1.0 + 1e-9);
+  // The middle intervals cruise at the speed limit, evenly.
+  EXPECT_NEAR(t[m / 2 + 1] - t[m / 2], 0.01 / 0.1, 1e-3);
+  EXPECT_NEAR(t[m / 2] - t[m / 2 - 1], 0.01 / 0.1, 1e-3);
+}
+
+TEST(SmoothPoses, KeepsTheEndsAndTheRelocationsWhereTheyAre) {
+  std::vector<PlanStep> plan = JaggedPush(10, 0.004);
+  // A relocation at step 5: the object rests there for two steps.
+  PlanStep rest = plan[5];
+  rest.relocation = true;
+  plan.insert(plan.begin() + 5, rest);
+  plan[5].object_pose = plan[6].object_pose;
+  const SmoothingResult smoothed = SmoothPoses(plan, 1.0, 1.0, SmoothingOptions{}, Deadline::After(10));
+  ASSERT_TRUE(smoothed.solved);
+  for (std::size_t i : {std::size_t{0}, std::size_t{5}, std::size_t{6}, plan.size() - 1}) {
+    EXPECT_LT(PoseDistance(smoothed.poses[i], plan[i].object_pose, 1, 1), 1e-12) << "step " << i;
+  }
+}
+
+TEST(TimeSteps, WithoutAccelerationLimitsEveryStepMeetsItsVelocityLimitExactly) {
+  std::vector<Pose> poses;
+  const double lengths[] = {0.02, 0.005, 0.013, 0.0, 0.03};
+  double x = 0.0;
+  poses.emplace_back(Vector3::Zero(), Eigen::Quaterniond::Identity());
+  for (double l : lengths) {
+    x += l;
+    poses.emplace_back(Vector3(x, 0, 0), Eigen::Quaterniond::Identity());
+  }
+  // One rotating step: 0.2 rad at 0.5 rad/s takes longer than its translation.
+  poses.emplace_back(Vector3(x + 0.01, 0, 0), Eigen::Quaterniond(Eigen::AngleAxisd(0.2, Vector3::UnitZ())));
+  TimingLimits limits;
+  limits.speed = 0.1;
+  limits.angular_speed = 0.5;
+  limits.acceleration = 0.0;
+  limits.angular_acceleration = 0.0;
+  const TimingResult timed = TimeSteps(IntervalMotions(poses, {}), std::vector<double>(poses.size(), 0.0), limits,
+                                       Deadline::After(10));
+  const std::vector<double>& t = timed.timing.times;
+  ASSERT_EQ(t.size(), poses.size());
+  for (std::size_t i = 0; i < 5; ++i) EXPECT_DOUBLE_EQ(t[i + 1] - t[i], lengths[i] / 0.1) << "interval " << i;
+  EXPECT_DOUBLE_EQ(t[6] - t[5], 0.2 / 0.5);
+  EXPECT_DOUBLE_EQ(timed.peak_speed_ratio, 1.0);
+}
+
+TEST(TimeSteps, TheTightestStepMeetsTheVelocityLimitAndNoAccelerationExceedsItsLimit) {
+  std::vector<Pose> poses;
+  for (int i = 0; i <= 40; ++i) poses.emplace_back(Vector3(0.01 * i, 0, 0), Eigen::Quaterniond::Identity());
+  TimingLimits limits;
+  limits.speed = 0.05;
+  limits.acceleration = 0.2;
+  const TimingResult timed = TimeSteps(IntervalMotions(poses, {}), std::vector<double>(poses.size(), 0.0), limits,
+                                       Deadline::After(10));
+  EXPECT_NEAR(timed.peak_speed_ratio, 1.0, 1e-9);
+  EXPECT_LE(timed.peak_acceleration_ratio, 1.0 + 1e-9);
+  // Over 0.4 m at 0.05 m/s with 0.2 m/s^2: the cruise time plus the ramps, 7.75 s + 2 x 0.25 s (within the
+  // discrete accelerations' approximation).
+  EXPECT_GT(timed.timing.Total(), 8.25 * 0.99);
+  EXPECT_LT(timed.timing.Total(), 8.25 * 1.15);
+}
+
+TEST(TimeSteps, JointLimitsAndRelocationTimesCount) {
+  std::vector<Pose> poses(4, Pose());
+  poses[1].position.x() = 0.001;
+  poses[2].position.x() = 0.001;  // rest: the relocation at step 2 moves the fingers only
+  poses[3].position.x() = 0.002;
+  std::vector<VectorX> joints(4, VectorX::Zero(2));
+  joints[1] << 0.4, 0.0;  // 0.4 rad at 2 rad/s: 0.2 s, longer than 0.001 m at 0.1 m/s
+  joints[2] = joints[1];
+  joints[3] << 0.4, -0.1;
+  TimingLimits limits;
+  limits.acceleration = limits.angular_acceleration = limits.joint_acceleration = 0.0;
+  std::vector<double> relocation(4, 0.0);
+  relocation[2] = 1.5;
+  const TimingResult timed = TimeSteps(IntervalMotions(poses, joints), relocation, limits, Deadline::After(10));
+  const std::vector<double>& t = timed.timing.times;
+  EXPECT_NEAR(t[1] - t[0], 0.2, 1e-12);
+  EXPECT_NEAR(t[2] - t[1], 1.5, 1e-12);
+  EXPECT_NEAR(t[3] - t[2], 0.05, 1e-12);
+}
+
+TEST(MaximumMarginForces, ASymmetricTwoFingerGraspGetsSymmetricForcesAwayFromSlipping) {
+  MechanicsQuery query;
+  query.robot_contacts = {ContactPoint(Vector3(-0.05, 0, 0), Vector3::UnitX()),
+                          ContactPoint(Vector3(0.05, 0, 0), -Vector3::UnitX())};
+  ObjectProperties object;
+  object.robot_friction = 0.8;
+  object.external_wrench_world << 0, 0, -1, 0, 0, 0;
+  Mechanics::Capabilities capabilities;
+  const StepForces forces = MaximumMarginForces(query, object, capabilities, ForceOptions{});
+  ASSERT_TRUE(forces.found);
+  ASSERT_EQ(forces.robot.size(), 2u);
+  const Vector3& a = forces.robot[0];
+  const Vector3& b = forces.robot[1];
+  // Mirror images through the plane x = 0, together holding the weight.
+  EXPECT_NEAR(a.x(), -b.x(), 1e-6);
+  EXPECT_NEAR(a.y(), b.y(), 1e-6);
+  EXPECT_NEAR(a.z(), b.z(), 1e-6);
+  EXPECT_NEAR(a.z() + b.z(), 1.0, 1e-6);
+  EXPECT_NEAR(a.y(), 0.0, 1e-6);
+  // Squeezing within the budget (total normal force 2): each normal 1, each tangential 1/2, a margin of
+  // atan(0.8) - atan(0.5), to the bisection's resolution.
+  EXPECT_GT(a.x(), 0.9);
+  const double best = std::atan(0.8) - std::atan(0.5);
+  EXPECT_NEAR(forces.margin, best, 0.02);
+  EXPECT_GT(FrictionConeMargin(a, Vector3::UnitX(), 0.8), 0.9 * best);
+}
+
+TEST(MaximumMarginForces, SlidingContactsPushOnTheirConeEdgeAndStickingOnesInside) {
+  // The box pushed along +x on the table by one finger at its back face: its corners slide.
+  MechanicsQuery query;
+  query.environment_contacts = BottomCorners();
+  query.object_twist << 0.01, 0, 0, 0, 0, 0;
+  query.environment_mode = ModeOfTwist(query.environment_contacts, query.object_twist, 1e-3);
+  query.robot_contacts = {ContactPoint(Vector3(-0.05, 0, 0), Vector3::UnitX())};
+  ObjectProperties object;
+  object.environment_friction = 0.3;
+  object.robot_friction = 0.8;
+  const StepForces forces = MaximumMarginForces(query, object, Mechanics::Capabilities{}, ForceOptions{});
+  ASSERT_TRUE(forces.found);
+  Vector3 total = Vector3::Zero();
+  for (const Vector3& f : forces.environment) {
+    total += f;
+    if (f.norm() > 1e-9) {
+      EXPECT_NEAR(-f.x() / f.z(), 0.3, 1e-6) << "sliding friction opposes the motion";
+    }
+  }
+  total += forces.robot[0];
+  EXPECT_NEAR(total.z(), 1.0, 1e-6);  // holds the weight
+  EXPECT_NEAR(total.x(), 0.0, 1e-6);
+  // The finger pushes straight: only the corners' friction to overcome, no tangential force needed.
+  EXPECT_NEAR(forces.robot[0].x(), 0.3, 1e-6);
+  EXPECT_NEAR(forces.margin, std::atan(0.8), 0.02);
+}
+
+TEST(ModeOfTwist, ClassifiesAsTheVerifierDoes) {
+  const std::vector<ContactPoint> corners = BottomCorners();
+  Twist lift;
+  lift << 0, 0, 0.01, 0, 0, 0;
+  Twist slide;
+  slide << 0.01, 0, 0, 0, 0, 0;
+  const ContactMode up = ModeOfTwist(corners, lift, 1e-3);
+  const ContactMode along = ModeOfTwist(corners, slide, 1e-3);
+  const ContactMode still = ModeOfTwist(corners, Twist::Zero(), 1e-3);
+  for (std::size_t i = 0; i < corners.size(); ++i) {
+    EXPECT_FALSE(up.IsContacting(i));
+    EXPECT_TRUE(along.IsContacting(i));
+    EXPECT_FALSE(along.sliding[i].IsSticking());
+    EXPECT_TRUE(still.sliding[i].IsSticking());
+  }
+}
+
+}  // namespace
+}  // namespace dexplan::ceres_trajectory
