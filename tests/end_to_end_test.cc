@@ -163,6 +163,46 @@ std::string TableTask(const std::string& bodies, const std::string& goal) {
          "search: {seed: 1, time_budget_s: 1, rrt: {rotation_axis: [0, 0, 1]}}\n";
 }
 
+// Level 3: one line in a task file gives a timed plan that verifies, with execution.csv led by its times.
+TEST(Level3, OneLineGivesATimedPlanThatVerifies) {
+  TempDir dir("dexplan_e2e_");
+  const fs::path task = dir.path() / "delta_timed.yaml";
+  {
+    std::ifstream in(fs::path(kConfigs) / "delta_planar_reorient.yaml");
+    std::ofstream out(task);
+    out << in.rdbuf() << "\noptimizer: {plugin: ceres_trajectory}\n";
+  }
+  const fs::path out = dir.path() / "plan";
+  const CommandResult plan = Dexplan("plan " + Quote(task) + " --seed 1 -q --out " + Quote(out));
+  ASSERT_EQ(plan.status, 0) << plan.output;
+  EXPECT_NE(plan.output.find("ceres_trajectory: smoothed"), std::string::npos) << plan.output;
+  const nlohmann::json json = ReadJson(out / "plan.json");
+  ASSERT_TRUE(json.contains("level3")) << json.dump();
+  EXPECT_TRUE(json.at("level3").at("kept").get<bool>()) << json.at("optimizer");
+  EXPECT_LT(json.at("level3").at("after").at("execution_s").get<double>(),
+            json.at("level3").at("before").at("execution_s").get<double>());
+  double previous = -1.0;
+  for (const auto& step : json.at("steps")) {
+    ASSERT_TRUE(step.contains("time_s")) << step.dump();
+    const double t = step.at("time_s").get<double>();
+    EXPECT_GE(t, previous);
+    previous = t;
+  }
+  std::ifstream csv(out / "execution.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("t,step,travelling,", 0), 0u) << header;
+  double last = -1.0;
+  while (std::getline(csv, line)) {
+    const double t = std::stod(line.substr(0, line.find(',')));
+    EXPECT_GE(t, last) << line;
+    last = t;
+  }
+  EXPECT_DOUBLE_EQ(last, previous);
+  const CommandResult verify = Dexplan("verify " + Quote(out / "plan.json"));
+  EXPECT_EQ(verify.status, 0) << verify.output;
+}
+
 TEST(UnreachableGoal, EndsWithoutAPlanWithinTheBudget) {
   TempDir dir("dexplan_e2e_");
   // The goal pose is in a closed cage (four walls and a lid, clear of the object), so no motion can reach it.

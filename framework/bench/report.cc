@@ -123,6 +123,28 @@ std::string Markdown(const std::vector<GroupSummary>& ours, const PooledSummary&
   md += "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& s : ours) md += SummaryRow(s);
   md += SummaryRow(ours_pool.summary);
+  if (std::any_of(ours.begin(), ours.end(), [](const GroupSummary& g) { return g.level3.has_value(); })) {
+    md += "\n## Level 3\n\n";
+    md += "Found runs with an optimizer; kept: its result verified and is the plan. Execution in seconds at the "
+          "limits, before (the search's plan at one fixed speed within the same limits) and after; ratios are after / "
+          "before per kept plan, medians (accelerations time-normalised: as if each plan lasted 1 s); margin: the plans whose smallest friction-cone margin grew.\n\n";
+    md += Row({"group", "plans", "kept", "optimizer s", "of search time", "execution s before", "after", "ratio",
+               "linear accel ratio", "angular accel ratio", "joint accel ratio", "margin larger"});
+    md += "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    auto level3_row = [](const GroupSummary& g) {
+      if (!g.level3) return std::string();
+      const Level3Summary& l = *g.level3;
+      auto ratio = [](const std::optional<double>& v) { return v && std::isfinite(*v) ? General(*v, 3) : std::string("-"); };
+      auto share = [](const std::optional<double>& v) { return v && std::isfinite(*v) ? Fixed(100.0 * *v, 1) + " %" : std::string("-"); };
+      return Row({Cell(g.group), std::to_string(l.runs), Percent(l.kept, l.runs), Seconds(l.median_seconds),
+                  share(l.median_time_share), Seconds(l.median_execution_before_s), Seconds(l.median_execution_after_s),
+                  ratio(l.median_execution_ratio), ratio(l.median_linear_acceleration_ratio),
+                  ratio(l.median_angular_acceleration_ratio), ratio(l.median_joint_acceleration_ratio),
+                  Percent(l.margins_larger, l.margins_compared)});
+    };
+    for (const auto& g : ours) md += level3_row(g);
+    md += level3_row(ours_pool.summary);
+  }
   if (compare) {
     md += "\n## Compared with the other results\n\n";
     md += "Times are seconds to the first plan; the change is in percentage points, the ratio is ours / theirs.\n\n";
@@ -155,7 +177,20 @@ json SummaryJson(const GroupSummary& s, bool median_memory_known) {
           {"median_steps", Optional(s.median_steps)},
           {"median_peak_memory_mib",
            median_memory_known ? Optional(s.median_peak_memory_mib) : json(nullptr)},
-          {"max_peak_memory_mib", Optional(s.max_peak_memory_mib)}};
+          {"max_peak_memory_mib", Optional(s.max_peak_memory_mib)},
+          {"level3", s.level3 ? json{{"runs", s.level3->runs},
+                                     {"kept", s.level3->kept},
+                                     {"median_seconds", Optional(s.level3->median_seconds)},
+                                     {"median_time_share", Optional(s.level3->median_time_share)},
+                                     {"median_execution_before_s", Optional(s.level3->median_execution_before_s)},
+                                     {"median_execution_after_s", Optional(s.level3->median_execution_after_s)},
+                                     {"median_execution_ratio", Optional(s.level3->median_execution_ratio)},
+                                     {"median_linear_acceleration_ratio", Optional(s.level3->median_linear_acceleration_ratio)},
+                                     {"median_angular_acceleration_ratio", Optional(s.level3->median_angular_acceleration_ratio)},
+                                     {"median_joint_acceleration_ratio", Optional(s.level3->median_joint_acceleration_ratio)},
+                                     {"margins_compared", s.level3->margins_compared},
+                                     {"margins_larger", s.level3->margins_larger}}
+                              : json(nullptr)}};
 }
 
 json CompareJson(const GroupSummary* ours, const GroupSummary* theirs) {

@@ -174,6 +174,20 @@ json RunRecordToJson(const RunRecord& r) {
   j["plugins"] = r.plugins;
   j["out"] = r.out;
   j["message"] = r.message;
+  if (r.level3) {
+    auto metrics = [](const TrajectoryRecord& m) {
+      json o = {{"execution_s", Number(m.execution_s)},
+                {"linear_acceleration", Number(m.linear_acceleration)},
+                {"angular_acceleration", Number(m.angular_acceleration)}};
+      o["joint_acceleration"] = m.joint_acceleration ? Number(*m.joint_acceleration) : json(nullptr);
+      o["min_cone_margin_rad"] = m.min_cone_margin_rad ? Number(*m.min_cone_margin_rad) : json(nullptr);
+      return o;
+    };
+    json l3 = {{"kept", r.level3->kept}, {"seconds", Number(r.level3->seconds)}, {"before", metrics(r.level3->before)},
+               {"message", r.level3->message}};
+    l3["after"] = r.level3->after ? metrics(*r.level3->after) : json(nullptr);
+    j["level3"] = l3;
+  }
   return j;
 }
 
@@ -213,6 +227,28 @@ RunRecord RunRecordFromJson(const json& j, const std::string& where) {
   r.sdk_version = OptionalString(j, "sdk_version", where);
   r.plugins = OptionalString(j, "plugins", where);
   r.out = OptionalString(j, "out", where);
+  if (const auto it = j.find("level3"); it != j.end() && !it->is_null()) {
+    if (!it->is_object()) Fail(where, "level3", "must be an object or null");
+    const std::string inner = where + " level3";
+    auto metrics = [&inner](const json& m) {
+      if (!m.is_object()) Fail(inner, "before/after", "must be an object");
+      TrajectoryRecord t;
+      t.execution_s = OptionalDouble(m, "execution_s", inner).value_or(0.0);
+      t.linear_acceleration = OptionalDouble(m, "linear_acceleration", inner).value_or(0.0);
+      t.angular_acceleration = OptionalDouble(m, "angular_acceleration", inner).value_or(0.0);
+      t.joint_acceleration = OptionalDouble(m, "joint_acceleration", inner);
+      t.min_cone_margin_rad = OptionalDouble(m, "min_cone_margin_rad", inner);
+      return t;
+    };
+    Level3Record l3;
+    const auto kept = it->find("kept");
+    l3.kept = kept != it->end() && kept->is_boolean() && kept->get<bool>();
+    l3.seconds = OptionalDouble(*it, "seconds", inner).value_or(0.0);
+    l3.message = OptionalString(*it, "message", inner);
+    if (const auto b = it->find("before"); b != it->end()) l3.before = metrics(*b);
+    if (const auto a = it->find("after"); a != it->end() && !a->is_null()) l3.after = metrics(*a);
+    r.level3 = l3;
+  }
   r.message = OptionalString(j, "message", where);
   return r;
 }

@@ -106,6 +106,19 @@ RunRecord RunProblemInProcess(const Problem& problem) {
       r.relocations = plan.relocations;
       r.environment_contact_changes = plan.environment_contact_changes;
       r.reward = plan.level1_reward;
+      if (plan.level3.ran) {
+        auto metrics = [](const TrajectoryMetrics& m) {
+          return TrajectoryRecord{m.execution_s, m.linear_acceleration, m.angular_acceleration, m.joint_acceleration,
+                                  m.min_cone_margin};
+        };
+        Level3Record l3;
+        l3.kept = plan.level3.kept;
+        l3.seconds = plan.level3.seconds;
+        l3.before = metrics(plan.level3.before);
+        if (plan.level3.after) l3.after = metrics(*plan.level3.after);
+        l3.message = plan.optimizer_message;
+        r.level3 = l3;
+      }
     }
   } catch (const Error& e) {
     r.exit_code = e.exit_code();

@@ -10,6 +10,53 @@ namespace dexplan::bench {
 
 namespace {
 
+std::optional<double> MedianOf(const std::vector<double>& v) {
+  if (v.empty()) return std::nullopt;
+  return Percentile(v, 0.5);
+}
+
+std::optional<Level3Summary> SummarizeLevel3(const std::vector<const RunRecord*>& runs) {
+  Level3Summary s;
+  std::vector<double> seconds, share, before, after, execution, linear, angular, joint;
+  auto ratio = [](double a, double b, std::vector<double>& into) {
+    // A plan that does not rotate (or translate) has nothing to compare there.
+    if (b > 1e-9 && std::isfinite(a) && std::isfinite(b)) into.push_back(a / b);
+  };
+  bool any = false;
+  for (const RunRecord* r : runs) {
+    if (!r->level3) continue;
+    any = true;
+    if (r->status != RunStatus::kFound) continue;
+    const Level3Record& l = *r->level3;
+    ++s.runs;
+    seconds.push_back(l.seconds);
+    if (r->total_time_s > 0.0) share.push_back(l.seconds / r->total_time_s);
+    before.push_back(l.before.execution_s);
+    if (!l.kept || !l.after) continue;
+    ++s.kept;
+    const TrajectoryRecord& a = *l.after;
+    after.push_back(a.execution_s);
+    ratio(a.execution_s, l.before.execution_s, execution);
+    ratio(a.linear_acceleration, l.before.linear_acceleration, linear);
+    ratio(a.angular_acceleration, l.before.angular_acceleration, angular);
+    if (a.joint_acceleration && l.before.joint_acceleration) ratio(*a.joint_acceleration, *l.before.joint_acceleration, joint);
+    if (a.min_cone_margin_rad && l.before.min_cone_margin_rad) {
+      ++s.margins_compared;
+      s.margins_larger += *a.min_cone_margin_rad > *l.before.min_cone_margin_rad;
+    }
+  }
+  if (!any) return std::nullopt;
+  s.median_seconds = MedianOf(seconds);
+  s.median_time_share = MedianOf(share);
+  s.median_execution_before_s = MedianOf(before);
+  s.median_execution_after_s = MedianOf(after);
+  s.median_execution_ratio = MedianOf(execution);
+  s.median_linear_acceleration_ratio = MedianOf(linear);
+  s.median_angular_acceleration_ratio = MedianOf(angular);
+  s.median_joint_acceleration_ratio = MedianOf(joint);
+  return s;
+}
+
 // One group's (or the pool's) statistics from its runs.
 GroupSummary SummarizeRuns(const std::string& group, const std::vector<const RunRecord*>& runs) {
   GroupSummary s;
@@ -45,6 +92,7 @@ GroupSummary SummarizeRuns(const std::string& group, const std::vector<const Run
     s.median_peak_memory_mib = Percentile(memory, 0.5);
     s.max_peak_memory_mib = *std::max_element(memory.begin(), memory.end());
   }
+  s.level3 = SummarizeLevel3(runs);
   return s;
 }
 
@@ -117,6 +165,14 @@ PooledSummary PoolSummaries(const std::vector<GroupSummary>& groups) {
     if (g.found > 0) {
       ++groups_with_found;
       only_found = &g;
+    }
+    if (g.level3) {
+      // Counts pool; medians do not.
+      if (!p.level3) p.level3 = Level3Summary{};
+      p.level3->runs += g.level3->runs;
+      p.level3->kept += g.level3->kept;
+      p.level3->margins_compared += g.level3->margins_compared;
+      p.level3->margins_larger += g.level3->margins_larger;
     }
   }
   if (p.runs > 0) p.success_rate = static_cast<double>(p.found) / static_cast<double>(p.runs);

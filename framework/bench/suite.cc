@@ -308,7 +308,13 @@ void ReadSuite(const std::string& file, std::vector<Entry>& entries, std::vector
   if (!fs::is_regular_file(file, ec)) throw InputError("suite file " + file + " does not exist");
   stack.push_back(absolute);
   const Config root = LoadYamlFile(file);
-  const MapReader r(root, "the suite", {"name", "seeds", "first_seed", "time_budget_s", "include", "tasks"});
+  const MapReader r(root, "the suite", {"name", "seeds", "first_seed", "time_budget_s", "include", "tasks", "set"});
+  // A suite's own `set` applies to its tasks and to those of the suites it includes, over their own.
+  const std::size_t first_entry = entries.size();
+  const Config* suite_set = r.Optional("set");
+  if (suite_set && !suite_set->IsMap()) {
+    throw ConfigError(suite_set->location(), "'set' must be a map in the task file's layout");
+  }
   const std::string folder = fs::path(absolute).parent_path().string();
   const int default_seeds = static_cast<int>(r.Integer("seeds", 20, 1, 1e6));
   const auto default_first = static_cast<std::uint64_t>(r.Integer("first_seed", 1, 0, 9.007e15));
@@ -371,6 +377,17 @@ void ReadSuite(const std::string& file, std::vector<Entry>& entries, std::vector
         }
       }
       entries.push_back(std::move(e));
+    }
+  }
+  if (suite_set) {
+    for (std::size_t k = first_entry; k < entries.size(); ++k) {
+      Problem& p = entries[k].base;
+      if (p.set.IsNull()) {
+        p.set = *suite_set;
+        p.set_file = absolute;
+      } else {
+        MergeConfig(p.set, *suite_set);
+      }
     }
   }
   stack.pop_back();

@@ -55,10 +55,34 @@ std::string OutputCsv(const Plan& plan) {
 }
 
 std::string ExecutionCsv(const Plan& plan) {
-  std::string out = "step,travelling";
+  // A timed plan (Level 3) leads with the time of each row: a relocation's travelling rows evenly over its finger
+  // travel, which ends at the relocation step's time.
+  const bool timed = !plan.step_times.empty() && plan.step_times.size() == plan.steps.size();
+  std::vector<double> row_times;
+  if (timed) {
+    const auto& steps = plan.execution.steps;
+    for (std::size_t r = 0; r < steps.size();) {
+      std::size_t end = r;
+      while (end < steps.size() && steps[end] == steps[r] && plan.execution.travelling[end]) ++end;
+      const auto i = static_cast<std::size_t>(steps[r]);
+      const double t = i < plan.step_times.size() ? plan.step_times[i] : 0.0;
+      const double travel = i < plan.relocation_times.size() ? plan.relocation_times[i] : 0.0;
+      const std::size_t waypoints = end - r;
+      for (std::size_t k = 0; k < waypoints; ++k) {
+        row_times.push_back(t - travel + travel * static_cast<double>(k + 1) / static_cast<double>(waypoints + 1));
+      }
+      if (end < steps.size()) row_times.push_back(t);  // the step's own row
+      r = end + 1;
+    }
+  }
+  std::string out = timed ? "t,step,travelling" : "step,travelling";
   for (const auto& name : plan.execution.joints.joint_names) out += "," + name;
   out += "\n";
   for (std::size_t r = 0; r < plan.execution.joints.positions.size(); ++r) {
+    if (timed) {
+      AppendNumber(out, r < row_times.size() ? row_times[r] : plan.step_times.back());
+      out += ",";
+    }
     out += std::to_string(plan.execution.steps[r]) + (plan.execution.travelling[r] ? ",1" : ",0");
     const VectorX& q = plan.execution.joints.positions[r];
     for (Eigen::Index k = 0; k < q.size(); ++k) {

@@ -203,6 +203,7 @@ json PlanToJson(const Plan& plan, bool include_timings) {
     step["robot_forces"] = rf;
     if (i < plan.joints.positions.size()) step["joints"] = Vec(plan.joints.positions[i]);
     if (i < plan.step_times.size()) step["time_s"] = plan.step_times[i];
+    if (i < plan.relocation_times.size() && plan.relocation_times[i] > 0.0) step["relocation_s"] = plan.relocation_times[i];
     for (const RelocationMotion& m : plan.relocation_motions) {
       if (m.step == static_cast<int>(i)) step["relocation_path"] = RelocationPathToJson(m.path);
     }
@@ -235,6 +236,21 @@ json PlanToJson(const Plan& plan, bool include_timings) {
                  {"rrt_nodes", plan.stats.rrt_nodes}, {"level2_searches", plan.stats.level2_searches},
                  {"reward_history", history}};
   if (!plan.optimizer_message.empty()) j["optimizer"] = plan.optimizer_message;
+  if (plan.level3.ran) {
+    auto metrics = [](const TrajectoryMetrics& m) {
+      json o = {{"execution_s", m.execution_s},
+                {"linear_acceleration", m.linear_acceleration},
+                {"angular_acceleration", m.angular_acceleration}};
+      if (m.joint_acceleration) o["joint_acceleration"] = *m.joint_acceleration;
+      if (m.min_cone_margin) o["min_cone_margin_rad"] = *m.min_cone_margin;
+      return o;
+    };
+    json level3 = {{"kept", plan.level3.kept}, {"before", metrics(plan.level3.before)}};
+    if (plan.level3.after) level3["after"] = metrics(*plan.level3.after);
+    // The optimizer's time is a timing: it differs between runs of the same plan.
+    if (include_timings) level3["seconds"] = plan.level3.seconds;
+    j["level3"] = level3;
+  }
   if (include_timings) {
     j["timings"] = {{"time_to_first_plan_s", plan.stats.time_to_first_plan_s},
                     {"total_time_s", plan.stats.total_time_s},

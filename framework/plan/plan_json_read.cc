@@ -331,6 +331,10 @@ PlanStep StepFrom(const Node& s, Plan& plan, std::size_t i) {
     CheckPrefix(s, "time_s", plan.step_times.size(), i);
     plan.step_times.push_back(time->Number(0.0));
   }
+  if (const auto relocation_s = s.Find("relocation_s")) {
+    plan.relocation_times.resize(i + 1, 0.0);
+    plan.relocation_times[i] = relocation_s->Number(0.0);
+  }
   if (const auto path = s.Find("relocation_path")) {
     plan.relocation_motions.push_back({static_cast<int>(i), RelocationPathFrom(*path, plan.num_fingers)});
   }
@@ -559,6 +563,26 @@ Plan ReadPlan(const Node& root) {
     }
   }
   if (const auto v = root.Find("optimizer")) plan.optimizer_message = v->String();
+  if (!plan.step_times.empty()) {
+    if (plan.relocation_times.size() > plan.step_times.size()) root.Fail("a step has relocation_s but no time_s");
+    plan.relocation_times.resize(plan.step_times.size(), 0.0);
+  }
+  if (const auto level3 = root.Find("level3")) {
+    auto metrics = [](const Node& n) {
+      TrajectoryMetrics m;
+      m.execution_s = n.At("execution_s").Number(0.0);
+      m.linear_acceleration = n.At("linear_acceleration").Number(0.0);
+      m.angular_acceleration = n.At("angular_acceleration").Number(0.0);
+      if (const auto v = n.Find("joint_acceleration")) m.joint_acceleration = v->Number(0.0);
+      if (const auto v = n.Find("min_cone_margin_rad")) m.min_cone_margin = v->Number();
+      return m;
+    };
+    plan.level3.ran = true;
+    plan.level3.kept = level3->At("kept").Bool();
+    plan.level3.before = metrics(level3->At("before"));
+    if (const auto after = level3->Find("after")) plan.level3.after = metrics(*after);
+    if (const auto v = level3->Find("seconds")) plan.level3.seconds = v->Number(0.0);
+  }
   return plan;
 }
 

@@ -1,11 +1,13 @@
 #include "dexplan/session/session.h"
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 
 #include "dexplan/sdk/math.h"
 #include "dexplan/sdk/version.h"
 #include "dexplan/plan/plan_io.h"
+#include "dexplan/plan/plan_metrics.h"
 #include "dexplan/search/build_plan.h"
 
 namespace dexplan {
@@ -69,9 +71,24 @@ Plan PlanningSetup::MakePlan(const TaskSpec& task, const ProgressCallback& progr
   problem.max_step = verify_options_.max_step;
   problem.penetration_limit = verify_options_.penetration_limit;
   problem.contact_gap_limit = verify_options_.contact_gap_limit;
+  // The search's plan as the optimizer template times it, at the optimizer's speeds where it has them.
+  const Config& optimizer_config = plugins_->optimizer->config();
+  auto speed = [&](const char* key, double fallback) {
+    return optimizer_config.Has(key) ? optimizer_config.GetDouble(key) : fallback;
+  };
+  plan.level3.ran = true;
   // What is left of the budget, and never less than a tenth of it: the plan is already found.
   const double seconds = std::max(deadline.RemainingSeconds(), 0.1 * task.search.time_budget_s);
+  const auto started = std::chrono::steady_clock::now();
   const OptimizationResult result = plugins_->optimizer->Optimize(problem, Deadline::After(seconds));
+  plan.level3.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  // The search's plan at one fixed speed: the optimizer's reference timing, or the template's.
+  const bool reference = result.success && result.reference_timing.times.size() == plan.steps.size();
+  plan.level3.before = MeasureTrajectory(
+      plan,
+      reference ? result.reference_timing
+                : FixedSpeedTiming(plan.steps, speed("max_speed", 0.1), speed("max_angular_speed", 0.5), 1.0),
+      *plugins_->robot, checker_->object());
   const std::string id = plugins_->optimizer->plugin_id();
   if (!result.success) {
     plan.optimizer_message = id + " failed (" + result.message + "); the plan is the search's own";
@@ -112,6 +129,11 @@ Plan PlanningSetup::MakePlan(const TaskSpec& task, const ProgressCallback& progr
     return plan;
   }
   optimised.optimizer_message = id + ": " + result.message;
+  optimised.level3 = plan.level3;
+  optimised.level3.kept = true;
+  if (const auto timing = PlanTiming(optimised)) {
+    optimised.level3.after = MeasureTrajectory(optimised, *timing, *plugins_->robot, checker_->object());
+  }
   return optimised;
 }
 

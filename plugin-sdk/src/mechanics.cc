@@ -1,6 +1,8 @@
 #include "dexplan/sdk/mechanics.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "dexplan/sdk/contact.h"
 
@@ -105,6 +107,28 @@ MechanicsResult Mechanics::DoCheckRelocation(const MechanicsQuery& query, const 
   still.object_twist.setZero();
   still.environment_mode = ContactMode::AllSticking(query.environment_contacts.size());
   return DoCheckStep(still, object);
+}
+
+double SmallestConeMargin(const MechanicsQuery& query, const std::vector<Vector3>& environment_forces,
+                          const std::vector<Vector3>& robot_forces, const ObjectProperties& object,
+                          double sliding_tolerance, double negligible) {
+  double largest = 0.0;
+  for (const Vector3& f : environment_forces) largest = std::max(largest, f.norm());
+  for (const Vector3& f : robot_forces) largest = std::max(largest, f.norm());
+  double margin = std::numeric_limits<double>::infinity();
+  if (!(largest > 0.0)) return margin;
+  for (std::size_t k = 0; k < environment_forces.size() && k < query.environment_contacts.size(); ++k) {
+    const ContactPoint& c = query.environment_contacts[k];
+    const Vector3 u = ContactJacobian(c) * query.object_twist;
+    if (u.z() > sliding_tolerance || u.head<2>().norm() > sliding_tolerance) continue;  // separating or sliding
+    if (environment_forces[k].norm() <= negligible * largest) continue;
+    margin = std::min(margin, FrictionConeMargin(environment_forces[k], c.normal, object.environment_friction));
+  }
+  for (std::size_t k = 0; k < robot_forces.size() && k < query.robot_contacts.size(); ++k) {
+    if (robot_forces[k].norm() <= negligible * largest) continue;
+    margin = std::min(margin, FrictionConeMargin(robot_forces[k], query.robot_contacts[k].normal, object.robot_friction));
+  }
+  return margin;
 }
 
 DEXPLAN_SDK_NAMESPACE_END

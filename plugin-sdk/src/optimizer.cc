@@ -41,6 +41,10 @@ OptimizationResult Optimizer::Optimize(const OptimizationProblem& problem, const
         }
       }
     }
+    const StepTiming& ref = r.reference_timing;
+    if (!ref.times.empty() && (ref.times.size() != problem.steps.size() || ref.relocation.size() != ref.times.size())) {
+      ContractViolation("Optimize", "DoOptimize returned a reference timing of another length than the plan");
+    }
     if (!r.joints.positions.empty() && r.joints.positions.size() != r.steps.size()) {
       ContractViolation("Optimize", "DoOptimize returned a joint trajectory of another length than its steps");
     }

@@ -7,6 +7,7 @@
 #include <Eigen/QR>
 
 #include "dexplan/sdk/errors.h"
+#include "dexplan/sdk/types.h"
 
 DEXPLAN_SDK_NAMESPACE_BEGIN
 
@@ -340,5 +341,69 @@ LseiResult SolveLsei(const Eigen::MatrixXd& E, const Eigen::VectorXd& f, const E
   if (n <= 12 && rows <= 48) return LseiImpl<12, 48>(E, f, C, d, G, h, tolerance);
   return LseiImpl<Dynamic, Dynamic>(E, f, C, d, G, h, tolerance);
 }
+
+namespace {
+
+// The dual of min |lambda|^2 / 2 s.t. W lambda = b, lambda >= 0 at y: its value b.y - |max(0, W^T y)|^2 / 2, and optionally its gradient
+// b - W max(0, W^T y) and the generalised Hessian's negative, the Gram matrix of the active columns.
+double DualValue(const Eigen::Ref<const Eigen::MatrixXd>& W, const Vector6& b,
+                 const Vector6& y, Vector6* gradient = nullptr, Matrix6* gram = nullptr) {
+  double value = b.dot(y);
+  if (gradient != nullptr) *gradient = b;
+  if (gram != nullptr) gram->setZero();
+  for (Eigen::Index i = 0; i < W.cols(); ++i) {
+    const Vector6 w = W.col(i);
+    const double t = w.dot(y);
+    if (t <= 0.0) continue;
+    value -= 0.5 * t * t;
+    if (gradient != nullptr) *gradient -= t * w;
+    if (gram != nullptr) gram->noalias() += w * w.transpose();
+  }
+  return value;
+}
+
+}  // namespace
+
+bool SolveMinimumNormNonNegative(const Eigen::Ref<const Eigen::MatrixXd>& W, const Vector6& b, Eigen::VectorXd& lambda) {
+  if (W.rows() != 6) throw ContractError("SolveMinimumNormNonNegative: W must have 6 rows, not " + std::to_string(W.rows()));
+  const double scale = b.norm();
+  const Eigen::Index n = W.cols();
+  if (scale == 0.0 || n == 0) {
+    lambda.setZero(n);
+    return scale == 0.0;
+  }
+  // Newton converges in a few steps once the active set is right; degenerate problems (a column with w.y = 0 at the
+  // optimum) converge slowly, and are accepted at a looser tolerance or left to SolveLsei.
+  const double converged = 1e-11 * scale, acceptable = 1e-9 * scale;
+  // Start from the all-active point: y with (W W^T) y = b.
+  Matrix6 gram = Matrix6::Zero();
+  for (Eigen::Index i = 0; i < n; ++i) gram.noalias() += W.col(i) * W.col(i).transpose();
+  const double ridge = 1e-12 * std::max(gram.trace(), 1e-300);
+  Vector6 y = (gram + ridge * Matrix6::Identity()).ldlt().solve(b);
+  Vector6 gradient;
+  double value = DualValue(W, b, y, &gradient, &gram);
+  for (int iteration = 0; iteration < 40 && gradient.norm() > converged; ++iteration) {
+    const Vector6 step = (gram + ridge * Matrix6::Identity()).ldlt().solve(gradient);
+    const double slope = gradient.dot(step);
+    if (!(slope > 0.0)) break;
+    // Backtracking (Armijo) on the concave dual.
+    double s = 1.0;
+    Vector6 trial = y + step;
+    int halvings = 0;
+    while (DualValue(W, b, trial) < value + 1e-4 * s * slope) {
+      if (++halvings > 45) break;
+      s *= 0.5;
+      trial = y + s * step;
+    }
+    if (halvings > 45) break;
+    y = trial;
+    value = DualValue(W, b, y, &gradient, &gram);
+  }
+  if (!(gradient.norm() <= acceptable)) return false;
+  lambda.resize(n);
+  for (Eigen::Index i = 0; i < n; ++i) lambda[i] = std::max(0.0, W.col(i).dot(y));
+  return true;
+}
+
 
 DEXPLAN_SDK_NAMESPACE_END

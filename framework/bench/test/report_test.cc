@@ -10,6 +10,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "dexplan/sdk/errors.h"
+
 namespace dexplan::bench {
 namespace {
 
@@ -214,7 +216,8 @@ TEST(ReportJson, HoldsTheSummaryFieldsWithNullForAbsentValues) {
   EXPECT_DOUBLE_EQ(box["median_steps"].get<double>(), 20.0);
   EXPECT_DOUBLE_EQ(box["median_peak_memory_mib"].get<double>(), 250.0);
   EXPECT_DOUBLE_EQ(box["max_peak_memory_mib"].get<double>(), 400.0);
-  EXPECT_EQ(box.size(), 15u);
+  EXPECT_TRUE(box["level3"].is_null());  // no run had an optimizer
+  EXPECT_EQ(box.size(), 16u);
 
   const json& peg = j["groups"][1];
   EXPECT_EQ(peg["group"], "peg");
@@ -241,6 +244,79 @@ TEST(ReportJson, HoldsTheSummaryFieldsWithNullForAbsentValues) {
   EXPECT_TRUE(from_summaries["all"]["median_peak_memory_mib"].is_null());
   EXPECT_DOUBLE_EQ(from_summaries["all"]["max_time_to_first_plan_s"].get<double>(), 4.0);
   EXPECT_EQ(from_summaries["groups"], j["groups"]);
+}
+
+// Two found runs with an optimizer: one kept (its plan twice as fast, a quarter of the accelerations, a larger
+// margin), one not kept; and a run without a plan.
+std::vector<RunRecord> WithLevel3() {
+  RunRecord kept = MakeRun("push", RunStatus::kFound, 1.0);
+  kept.total_time_s = 1.0;
+  Level3Record l3;
+  l3.kept = true;
+  l3.seconds = 0.1;
+  l3.before = {10.0, 8.0, 4.0, 2.0, 0.1};
+  l3.after = TrajectoryRecord{5.0, 2.0, 1.0, 0.5, 0.3};
+  kept.level3 = l3;
+  RunRecord refused = MakeRun("push", RunStatus::kFound, 2.0);
+  refused.total_time_s = 2.0;
+  Level3Record l3r;
+  l3r.seconds = 0.6;
+  l3r.before = {12.0, 1.0, 1.0, std::nullopt, std::nullopt};
+  l3r.message = "ceres_trajectory's result fails verification";
+  refused.level3 = l3r;
+  RunRecord none = MakeRun("push", RunStatus::kNoPlan);
+  none.level3 = Level3Record{};
+  return {kept, refused, none};
+}
+
+TEST(Summarize, Level3CountsKeptPlansAndTheirRatios) {
+  const std::vector<GroupSummary> s = Summarize(WithLevel3());
+  ASSERT_EQ(s.size(), 1u);
+  ASSERT_TRUE(s[0].level3);
+  const Level3Summary& l = *s[0].level3;
+  EXPECT_EQ(l.runs, 2);  // found runs only
+  EXPECT_EQ(l.kept, 1);
+  EXPECT_DOUBLE_EQ(*l.median_seconds, 0.35);
+  EXPECT_DOUBLE_EQ(*l.median_time_share, 0.2);  // 0.1 of 1 s and 0.6 of 2 s
+  EXPECT_DOUBLE_EQ(*l.median_execution_before_s, 11.0);
+  EXPECT_DOUBLE_EQ(*l.median_execution_after_s, 5.0);
+  EXPECT_DOUBLE_EQ(*l.median_execution_ratio, 0.5);  // the kept plan only
+  EXPECT_DOUBLE_EQ(*l.median_linear_acceleration_ratio, 0.25);
+  EXPECT_DOUBLE_EQ(*l.median_angular_acceleration_ratio, 0.25);
+  EXPECT_DOUBLE_EQ(*l.median_joint_acceleration_ratio, 0.25);
+  EXPECT_EQ(l.margins_compared, 1);
+  EXPECT_EQ(l.margins_larger, 1);
+  EXPECT_FALSE(Summarize(Ours())[0].level3);
+}
+
+TEST(ReportMarkdown, HasALevel3TableWhereRunsHadAnOptimizer) {
+  const std::string md = ReportMarkdown(WithLevel3());
+  EXPECT_NE(md.find("## Level 3"), std::string::npos) << md;
+  EXPECT_NE(md.find("| push | 2 | 50.0 % (1/2) |"), std::string::npos) << md;
+  EXPECT_EQ(ReportMarkdown(Ours()).find("## Level 3"), std::string::npos);
+  const json j = ReportJson(WithLevel3());
+  EXPECT_EQ(j["groups"][0]["level3"]["kept"], 1);
+  EXPECT_DOUBLE_EQ(j["groups"][0]["level3"]["median_execution_ratio"].get<double>(), 0.5);
+}
+
+TEST(RunRecord, Level3RoundTripsThroughJson) {
+  const std::vector<RunRecord> runs = WithLevel3();
+  for (const RunRecord& r : runs) {
+    const RunRecord back = RunRecordFromJson(RunRecordToJson(r), "test");
+    ASSERT_EQ(back.level3.has_value(), r.level3.has_value());
+    EXPECT_EQ(back.level3->kept, r.level3->kept);
+    EXPECT_EQ(back.level3->message, r.level3->message);
+    EXPECT_DOUBLE_EQ(back.level3->before.execution_s, r.level3->before.execution_s);
+    EXPECT_EQ(back.level3->before.joint_acceleration, r.level3->before.joint_acceleration);
+    ASSERT_EQ(back.level3->after.has_value(), r.level3->after.has_value());
+    if (r.level3->after) {
+      EXPECT_EQ(back.level3->after->min_cone_margin_rad, r.level3->after->min_cone_margin_rad);
+    }
+  }
+  EXPECT_THROW(RunRecordFromJson(json{{"id", "a/1"}, {"group", "a"}, {"task", "t"}, {"seed", 1}, {"status", "found"},
+                                      {"level3", "fast"}},
+                                 "results.jsonl:3"),
+               InputError);
 }
 
 TEST(ReportJson, CompareEntries) {

@@ -114,6 +114,24 @@ TEST_F(SuiteTest, SettingsReplaceShapesAndResolvePathsAgainstTheSuite) {
   EXPECT_EQ(fs::path(task.world.object.surface_points_file), fs::canonical(dir_ / "assets" / "points.csv"));
 }
 
+TEST_F(SuiteTest, ASuitesSetAppliesToItsTasksAndItsIncludesOverTheirOwn) {
+  Write("inner.yaml", "seeds: 1\ntasks:\n  - task: " + kConfigs + "/pushing.yaml\n"
+                      "  - {task: " + kConfigs + "/pick_card.yaml, set: {object: {surface_points: 60}, "
+                      "optimizer: {plugin: none_such}}}\n");
+  const std::string outer = Write("outer.yaml", "include: [inner.yaml]\n"
+                                                "set: {optimizer: {plugin: ceres_trajectory}}\n");
+  const auto problems = ExpandSuite(outer, (dir_ / "out").string());
+  ASSERT_EQ(problems.size(), 2u);
+  for (const Problem& p : problems) {
+    const TaskSpec task = LoadProblemTask(p);
+    ASSERT_TRUE(task.optimizer) << p.id;
+    EXPECT_EQ(task.optimizer->id, "ceres_trajectory") << p.id;  // the including suite's set wins
+  }
+  EXPECT_EQ(LoadProblemTask(problems[1]).world.object.surface_points, 60);  // the task's own set stays
+  const std::string bad = Write("bad.yaml", "include: [inner.yaml]\nset: [optimizer]\n");
+  EXPECT_THROW(ExpandSuite(bad, (dir_ / "out").string()), ConfigError);
+}
+
 TEST_F(SuiteTest, BadSuitesSayWhereAndWhat) {
   const std::string typo = Write("typo.yaml", "seeds: 2\ntasks:\n  - {task: " + kConfigs + "/pushing.yaml, sedes: 3}\n");
   try {
@@ -135,7 +153,7 @@ TEST_F(SuiteTest, BadSuitesSayWhereAndWhat) {
 
 TEST_F(SuiteTest, ProjectSuitesExpand) {
   // The suites in configs/suites that need only the repository.
-  for (const char* name : {"env", "inhand", "all"}) {
+  for (const char* name : {"env", "inhand", "all", "level3"}) {
     const auto problems = ExpandSuite(kConfigs + "/suites/" + name + ".yaml", (dir_ / "out").string());
     EXPECT_GE(problems.size(), 20u * 6) << name;
     for (const auto& p : problems) EXPECT_NO_THROW(LoadProblemTask(p)) << p.id;

@@ -45,6 +45,10 @@ class CeresTrajectory : public dexplan::Optimizer {
         .Range(0, 1e9);
     schema.AddDouble("joint_speed", 2.0, "largest joint speed, robots with joints").Unit("rad/s").Range(1e-9, 1e9);
     schema.AddDouble("joint_acceleration", 10.0, "largest joint acceleration; 0: no limit").Unit("rad/s^2").Range(0, 1e9);
+    schema.AddDouble("time_smoothing", 100.0,
+                     "weight of the squared accelerations (over their limits) against the total time; 0: time-optimal")
+        .Unit("1")
+        .Range(0, 1e6);
     schema.AddDouble("finger_speed", 0.1, "fingertip speed while relocating").Unit("length/s").Range(1e-9, 1e9);
     schema.AddDouble("lift", 0.01, "how far a relocating finger lifts off and approaches").Unit("length").Range(0, 1e9);
     schema.AddDouble("relocation_time", 0.2, "shortest time of a relocation").Unit("s").Range(0, 1e9);
@@ -65,6 +69,7 @@ class CeresTrajectory : public dexplan::Optimizer {
     limits_.angular_acceleration = config.GetDouble("max_angular_acceleration");
     limits_.joint_speed = config.GetDouble("joint_speed");
     limits_.joint_acceleration = config.GetDouble("joint_acceleration");
+    limits_.smoothing = config.GetDouble("time_smoothing");
     limits_.max_iterations = smoothing_.max_iterations;
     finger_speed_ = config.GetDouble("finger_speed");
     lift_ = config.GetDouble("lift");
@@ -105,17 +110,13 @@ class CeresTrajectory : public dexplan::Optimizer {
       }
     }
 
-    // The robot's joints at every step, for its joint limits and the plan's trajectory.
+    // The robot's joints at every step, for its joint limits and the plan's trajectory (and the search's, for the
+    // reference timing).
     const dexplan::Robot& robot = *problem.robot;
-    std::vector<dexplan::VectorX> joints;
+    const std::vector<dexplan::VectorX> joints = JointsAt(steps, poses, problem);
+    const std::vector<dexplan::VectorX> original_joints = smoothing == "poses kept" ? joints : JointsAt(steps, original, problem);
     if (robot.NumJoints() > 0) {
       result.joints.joint_names = robot.JointNames();
-      for (std::size_t i = 0; i < n; ++i) {
-        auto q = robot.InverseKinematics(steps[i].robot_contacts, poses[i], *problem.world);
-        if (!q && !joints.empty()) q = joints.back();
-        if (!q) q = dexplan::VectorX::Zero(robot.NumJoints());
-        joints.push_back(*q);
-      }
       result.joints.positions = joints;
     }
 
@@ -132,7 +133,7 @@ class CeresTrajectory : public dexplan::Optimizer {
       if (step.robot_forces.size() == query.robot_contacts.size() &&
           (step.environment_forces.empty() || step.environment_forces.size() == query.environment_contacts.size())) {
         const dexplan::MechanicsQuery before = StepQuery(steps, original, i, robot);
-        margin_before = std::min(margin_before, ct::StepMargin(before, step.environment_forces, step.robot_forces,
+        margin_before = std::min(margin_before, dexplan::SmallestConeMargin(before, step.environment_forces, step.robot_forces,
                                                                problem.object, forces_.sliding_tolerance));
       }
       if (capabilities.balance == dexplan::Mechanics::Balance::kNone) continue;
@@ -153,7 +154,7 @@ class CeresTrajectory : public dexplan::Optimizer {
         step.environment_forces = r.feasible ? r.environment_forces : std::vector<dexplan::Vector3>{};
         step.robot_forces = r.feasible ? r.robot_forces : std::vector<dexplan::Vector3>{};
       }
-      margin_after = std::min(margin_after, ct::StepMargin(query, step.environment_forces, step.robot_forces,
+      margin_after = std::min(margin_after, dexplan::SmallestConeMargin(query, step.environment_forces, step.robot_forces,
                                                            problem.object, forces_.sliding_tolerance));
     }
 
@@ -165,6 +166,9 @@ class CeresTrajectory : public dexplan::Optimizer {
     const ct::TimingResult timed = ct::TimeSteps(dexplan::IntervalMotions(poses, joints), relocation, limits_, deadline);
     result.times = timed.timing.times;
     result.relocation_times = timed.timing.relocation;
+    const ct::TimingResult reference =
+        ct::FixedSpeedAtLimits(dexplan::IntervalMotions(original, original_joints), relocation, limits_);
+    result.reference_timing = reference.timing;
     result.success = true;
     auto degrees = [](double radians) {
       return std::isfinite(radians) ? Fixed(radians * 180.0 / M_PI, 1) + " deg" : std::string("none");
@@ -172,7 +176,8 @@ class CeresTrajectory : public dexplan::Optimizer {
     result.message = smoothing + "; smallest friction-cone margin " + degrees(margin_after) + " (search: " +
                      degrees(margin_before) + ")" +
                      (forces_kept > 0 ? ", " + std::to_string(forces_kept) + " steps' forces kept" : "") +
-                     "; executes in " + Fixed(timed.timing.Total(), 2) + " s";
+                     "; executes in " + Fixed(timed.timing.Total(), 2) + " s (at one fixed speed: " +
+                     Fixed(reference.timing.Total(), 2) + " s)";
     return result;
   }
 
@@ -240,6 +245,22 @@ class CeresTrajectory : public dexplan::Optimizer {
     for (bool r : reduced) out.backed_off += r;
     out.ok = true;
     return out;
+  }
+
+  /// The robot's joints at every step at these poses (none for a robot without joints): its inverse kinematics in
+  /// the world, or the step before's where it finds none.
+  static std::vector<dexplan::VectorX> JointsAt(const std::vector<dexplan::PlanStep>& steps, const std::vector<Pose>& poses,
+                                                const dexplan::OptimizationProblem& problem) {
+    const dexplan::Robot& robot = *problem.robot;
+    std::vector<dexplan::VectorX> joints;
+    if (robot.NumJoints() == 0) return joints;
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+      auto q = robot.InverseKinematics(steps[i].robot_contacts, poses[i], *problem.world);
+      if (!q && !joints.empty()) q = joints.back();
+      if (!q) q = dexplan::VectorX::Zero(robot.NumJoints());
+      joints.push_back(*q);
+    }
+    return joints;
   }
 
   /// The mechanics query of step i at these poses, as the verifier builds it.

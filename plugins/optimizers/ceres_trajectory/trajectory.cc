@@ -396,19 +396,12 @@ StepForces MaximumMarginForces(const MechanicsQuery& query, const ObjectProperti
   const Eigen::Index m = w.cols();
   Eigen::VectorXd weights = x.head(m).cwiseMax(0.0);
   if (m > 0) {
-    // The minimum-norm weights at that shrinking (unique, so symmetric grasps get symmetric forces).
-    const bool bounded = std::isfinite(budget);
-    Eigen::MatrixXd g = Eigen::MatrixXd::Zero(m + (bounded ? 1 : 0), m);
-    Eigen::VectorXd h = Eigen::VectorXd::Zero(g.rows());
-    g.topRows(m).setIdentity();
-    if (bounded) {
-      g.row(m).setConstant(-1.0);
-      h[m] = -budget;
-    }
-    const LseiResult lsei = SolveLsei(Eigen::MatrixXd::Identity(m, m), Eigen::VectorXd::Zero(m), w, target, g, h);
-    if (lsei.feasible && lsei.x.allFinite() &&
-        (w * lsei.x.cwiseMax(0.0) - target).norm() <= options.tolerance * std::max(target.norm(), 1e-300)) {
-      weights = lsei.x.cwiseMax(0.0);
+    // The minimum-norm weights at that shrinking (unique, so symmetric grasps get symmetric forces): they stay in
+    // the shrunk cones whatever their total, which may pass the budget a little.
+    Eigen::VectorXd minimum;
+    if (SolveMinimumNormNonNegative(w, target, minimum) &&
+        (w * minimum - target).norm() <= options.tolerance * std::max(target.norm(), 1e-300)) {
+      weights = minimum;
     }
   }
   const std::size_t ne = query.environment_contacts.size();
@@ -417,30 +410,8 @@ StepForces MaximumMarginForces(const MechanicsQuery& query, const ObjectProperti
   out.environment.assign(forces.begin(), forces.begin() + static_cast<long>(ne));
   out.robot.assign(forces.begin() + static_cast<long>(ne), forces.end());
   out.found = true;
-  out.margin = StepMargin(query, out.environment, out.robot, object, options.sliding_tolerance);
+  out.margin = SmallestConeMargin(query, out.environment, out.robot, object, options.sliding_tolerance);
   return out;
-}
-
-double StepMargin(const MechanicsQuery& query, const std::vector<Vector3>& environment_forces,
-                  const std::vector<Vector3>& robot_forces, const ObjectProperties& object, double sliding_tolerance,
-                  double negligible) {
-  double largest = 0.0;
-  for (const Vector3& f : environment_forces) largest = std::max(largest, f.norm());
-  for (const Vector3& f : robot_forces) largest = std::max(largest, f.norm());
-  double margin = std::numeric_limits<double>::infinity();
-  if (!(largest > 0.0)) return margin;
-  for (std::size_t k = 0; k < environment_forces.size() && k < query.environment_contacts.size(); ++k) {
-    const ContactPoint& c = query.environment_contacts[k];
-    const Vector3 u = ContactJacobian(c) * query.object_twist;
-    if (u.z() > sliding_tolerance || u.head<2>().norm() > sliding_tolerance) continue;  // separating or sliding
-    if (environment_forces[k].norm() <= negligible * largest) continue;
-    margin = std::min(margin, FrictionConeMargin(environment_forces[k], c.normal, object.environment_friction));
-  }
-  for (std::size_t k = 0; k < robot_forces.size() && k < query.robot_contacts.size(); ++k) {
-    if (robot_forces[k].norm() <= negligible * largest) continue;
-    margin = std::min(margin, FrictionConeMargin(robot_forces[k], query.robot_contacts[k].normal, object.robot_friction));
-  }
-  return margin;
 }
 
 namespace {
@@ -475,9 +446,20 @@ struct AccelerationHinge {
   bool has_before = false;
   bool has_after = false;
   double weight = 1.0;
+  /// The smoothness term: each acceleration component over its limit, times sqrt(smoothing * duration /
+  /// reference), one residual per row after the hinges; none when 0.
+  double smoothing = 0.0;
+  double reference = 1.0;
+
+  int Residuals() const {
+    int rows = 0;
+    for (int g : group_size) rows += g;
+    return static_cast<int>(group_size.size()) + (smoothing > 0.0 ? rows : 0);
+  }
 
   template <typename T>
   bool Evaluate(const T* tb, const T* ta, T* r) const {
+    using std::sqrt;
     const T zero(0);
     const T duration = T(0.5) * ((has_before ? *tb : zero) + (has_after ? *ta : zero));
     Eigen::Index row = 0;
@@ -489,6 +471,10 @@ struct AccelerationHinge {
         if (has_before) dv -= T(before(row, 0)) / *tb;
         const T a = dv / duration;
         squared += a * a;
+        if (smoothing > 0.0) {
+          r[group_size.size() + static_cast<std::size_t>(row)] =
+              a / T(limit[g]) * sqrt(T(smoothing / reference) * duration);
+        }
       }
       const T excess = squared / T(limit[g] * limit[g]) - T(1);
       r[g] = excess > zero ? T(weight) * excess : zero;
@@ -558,12 +544,13 @@ TimingResult TimeSteps(const std::vector<IntervalMotion>& motions, const std::ve
       problem.SetParameterLowerBound(&tau[i], 0, lower[i]);
       problem.AddResidualBlock(new ceres::AutoDiffCostFunction<TimeCost, 1, 1>(new TimeCost{reference}), nullptr, &tau[i]);
     }
-    const auto groups = static_cast<int>(group_size.size());
     for (std::size_t k = 0; k <= m; ++k) {
       AccelerationHinge h;
       h.group_size = group_size;
       h.limit = group_limit;
       h.weight = 1e3;
+      h.smoothing = limits.smoothing;
+      h.reference = reference;
       h.has_before = k > 0 && lower[k - 1] > 0.0 && relocation[k] == 0.0;
       h.has_after = k < m && lower[k] > 0.0;
       // A relocation at step k: the object arrives at rest, and leaves from rest after the fingers moved.
@@ -572,17 +559,17 @@ TimingResult TimeSteps(const std::vector<IntervalMotion>& motions, const std::ve
         stop.has_before = true;
         stop.has_after = false;
         stop.before = stack(motions[k - 1]);
-        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<HingeOne, ceres::DYNAMIC, 1>(new HingeOne{stop}, groups),
+        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<HingeOne, ceres::DYNAMIC, 1>(new HingeOne{stop}, stop.Residuals()),
                                  nullptr, &tau[k - 1]);
       }
       if (!h.has_before && !h.has_after) continue;
       if (h.has_before) h.before = stack(motions[k - 1]);
       if (h.has_after) h.after = stack(motions[k]);
       if (h.has_before && h.has_after) {
-        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<HingeBoth, ceres::DYNAMIC, 1, 1>(new HingeBoth{h}, groups),
+        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<HingeBoth, ceres::DYNAMIC, 1, 1>(new HingeBoth{h}, h.Residuals()),
                                  nullptr, &tau[k - 1], &tau[k]);
       } else {
-        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<HingeOne, ceres::DYNAMIC, 1>(new HingeOne{h}, groups),
+        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<HingeOne, ceres::DYNAMIC, 1>(new HingeOne{h}, h.Residuals()),
                                  nullptr, h.has_before ? &tau[k - 1] : &tau[k]);
       }
     }
@@ -634,6 +621,36 @@ TimingResult TimeSteps(const std::vector<IntervalMotion>& motions, const std::ve
   out.peak_acceleration_ratio = peak_acceleration(timing);
   for (std::size_t i = 0; i < m; ++i) out.peak_speed_ratio = std::max(out.peak_speed_ratio, SpeedRatio(motions[i], tau[i], limits));
   out.timing = std::move(timing);
+  return out;
+}
+
+TimingResult FixedSpeedAtLimits(const std::vector<IntervalMotion>& motions, const std::vector<double>& relocation,
+                                const TimingLimits& limits) {
+  const std::size_t m = motions.size();
+  std::vector<double> tau(m, 0.0);
+  double slow = 1.0;
+  for (std::size_t i = 0; i < m; ++i) {
+    tau[i] = std::max(motions[i].translation.norm() / limits.speed, motions[i].rotation.norm() / limits.angular_speed);
+    slow = std::max(slow, SpeedRatio(motions[i], tau[i], limits));  // the joints may need longer
+  }
+  auto build = [&](double s) {
+    StepTiming t;
+    t.relocation = relocation;
+    t.times.assign(m + 1, relocation.empty() ? 0.0 : relocation[0]);
+    for (std::size_t i = 0; i < m; ++i) t.times[i + 1] = t.times[i] + s * tau[i] + relocation[i + 1];
+    return t;
+  };
+  TimingResult out;
+  out.timing = build(slow);
+  double peak = 0.0;
+  for (const StepAcceleration& a : StepAccelerations(motions, out.timing)) peak = std::max(peak, AccelerationRatio(a, limits));
+  if (peak > 1.0) out.timing = build(slow * std::sqrt(peak) * (1.0 + 1e-12));
+  for (std::size_t i = 0; i < m; ++i) {
+    out.peak_speed_ratio = std::max(out.peak_speed_ratio, SpeedRatio(motions[i], out.timing.Motion(i), limits));
+  }
+  for (const StepAcceleration& a : StepAccelerations(motions, out.timing)) {
+    out.peak_acceleration_ratio = std::max(out.peak_acceleration_ratio, AccelerationRatio(a, limits));
+  }
   return out;
 }
 

@@ -13,9 +13,10 @@
 ///    Mechanics::Capabilities) farthest from slipping: the largest common shrinking of every sticking contact's
 ///    friction cone that still balances with a bounded total normal force (bisection on feasibility, each an NNLS
 ///    on the cones' generators with non-negative weights), then the minimum-norm weights there (exact balance).
-/// 3. TimeSteps: the duration of each interval, as short as the limits allow: lower bounds from the velocity
-///    limits, the acceleration limits as hinge residuals, a total-time cost; then uniformly slowed where an
-///    acceleration limit is still exceeded, so every limit holds exactly.
+/// 3. TimeSteps: the duration of each interval: lower bounds from the velocity limits, the acceleration limits as
+///    hinge residuals, a cost of the total time plus the integrated squared accelerations (each over its limit,
+///    weighted by TimingLimits::smoothing); then slowed down locally where an acceleration limit is still exceeded,
+///    so every limit holds exactly.
 /// 4. ValidateSteps: the checks the framework's verifier makes, run by the optimiser on its own result so that it
 ///    backs off to the search's poses where its smoothing breaks one.
 
@@ -84,12 +85,6 @@ struct StepForces {
 StepForces MaximumMarginForces(const MechanicsQuery& query, const ObjectProperties& object,
                                const Mechanics::Capabilities& capabilities, const ForceOptions& options);
 
-/// The smallest friction-cone margin over a step's sticking contacts that carry force (more than `negligible`
-/// times the largest force of the step); +infinity when there are none.
-double StepMargin(const MechanicsQuery& query, const std::vector<Vector3>& environment_forces,
-                  const std::vector<Vector3>& robot_forces, const ObjectProperties& object, double sliding_tolerance,
-                  double negligible = 1e-6);
-
 struct TimingLimits {
   double speed = 0.1;                 ///< length units / s
   double angular_speed = 0.5;         ///< rad / s
@@ -97,6 +92,9 @@ struct TimingLimits {
   double angular_acceleration = 2.5;  ///< rad / s^2; 0: none
   double joint_speed = 2.0;           ///< rad / s (or m / s for prismatic joints)
   double joint_acceleration = 10.0;   ///< rad / s^2; 0: none
+  /// The weight of the accelerations (each over its limit, squared, integrated over time) against the total time:
+  /// 0 is time-optimal, with accelerations at their limits wherever the speed changes.
+  double smoothing = 100.0;
   int max_iterations = 100;
 };
 
@@ -113,6 +111,12 @@ struct TimingResult {
 /// travel time per step (0 where none), kept as given.
 TimingResult TimeSteps(const std::vector<IntervalMotion>& motions, const std::vector<double>& relocation,
                        const TimingLimits& limits, const Deadline& deadline);
+
+/// The template's fixed-speed timing of these motions (FixedSpeedTiming's rule at `speed` and `angular_speed`),
+/// with `relocation` as given, every interval slowed down by the same factor until every limit holds: the timing a
+/// robot could execute at one fixed speed.
+TimingResult FixedSpeedAtLimits(const std::vector<IntervalMotion>& motions, const std::vector<double>& relocation,
+                                const TimingLimits& limits);
 
 /// The tolerances of the verifier the result must pass (OptimizationProblem).
 struct ValidationTolerances {

@@ -213,7 +213,11 @@ inline constexpr DexplanStructLayout kBoundaryLayouts[] = {
       DEXPLAN_DETAIL_MEMBER(::dexplan::OptimizationResult, steps),
       DEXPLAN_DETAIL_MEMBER(::dexplan::OptimizationResult, joints),
       DEXPLAN_DETAIL_MEMBER(::dexplan::OptimizationResult, times),
-      DEXPLAN_DETAIL_MEMBER(::dexplan::OptimizationResult, relocation_times)),
+      DEXPLAN_DETAIL_MEMBER(::dexplan::OptimizationResult, relocation_times),
+      DEXPLAN_DETAIL_MEMBER(::dexplan::OptimizationResult, reference_timing)),
+  DEXPLAN_DETAIL_LAYOUT("dexplan::StepTiming", DEXPLAN_DETAIL_SHAPE(::dexplan::StepTiming),
+      DEXPLAN_DETAIL_MEMBER(::dexplan::StepTiming, times),
+      DEXPLAN_DETAIL_MEMBER(::dexplan::StepTiming, relocation)),
   DEXPLAN_DETAIL_LAYOUT("dexplan::Optimizer", DEXPLAN_DETAIL_SHAPE(::dexplan::Optimizer)),
 };
 inline constexpr std::uint32_t kBoundaryLayoutCount =

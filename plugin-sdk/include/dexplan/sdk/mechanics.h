@@ -98,4 +98,13 @@ class DEXPLAN_SDK_API Mechanics : public Plugin {
   void CheckResult(const char* method, const MechanicsQuery& query, const MechanicsResult& result) const;
 };
 
+/// The smallest friction-cone margin (FrictionConeMargin, radians) of a step's forces over its sticking contacts
+/// that carry force (more than `negligible` times the step's largest): every robot contact, and the environment
+/// contacts whose point neither separates nor slides under the query's twist (tangential and normal speed at most
+/// `sliding_tolerance`, the verifier's mode of velocity). +infinity when no such contact carries force. Forces are
+/// those of a MechanicsResult for the query (either list may be empty).
+DEXPLAN_SDK_API double SmallestConeMargin(const MechanicsQuery& query, const std::vector<Vector3>& environment_forces,
+                                          const std::vector<Vector3>& robot_forces, const ObjectProperties& object,
+                                          double sliding_tolerance = 1e-3, double negligible = 1e-6);
+
 DEXPLAN_SDK_NAMESPACE_END

@@ -47,12 +47,16 @@ struct DEXPLAN_SDK_API OptimizationResult {
   /// With times: the seconds of finger travel at each relocation step, within the interval before it (0 for the
   /// other steps; timing.h). Empty means none.
   std::vector<double> relocation_times;
+  /// Optional, for comparison: the input plan timed at one fixed speed (each step as long as the optimizer
+  /// template's fixed-speed timing makes it, all slowed down alike until every limit the optimizer times with
+  /// holds). dexplan measures the search's plan with it (Plan::level3); empty: the template's own timing.
+  StepTiming reference_timing;
 };
 
 class DEXPLAN_SDK_API Optimizer : public Plugin {
  public:
   static constexpr const char* kInterfaceName = "dexplan::Optimizer";
-  /// 2: OptimizationProblem's metric and tolerances, OptimizationResult::relocation_times.
+  /// 2: OptimizationProblem's metric and tolerances, OptimizationResult::relocation_times and reference_timing.
   static constexpr std::uint32_t kInterfaceVersion = 2;
 
   ~Optimizer() override;

@@ -61,4 +61,13 @@ DEXPLAN_SDK_API LseiResult SolveLsei(const Eigen::MatrixXd& E, const Eigen::Vect
                                      const Eigen::VectorXd& d, const Eigen::MatrixXd& G, const Eigen::VectorXd& h,
                                      double tolerance = 1e-9);
 
+/// The minimum-norm non-negative solution of a 6-row system: argmin |lambda|^2 subject to W lambda = b and lambda >= 0
+/// (the minimum-norm contact forces of appendix equation 1, W the wrench generators). By the dual: lambda =
+/// max(0, W^T y) for the y in R^6 maximising b.y - |max(0, W^T y)|^2 / 2, with a semi-smooth Newton method and a
+/// backtracking line search: a few 6 x 6 solves, no heap memory beyond `lambda`. False when it does not converge
+/// (degenerate problems, or b outside the cone of W's columns); SolveLsei then decides.
+/// @throws ContractError when W does not have 6 rows.
+DEXPLAN_SDK_API bool SolveMinimumNormNonNegative(const Eigen::Ref<const Eigen::MatrixXd>& W,
+                                                 const Eigen::Matrix<double, 6, 1>& b, Eigen::VectorXd& lambda);
+
 DEXPLAN_SDK_NAMESPACE_END

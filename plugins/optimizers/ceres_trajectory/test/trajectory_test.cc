@@ -64,10 +64,11 @@ TEST(SmoothPoses, AJaggedStraightPushBecomesStraightAndEven) {
   EXPECT_LT(worst_angle, 1e-6) << "the box tips";
   EXPECT_LT(longest / shortest, 1.1) << "the steps are not even";
 
-  // Timed at the limits, the straight push cruises at the speed limit with a symmetric profile.
+  // Timed at the limits (time-optimal), the straight push cruises at the speed limit with a symmetric profile.
   TimingLimits limits;
   limits.speed = 0.1;
   limits.acceleration = 0.5;
+  limits.smoothing = 0.0;
   const TimingResult timed = TimeSteps(IntervalMotions(smoothed.poses, {}), std::vector<double>(plan.size(), 0.0),
                                        limits, Deadline::After(10));
   const std::vector<double>& t = timed.timing.times;
@@ -127,6 +128,7 @@ TEST(TimeSteps, TheTightestStepMeetsTheVelocityLimitAndNoAccelerationExceedsItsL
   TimingLimits limits;
   limits.speed = 0.05;
   limits.acceleration = 0.2;
+  limits.smoothing = 0.0;
   const TimingResult timed = TimeSteps(IntervalMotions(poses, {}), std::vector<double>(poses.size(), 0.0), limits,
                                        Deadline::After(10));
   EXPECT_NEAR(timed.peak_speed_ratio, 1.0, 1e-9);
@@ -135,6 +137,28 @@ TEST(TimeSteps, TheTightestStepMeetsTheVelocityLimitAndNoAccelerationExceedsItsL
   // discrete accelerations' approximation).
   EXPECT_GT(timed.timing.Total(), 8.25 * 0.99);
   EXPECT_LT(timed.timing.Total(), 8.25 * 1.15);
+}
+
+TEST(TimeSteps, SmoothingTradesTimeForGentlerAccelerationsWithinTheLimits) {
+  std::vector<Pose> poses;
+  for (int i = 0; i <= 40; ++i) poses.emplace_back(Vector3(0.01 * i, 0, 0), Eigen::Quaterniond::Identity());
+  const std::vector<IntervalMotion> motions = IntervalMotions(poses, {});
+  auto squared_acceleration = [&](const StepTiming& t) {
+    double sum = 0.0;
+    for (const StepAcceleration& a : StepAccelerations(motions, t)) sum += a.linear.squaredNorm() * a.duration;
+    return sum * std::pow(t.Total(), 3);  // time-normalised, as dexplan bench measures it
+  };
+  TimingLimits limits;
+  limits.speed = 0.05;
+  limits.acceleration = 0.2;
+  limits.smoothing = 0.0;
+  const TimingResult fastest = TimeSteps(motions, std::vector<double>(poses.size(), 0.0), limits, Deadline::After(10));
+  limits.smoothing = 100.0;
+  const TimingResult smooth = TimeSteps(motions, std::vector<double>(poses.size(), 0.0), limits, Deadline::After(10));
+  EXPECT_LE(smooth.peak_speed_ratio, 1.0 + 1e-9);
+  EXPECT_LE(smooth.peak_acceleration_ratio, 1.0 + 1e-9);
+  EXPECT_GT(smooth.timing.Total(), fastest.timing.Total());
+  EXPECT_LT(squared_acceleration(smooth.timing), 0.5 * squared_acceleration(fastest.timing));
 }
 
 TEST(TimeSteps, JointLimitsAndRelocationTimesCount) {
@@ -176,12 +200,14 @@ TEST(MaximumMarginForces, ASymmetricTwoFingerGraspGetsSymmetricForcesAwayFromSli
   EXPECT_NEAR(a.z(), b.z(), 1e-6);
   EXPECT_NEAR(a.z() + b.z(), 1.0, 1e-6);
   EXPECT_NEAR(a.y(), 0.0, 1e-6);
-  // Squeezing within the budget (total normal force 2): each normal 1, each tangential 1/2, a margin of
-  // atan(0.8) - atan(0.5), to the bisection's resolution.
-  EXPECT_GT(a.x(), 0.9);
+  // Squeezing to about the budget (a total normal force of 2): within it, the best is each normal 1 and each
+  // tangential 1/2, a margin of atan(0.8) - atan(0.5). The minimum-norm weights at the bisection's shrinking spread
+  // over the cone's edges, which squeezes a little more: a margin at least that, a squeeze not far past it.
   const double best = std::atan(0.8) - std::atan(0.5);
-  EXPECT_NEAR(forces.margin, best, 0.02);
-  EXPECT_GT(FrictionConeMargin(a, Vector3::UnitX(), 0.8), 0.9 * best);
+  EXPECT_GT(forces.margin, best - 0.02);
+  EXPECT_GT(a.x(), 0.9);
+  EXPECT_LT(a.x(), 1.5);
+  EXPECT_NEAR(FrictionConeMargin(a, Vector3::UnitX(), 0.8), forces.margin, 1e-9);
 }
 
 TEST(MaximumMarginForces, SlidingContactsPushOnTheirConeEdgeAndStickingOnesInside) {

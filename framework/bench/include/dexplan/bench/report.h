@@ -13,6 +13,23 @@
 
 namespace dexplan::bench {
 
+/// What Level 3 did over a group's found runs with an optimizer. Ratios are after / before per plan whose result was
+/// kept, then the median; the margin counts compare the smallest friction-cone margins of those plans.
+struct Level3Summary {
+  int runs = 0;  ///< found runs in which an optimizer ran
+  int kept = 0;  ///< ... whose result verified and is the plan
+  std::optional<double> median_seconds;      ///< the optimizer's own time
+  std::optional<double> median_time_share;   ///< its time over the search's
+  std::optional<double> median_execution_before_s;
+  std::optional<double> median_execution_after_s;
+  std::optional<double> median_execution_ratio;
+  std::optional<double> median_linear_acceleration_ratio;
+  std::optional<double> median_angular_acceleration_ratio;
+  std::optional<double> median_joint_acceleration_ratio;
+  int margins_compared = 0;
+  int margins_larger = 0;
+};
+
 struct GroupSummary {
   std::string group;
   int runs = 0;
@@ -31,6 +48,8 @@ struct GroupSummary {
   /// Over all runs.
   double median_peak_memory_mib = 0.0;
   double max_peak_memory_mib = 0.0;
+  /// When any run had an optimizer.
+  std::optional<Level3Summary> level3;
 };
 
 /// One summary per group, in the order groups first appear in `records`.
@@ -41,7 +60,8 @@ std::vector<GroupSummary> Summarize(const std::vector<RunRecord>& records);
 double Percentile(std::vector<double> values, double p);
 
 /// A Markdown report: a table with a row per group (runs, success rate, median / 90th percentile / max time to
-/// first plan, median relocations, crashes and timeouts, peak memory), and with `compare`, the other set's success
+/// first plan, median relocations, crashes and timeouts, peak memory), a Level-3 table where a run had an optimizer
+/// (Level3Summary), and with `compare`, the other set's success
 /// rate and median beside each group it also has, the ratio of medians (ours / theirs) and the change in success
 /// rate. The last row, "all", pools every group: its counts, success rate and maxima are exact, but medians and
 /// percentiles cannot be pooled from per-group summaries, so they show "-" unless a single group has found runs

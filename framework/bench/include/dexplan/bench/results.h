@@ -25,6 +25,24 @@ const char* RunStatusName(RunStatus status);  ///< "found", "no_plan", "invalid_
 /// @throws InputError for an unknown name.
 RunStatus RunStatusFromName(const std::string& name);
 
+/// A timed plan's metrics (dexplan::TrajectoryMetrics) as a run record holds them.
+struct TrajectoryRecord {
+  double execution_s = 0.0;
+  double linear_acceleration = 0.0;
+  double angular_acceleration = 0.0;
+  std::optional<double> joint_acceleration;
+  std::optional<double> min_cone_margin_rad;
+};
+
+/// What Level 3 did in a found run (dexplan::Level3Report).
+struct Level3Record {
+  bool kept = false;       ///< the optimizer's result verified and is the plan
+  double seconds = 0.0;    ///< the optimizer's own time
+  TrajectoryRecord before;  ///< the search's plan at the template's fixed-speed timing
+  std::optional<TrajectoryRecord> after;
+  std::string message;     ///< the optimizer's line in plan.json
+};
+
 struct RunRecord {
   /// Unique within a suite or manifest: "<group>/<seed>" by default.
   std::string id;
@@ -60,6 +78,8 @@ struct RunRecord {
   std::string out;
   /// For failed runs: the error message, or what killed the process.
   std::string message;
+  /// Found runs of a task with an optimizer.
+  std::optional<Level3Record> level3;
 };
 
 nlohmann::json RunRecordToJson(const RunRecord& record);

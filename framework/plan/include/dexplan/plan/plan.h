@@ -134,6 +134,35 @@ struct RobotVisual {
   void AddStep(const std::vector<VisualElement>& elements);
 };
 
+/// How executable a plan is (dexplan/plan/plan_metrics.h): its duration, how hard it accelerates, how far its
+/// forces are from slipping.
+struct TrajectoryMetrics {
+  double execution_s = 0.0;  ///< the timed plan's duration
+  /// The time integrals of the squared object accelerations (StepAccelerations: the sum of |a|^2 times its
+  /// duration), time-normalised: times the duration cubed, which is what they would be were the plan retimed
+  /// uniformly to last one second (so a plan slowed down does not look smoother for it). Linear (length^2) and
+  /// angular (rad^2).
+  double linear_acceleration = 0.0;
+  double angular_acceleration = 0.0;
+  /// The same for the joints (sum over joints, rad^2), robots with joints and plans with joints at every step.
+  std::optional<double> joint_acceleration;
+  /// The smallest friction-cone margin over the plan's recorded forces (SmallestConeMargin per step, radians); none
+  /// when no step records forces on a sticking contact.
+  std::optional<double> min_cone_margin;
+};
+
+/// What Level 3 did to a found plan.
+struct Level3Report {
+  bool ran = false;   ///< an optimizer ran on the plan
+  bool kept = false;  ///< its result verified and is the plan
+  double seconds = 0.0;
+  /// The search's plan, timed by FixedSpeedTiming at the optimizer's max_speed and max_angular_speed (or the
+  /// template's 0.1 and 0.5 where it has none) with 1 s relocations.
+  TrajectoryMetrics before;
+  /// The optimizer's plan, with its timing (when kept).
+  std::optional<TrajectoryMetrics> after;
+};
+
 struct Plan {
   // How it was made.
   std::string dexplan_version;
@@ -179,6 +208,7 @@ struct Plan {
   // The search (not part of the plan's content: timings differ between runs).
   SearchStats stats;
   std::string optimizer_message;
+  Level3Report level3;
 };
 
 /// The fingers' contacts just before step `i` (none before the first step).
