@@ -76,6 +76,17 @@ add_test(NAME conformance.names_the_unsound_mechanics_case
 set_tests_properties(conformance.names_the_unsound_mechanics_case PROPERTIES
   PASS_REGULAR_EXPRESSION "case 'no_contacts_at_rest' \\(a free cube under gravity, at rest, with no contacts at all\\), CheckStep: a model that checks forces \\(Capabilities::checks_forces\\) must find it infeasible, but it was found feasible")
 
+# The optimizer tier fails an optimiser whose results penetrate the environment, and names the step and the depth.
+add_test(NAME conformance.rejects_a_penetrating_optimizer
+         COMMAND dexplan_plugin_check ${DEXPLAN_BAD_PLUGIN_DIR}/penetrating_optimizer/libbad_penetrating_optimizer.so
+                 --kind optimizer)
+set_tests_properties(conformance.rejects_a_penetrating_optimizer PROPERTIES WILL_FAIL TRUE)
+add_test(NAME conformance.names_the_penetrating_step
+         COMMAND dexplan_plugin_check ${DEXPLAN_BAD_PLUGIN_DIR}/penetrating_optimizer/libbad_penetrating_optimizer.so
+                 --gtest_filter=Optimizer/*.Problem_a_push)
+set_tests_properties(conformance.names_the_penetrating_step PROPERTIES
+  PASS_REGULAR_EXPRESSION "a push, step 1: the object penetrates the environment by 0\\.2")
+
 # The robot tier passes a correct planar arm, fails the same arm with forward kinematics that do not invert its
 # inverse kinematics, with a ReachableSurfacePoints that ignores the object pose, with a contact sampler that
 # keeps state between calls and with visual geometry whose elements change with the joints, and names the broken
@@ -163,6 +174,11 @@ if(DEXPLAN_BUILD_PLUGINS)
                    ${PROJECT_SOURCE_DIR}/configs/ddhand_push_reorient.yaml
                    ${CMAKE_CURRENT_SOURCE_DIR}/viewer/delta_array_64.yaml ${CMAKE_CURRENT_BINARY_DIR}/viewer-robots-test)
   set_tests_properties(viewer.browser_robots PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS "e2e;browser")
+  # A timed plan (Level 3): the plots run against time.
+  add_test(NAME viewer.browser_timed
+           COMMAND ${DEXPLAN_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/timed_browser_test.mjs $<TARGET_FILE:dexplan>
+                   ${PROJECT_SOURCE_DIR}/configs/delta_planar_reorient.yaml ${CMAKE_CURRENT_BINARY_DIR}/viewer-timed-test)
+  set_tests_properties(viewer.browser_timed PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS "e2e;browser")
   endif()
 endif()
 

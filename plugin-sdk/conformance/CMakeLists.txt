@@ -1,7 +1,7 @@
 # dexplan-plugin-check: the conformance checker every plugin author runs on their library. It reads --config files
 # with yaml-cpp itself (the SDK library has no YAML; plugins never see it).
 add_executable(dexplan_plugin_check plugin_check_main.cc tier_support.cc tiers.cc mechanics_cases.cc robot_probes.cc
-  robot_tier.cc task_tier.cc isolation.cc config_file.cc)
+  robot_tier.cc task_tier.cc optimizer_tier.cc isolation.cc config_file.cc)
 set_target_properties(dexplan_plugin_check PROPERTIES OUTPUT_NAME dexplan-plugin-check EXPORT_NAME plugin_check)
 target_link_libraries(dexplan_plugin_check PRIVATE dexplan::sdk GTest::gtest yaml-cpp)
 # Messages name their source file (GoogleTest's "file:line: Failure", "Skipped"): relative to the source tree, so

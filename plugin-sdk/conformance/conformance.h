@@ -2,7 +2,7 @@
 /// @file
 /// The conformance tiers of dexplan-plugin-check. Each tier registers GoogleTest tests for one plugin of a loaded
 /// library: the load and lifecycle tiers for every plugin, and a contract tier per kind (so far: mechanics, robot
-/// and task).
+/// task and optimizer).
 
 #include <memory>
 #include <string>
@@ -44,5 +44,14 @@ void RegisterRobotTier(const std::shared_ptr<const PluginLibrary>& library, cons
 /// are non-negative, not all zero, one per candidate timestep; contact-candidate weights are finite and
 /// non-negative; value estimates are finite and lambda in [0, 1]; and every answer is the same on repeat.
 void RegisterTaskTier(const std::shared_ptr<const PluginLibrary>& library, const PluginInfo& plugin);
+
+/// Optimizer plugins only (does nothing for other kinds), with a world, a robot and quasi-static mechanics of the
+/// checker's own, on small problems (a unit box pushed along a table by one point finger, with and without a
+/// relocation; the box lifted between two fingers): a successful result keeps the number of steps, the start, the
+/// goal and the relocation poses, does not penetrate the table beyond the penetration limit, keeps the recorded
+/// environment contacts on it, jumps no further than max_step, and has finite forces; a failure says why; the same
+/// input gives the same output and is not modified; and on a 1500-step push it returns within 10 % of its
+/// deadline (0.3 s, and at once for a deadline that has passed).
+void RegisterOptimizerTier(const std::shared_ptr<const PluginLibrary>& library, const PluginInfo& plugin);
 
 }  // namespace dexplan::conformance

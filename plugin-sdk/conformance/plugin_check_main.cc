@@ -54,6 +54,9 @@ void PrintHelp() {
          "                  the visual geometry\n"
          "  task tier       (task plugins) features and rewards on sample paths (finite, rewards in [0, 1]), action\n"
          "                  probabilities (non-negative, summing to 1), weights and value estimates\n"
+         "  optimizer tier  (optimizer plugins) small problems with the checker's own world, robot and mechanics:\n"
+         "                  results keep their start, goal and relocations and do not penetrate, failures say why,\n"
+         "                  the same input gives the same output, the input stays, the deadline holds\n"
          "Each check runs in a child process of its own: one that crashes (\"crashed with SIGSEGV in ...\") or does\n"
          "not return in time (\"did not return within 60 s in ...\") fails, and the others still run.\n"
          "\n"
@@ -261,6 +264,7 @@ int main(int argc, char** argv) {
     dexplan::conformance::RegisterMechanicsTier(library, plugin);
     dexplan::conformance::RegisterRobotTier(library, plugin);
     dexplan::conformance::RegisterTaskTier(library, plugin);
+    dexplan::conformance::RegisterOptimizerTier(library, plugin);
   }
   std::ostringstream header;
   header << "dexplan-plugin-check: " << library_path << ": " << selected.size() << " plugin"

@@ -57,6 +57,10 @@ add_custom_target(dexplan_bad_plugins DEPENDS
 bad_plugin(unsound_mechanics unsound_mechanics mechanics unsound_mechanics unsound_mechanics.cc)
 add_dependencies(dexplan_bad_plugins bad_unsound_mechanics)
 
+# An optimiser whose results sink into the environment (for the conformance checker's optimizer tier).
+bad_plugin(penetrating_optimizer penetrating_optimizer optimizer penetrating_optimizer penetrating_optimizer.cc)
+add_dependencies(dexplan_bad_plugins bad_penetrating_optimizer)
+
 # Planar arms for the conformance checker's robot tier: planar_arm is correct, arm_wrong_fk's forward kinematics do
 # not invert its inverse kinematics, arm_wrong_reach's ReachableSurfacePoints ignores the object pose,
 # arm_stateful_sampler's contact sampler gives other contacts for the same seed, arm_shifting_visuals's visual

@@ -242,9 +242,10 @@ export function readRobotVisual(rv, stepCount) {
  *   title, plan (raw), found, message (why there is nothing to play, or null), numFingers,
  *   object {mesh, centroid, size}, environment [{mesh, pose}], robot (readRobotVisual, or null), fingerRadius,
  *   start, goal,
- *   steps [{pose, timestep, relocation, mode, env: [{position, normal, force}], fingers: [contact|null],
+ *   steps [{pose, time (s, or null), timestep, relocation, mode, env: [{position, normal, force}], fingers: [contact|null],
  *           fingerForces: [vec|null], active: [i], relocating: [i], lifted: [contact|null]}],
- *   series (per step arrays for the plots), rewardHistory ({iteration, seconds, reward, best} arrays or null),
+ *   series (per step arrays for the plots; series.time the seconds of each step when the plan is timed, else
+ *   null), rewardHistory ({iteration, seconds, reward, best} arrays or null),
  *   maxForce, bounds (Box3 to frame the camera on), sceneSize.
  */
 export function buildModel(view) {
@@ -359,6 +360,7 @@ export function buildModel(view) {
 
     steps.push({
       index: k,
+      time: isNum(s.time_s) ? s.time_s : null,
       pose,
       relocationPaths,
       timestep: Number.isInteger(s.timestep) ? s.timestep : null,
@@ -375,10 +377,13 @@ export function buildModel(view) {
     prevFingers = fingers;
   }
 
-  // Per-step series for the plots.
+  // Per-step series for the plots: against time where a Level-3 optimizer timed every step (non-decreasing
+  // seconds), else against the step index.
   const n = steps.length;
+  const timed = n > 0 && steps.every((s, k) => s.time !== null && (k === 0 || s.time >= steps[k - 1].time));
   const series = {
     step: steps.map((s) => s.index),
+    time: timed ? steps.map((s) => s.time) : null,
     x: steps.map((s) => s.pose.p[0]),
     y: steps.map((s) => s.pose.p[1]),
     z: steps.map((s) => s.pose.p[2]),

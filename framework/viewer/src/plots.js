@@ -1,5 +1,6 @@
-// The plots beside the 3D view (uPlot): object position, orientation, contacts, forces (x = step index, with a
-// marker at the current step; click or drag to pick a step) and the search's reward per Level-1 iteration.
+// The plots beside the 3D view (uPlot): object position, orientation, contacts, forces (x = the time in seconds
+// where the plan is timed, else the step index, with a marker at the current step; click or drag to pick a step)
+// and the search's reward per Level-1 iteration.
 import uPlot from 'uplot';
 import { COLORS } from './view3d.js';
 
@@ -29,7 +30,22 @@ export function createPlots(container, model, onPick) {
   const s = model.series;
   const plots = []; // {u, marker, steps}
   const stepPlots = [];
-  const xRange = [0, Math.max(1, n - 1)];
+  // Timed plans plot against time: x of step k is xs[k].
+  const xs = s.time || s.step;
+  const xLabel = s.time ? 'time (s)' : 'step';
+  const xRange = s.time ? [xs[0], Math.max(xs[n - 1], xs[0] + 1e-9)] : [0, Math.max(1, n - 1)];
+  // The step nearest to x.
+  function stepAt(x) {
+    if (!s.time) return Math.round(x);
+    let lo = 0;
+    let hi = n - 1;
+    while (hi - lo > 1) {
+      const mid = (lo + hi) >> 1;
+      if (xs[mid] <= x) lo = mid;
+      else hi = mid;
+    }
+    return Math.abs(xs[hi] - x) < Math.abs(x - xs[lo]) ? hi : lo;
+  }
   let frame = 0;
   const stepped = uPlot.paths && uPlot.paths.stepped ? uPlot.paths.stepped({ align: 1 }) : undefined;
 
@@ -47,9 +63,9 @@ export function createPlots(container, model, onPick) {
       width: plotWidth(),
       height: HEIGHT,
       scales: { x: { time: false, range: isStep ? xRange : undefined } },
-      series: [{ label: opts.xLabel || 'step', value: (u, v) => fmt(v, 0) }, ...series.map((x) => Object.assign({ width: 1.5, value: (u, v) => fmt(v) }, x))],
+      series: [{ label: opts.xLabel || xLabel, value: (u, v) => fmt(v, s.time && isStep ? 2 : 0) }, ...series.map((x) => Object.assign({ width: 1.5, value: (u, v) => fmt(v) }, x))],
       axes: [
-        { label: opts.xLabel || 'step', labelSize: 16, size: 34, font: '11px system-ui, sans-serif', labelFont: '11px system-ui, sans-serif' },
+        { label: opts.xLabel || xLabel, labelSize: 16, size: 34, font: '11px system-ui, sans-serif', labelFont: '11px system-ui, sans-serif' },
         { label: opts.yLabel || '', labelSize: 16, size: 52, font: '11px system-ui, sans-serif', labelFont: '11px system-ui, sans-serif' },
       ],
       cursor: { drag: { x: false, y: false, setScale: false }, sync: isStep ? { key: 'dexplan-steps' } : undefined, points: { size: 6 } },
@@ -78,7 +94,7 @@ export function createPlots(container, model, onPick) {
       let dragging = false;
       const pick = (e) => {
         const rect = u.over.getBoundingClientRect();
-        const k = Math.round(u.posToVal(e.clientX - rect.left, 'x'));
+        const k = stepAt(u.posToVal(e.clientX - rect.left, 'x'));
         if (Number.isFinite(k)) onPick(Math.max(0, Math.min(n - 1, k)));
       };
       u.over.addEventListener('pointerdown', (e) => {
@@ -109,11 +125,11 @@ export function createPlots(container, model, onPick) {
         { label: 'y', stroke: '#2ca02c' },
         { label: 'z', stroke: '#1f77b4' },
       ],
-      [s.step, s.x, s.y, s.z],
+      [xs, s.x, s.y, s.z],
       { yLabel: 'position' },
     );
     const rot = [{ label: 'from start', stroke: '#6a3d9a' }];
-    const rotData = [s.step, s.angleFromStart];
+    const rotData = [xs, s.angleFromStart];
     if (model.goal) {
       rot.push({ label: 'to goal', stroke: COLORS.goal, dash: [5, 3] });
       rotData.push(s.angleToGoal);
@@ -127,7 +143,7 @@ export function createPlots(container, model, onPick) {
         { label: 'fingers in contact', stroke: COLORS.fingers[0], paths: stepped },
         { label: 'relocating fingers', stroke: COLORS.relocating, paths: stepped },
       ],
-      [s.step, s.envContacts, s.fingersInContact, s.relocating],
+      [xs, s.envContacts, s.fingersInContact, s.relocating],
       { yLabel: 'count' },
     );
     addPlot(
@@ -137,7 +153,7 @@ export function createPlots(container, model, onPick) {
         { label: 'sum |env. forces|', stroke: COLORS.envForce },
         { label: 'sum |finger forces|', stroke: COLORS.fingers[1] },
       ],
-      [s.step, s.envForce, s.robotForce],
+      [xs, s.envForce, s.robotForce],
       { yLabel: 'force' },
     );
   }
@@ -170,7 +186,7 @@ export function createPlots(container, model, onPick) {
 
   function placeMarker(p) {
     if (!p.u || !p.marker) return;
-    const x = p.u.valToPos(frame, 'x');
+    const x = p.u.valToPos(n > 0 ? xs[Math.min(frame, n - 1)] : frame, 'x');
     p.marker.style.transform = `translateX(${Math.round(x)}px)`;
     p.marker.style.display = Number.isFinite(x) ? '' : 'none';
   }
