@@ -95,7 +95,7 @@ set(inconsistent_robot ${DEXPLAN_BAD_PLUGIN_DIR}/inconsistent_robot/libbad_incon
 add_test(NAME conformance.accepts_planar_arm
          COMMAND dexplan_plugin_check ${inconsistent_robot} --kind robot --gtest_filter=*/planar_arm.*)
 set_tests_properties(conformance.accepts_planar_arm PROPERTIES
-  PASS_REGULAR_EXPRESSION "8 tests from Robot/planar_arm \\(" FAIL_REGULAR_EXPRESSION "FAILED|SKIPPED")
+  PASS_REGULAR_EXPRESSION "9 tests from Robot/planar_arm \\(" FAIL_REGULAR_EXPRESSION "FAILED|SKIPPED")
 add_test(NAME conformance.rejects_inconsistent_robot COMMAND dexplan_plugin_check ${inconsistent_robot} --kind robot)
 set_tests_properties(conformance.rejects_inconsistent_robot PROPERTIES WILL_FAIL TRUE)
 foreach(id arm_wrong_fk arm_wrong_reach arm_stateful_sampler arm_shifting_visuals)

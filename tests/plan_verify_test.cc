@@ -164,6 +164,43 @@ TEST_F(PlanAndVerify, FindsARecordedContactThatIsNotThere) {
   EXPECT_TRUE(Mentions(setup_->Verify(bad), "away from the environment")) << setup_->Verify(bad).Summary();
 }
 
+TEST_F(PlanAndVerify, FindsRecordedForcesThatSlipOrDoNotBalance) {
+  const std::size_t i = FirstPushingStep();
+  ASSERT_LT(i, plan_->steps.size());
+  ASSERT_FALSE(plan_->steps[i].robot_forces.empty()) << "the search records the forces of every step";
+  {
+    // A finger force turned far from its normal: outside the friction cone.
+    Plan bad = *plan_;
+    Vector3& f = bad.steps[i].robot_forces.front();
+    f = Vector3(f.norm() + 1.0, 0, 0).cross(Vector3::UnitZ()) * 3.0 + 0.01 * f;
+    EXPECT_TRUE(Mentions(setup_->Verify(bad), "outside its friction cone")) << setup_->Verify(bad).Summary();
+  }
+  {
+    Plan bad = *plan_;
+    bad.steps[i].robot_forces.push_back(Vector3::UnitZ());
+    EXPECT_TRUE(Mentions(setup_->Verify(bad), "robot forces for")) << setup_->Verify(bad).Summary();
+  }
+}
+
+TEST(VerifyForces, AQuasiStaticPlansForcesMustBalance) {
+  TaskSpec task = LoadTaskFile(std::string(DEXPLAN_CONFIGS_DIR) + "/flip_against_wall_quasistatic.yaml");
+  task.search.seed = 1;
+  const TaskPlugins plugins = CreateTaskPlugins(task);
+  const PlanningSetup setup = PlanningSetup::Build(task, plugins);
+  const Plan plan = setup.MakePlan(task);
+  ASSERT_TRUE(plan.found);
+  ASSERT_TRUE(setup.Verify(plan).ok) << setup.Verify(plan).Summary();
+  // Every force of a step doubled: still inside the cones, but holding the object up twice as hard.
+  Plan bad = plan;
+  const std::size_t i = bad.steps.size() / 2;
+  for (Vector3& f : bad.steps[i].robot_forces) f *= 2.0;
+  for (Vector3& f : bad.steps[i].environment_forces) f *= 2.0;
+  const VerifyReport report = setup.Verify(bad);
+  bool mentioned = false;
+  for (const auto& issue : report.issues) mentioned = mentioned || issue.problem.find("do not balance") != std::string::npos;
+  EXPECT_TRUE(mentioned) << report.Summary();
+}
+
 // rrt.feasibility chain_contacts: the RRT records the contacts each step of an edge was checked with, prefers
 // keeping them or a valid relocation from them, and the object trajectory handed to Level 2 gets a timestep
 // wherever they change, each step carrying its own contacts.

@@ -197,15 +197,15 @@ TEST(PluginHost, ANullFactoryIsRefusedBeforeAnythingIsCreated) {
                            "with DEXPLAN_EXPORT_PLUGIN, which fills in the factory.");
 }
 
-// Robot interface 6 added InverseKinematics with the world (a virtual function): a robot built as version 5 is
-// refused before anything of it runs, naming both versions.
+// Robot interface 7 added JointVelocityLimits (a virtual function): a robot built as version 6 is refused before
+// anything of it runs, naming both versions.
 TEST(PluginHost, ARobotOfTheOlderInterfaceVersionIsRefused) {
   PluginHost host = HostOn(kBad + "/old_robot_interface");
   const Caught c = Catch([&] { host.Create<Robot>("old_robot", Config()); });
   EXPECT_EQ(c.kind, ErrorKind::kAbiMismatch);
   EXPECT_NE(c.message.find("cannot use plugin 'old_robot' from " +
                            Canonical(kBad + "/old_robot_interface/libbad_old_robot_interface.so") +
-                           ": it implements dexplan::Robot version 5, this dexplan provides version 6.\n  Fix: rebuild "
+                           ": it implements dexplan::Robot version 6, this dexplan provides version 7.\n  Fix: rebuild "
                            "the plugin against this dexplan SDK"),
             std::string::npos)
       << c.message;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "dexplan/sdk/contact.h"
 #include "dexplan/sdk/math.h"
 #include "dexplan/modes/contact_modes.h"
 
@@ -29,6 +30,54 @@ std::string VerifyReport::Summary(std::size_t max_issues) const {
   if (issues.size() > max_issues) s += "\n  ...";
   return s;
 }
+
+namespace {
+
+/// What is wrong with the forces a step records (empty: nothing, or no forces recorded): one per point contact,
+/// each inside its Coulomb cone (within `cone_tolerance` radians) and none on a separating environment contact, and,
+/// for a quasi-static model, balancing the external wrench (within `balance_tolerance` of it).
+std::string ForceProblem(const PlanStep& step, const MechanicsQuery& query, const ObjectProperties& object,
+                         const Mechanics& mechanics) {
+  if (step.robot_forces.empty() && step.environment_forces.empty()) return "";
+  if (step.robot_forces.size() != query.robot_contacts.size()) {
+    return "it records " + std::to_string(step.robot_forces.size()) + " robot forces for " +
+           std::to_string(query.robot_contacts.size()) + " point contacts";
+  }
+  if (!step.environment_forces.empty() && step.environment_forces.size() != query.environment_contacts.size()) {
+    return "it records " + std::to_string(step.environment_forces.size()) + " environment forces for " +
+           std::to_string(query.environment_contacts.size()) + " contacts";
+  }
+  const Wrench external = object.external_wrench_world;
+  const double scale = std::max(external.head<3>().norm(), 1e-12);
+  constexpr double kCone = 1e-6;
+  for (std::size_t k = 0; k < step.robot_forces.size(); ++k) {
+    const Vector3& f = step.robot_forces[k];
+    if (!f.allFinite()) return "robot force " + std::to_string(k) + " is not finite";
+    if (f.norm() > 1e-9 * scale && FrictionConeMargin(f, query.robot_contacts[k].normal, object.robot_friction) < -kCone) {
+      return "robot force " + std::to_string(k) + " is outside its friction cone (it would slip)";
+    }
+  }
+  for (std::size_t k = 0; k < step.environment_forces.size(); ++k) {
+    const Vector3& f = step.environment_forces[k];
+    if (!f.allFinite()) return "environment force " + std::to_string(k) + " is not finite";
+    if (f.norm() <= 1e-9 * scale) continue;
+    if (!query.environment_mode.IsContacting(k)) {
+      return "environment contact " + std::to_string(k) + " separates but records a force";
+    }
+    if (FrictionConeMargin(f, query.environment_contacts[k].normal, object.environment_friction) < -kCone) {
+      return "environment force " + std::to_string(k) + " is outside its friction cone";
+    }
+  }
+  if (mechanics.GetCapabilities().balance == Mechanics::Balance::kQuasiStatic) {
+    const Wrench residual = mechanics.BalanceResidual(query, object, step.environment_forces, step.robot_forces);
+    if (residual.norm() > 1e-5 * std::max(external.norm(), 1e-12)) {
+      return "its forces do not balance the external wrench (residual " + NumberText(residual.norm()) + ")";
+    }
+  }
+  return "";
+}
+
+}  // namespace
 
 VerifyReport VerifyPlan(const Plan& plan, const WorldView& world, const ObjectProperties& object, const Robot& robot,
                         const Mechanics& mechanics, const VerifyOptions& options) {
@@ -118,6 +167,13 @@ VerifyReport VerifyPlan(const Plan& plan, const WorldView& world, const ObjectPr
       if (present.NumActive() > 0) query.robot_contacts = robot.PointContacts(present, step.object_pose);
       query.environment_mode = ContactMode::AllSticking(environment.size());
       if (!mechanics.CheckRelocation(query, object).feasible) fail(si, "the remaining contacts cannot hold the object during the relocation");
+      {
+        // The forces it records are those of its own contacts at rest.
+        MechanicsQuery own = query;
+        own.robot_contacts.clear();
+        if (step.robot_contacts.NumActive() > 0) own.robot_contacts = robot.PointContacts(step.robot_contacts, step.object_pose);
+        if (const std::string p = ForceProblem(step, own, object, mechanics); !p.empty()) fail(si, "the recorded forces: " + p);
+      }
       if (robot.GetCapabilities().relocation_planner) {
         // The fingers must be able to get there: the robot's planner finds a collision-free, reachable path now,
         // and the plan carries it.
@@ -150,6 +206,7 @@ VerifyReport VerifyPlan(const Plan& plan, const WorldView& world, const ObjectPr
       // The last step: the object held at rest at the goal.
       query.environment_mode = ContactMode::AllSticking(environment.size());
       if (!mechanics.CheckStep(query, object).feasible) fail(si, "the contacts cannot hold the object at rest");
+      if (const std::string p = ForceProblem(step, query, object, mechanics); !p.empty()) fail(si, "the recorded forces: " + p);
       continue;
     }
     const double jump = PoseDistance(step.object_pose, next->object_pose, plan.translation_weight, plan.rotation_weight);
@@ -157,6 +214,7 @@ VerifyReport VerifyPlan(const Plan& plan, const WorldView& world, const ObjectPr
     query.object_twist = BodyTwistTowards(step.object_pose, next->object_pose);
     query.environment_mode = ModeOfVelocity(environment, query.object_twist);
     if (!mechanics.CheckStep(query, object).feasible) fail(si, "the mechanics do not allow this step with these contacts");
+    if (const std::string p = ForceProblem(step, query, object, mechanics); !p.empty()) fail(si, "the recorded forces: " + p);
   }
   // The execution trajectory is the robot's export of these steps.
   if (robot.GetCapabilities().joint_export) {

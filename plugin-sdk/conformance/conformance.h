@@ -33,7 +33,8 @@ void RegisterMechanicsTier(const std::shared_ptr<const PluginLibrary>& library, 
 /// contact; the candidates it does not reach, and points 1e7 away, are rejected by both; the same inputs give the
 /// same results (also the contact sampler with generators of the same seed and the relocation planner, and after
 /// them); bad sizes, fingers and normals are contract errors; the joint export gives one finite row per step; point
-/// contacts are finite, unit and at least one per active finger.
+/// contacts are finite, unit and at least one per active finger; one joint name and one positive velocity limit per
+/// joint.
 void RegisterRobotTier(const std::shared_ptr<const PluginLibrary>& library, const PluginInfo& plugin);
 
 /// Task plugins only (does nothing for other kinds), configured like the others: on fixed sample paths (a single

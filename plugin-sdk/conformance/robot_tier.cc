@@ -621,6 +621,17 @@ void RegisterRobotTier(const std::shared_ptr<const PluginLibrary>& library, cons
       {"DrawsItsVisualGeometry", &DrawsItsVisualGeometry},
   };
 
+  // One joint velocity limit per joint, each positive (+infinity: not known), and its names match.
+  Register(suite, "NamesItsJointsAndTheirVelocityLimits", [library, id] {
+    const auto robot = Configured<Robot>(library, id);
+    if (!robot) return;
+    ExpectNoError(
+        [&] {
+          EXPECT_EQ(robot->JointNames().size(), static_cast<std::size_t>(robot->NumJoints()));
+          EXPECT_EQ(robot->JointVelocityLimits().size(), robot->NumJoints());
+        },
+        "JointNames and JointVelocityLimits");
+  });
   Register(suite, "ReachesSomeCandidateContacts", [library, id, data] {
     if (const Reach* reach = GetReach(*data, library, id)) ReachesSomeCandidates(*data, *reach);
   });

@@ -1,5 +1,7 @@
 #include "dexplan/sdk/robot.h"
 
+#include <limits>
+
 #include <algorithm>
 #include <cmath>
 
@@ -190,6 +192,25 @@ std::vector<std::string> Robot::JointNames() const {
                                         std::to_string(NumJoints()) + " joints");
   }
   return names;
+}
+
+VectorX Robot::JointVelocityLimits() const {
+  RequireConfigured("JointVelocityLimits");
+  VectorX limits = Guarded("DoJointVelocityLimits", [&] { return DoJointVelocityLimits(); });
+  if (limits.size() != NumJoints()) {
+    ContractViolation("JointVelocityLimits", "DoJointVelocityLimits returned " + std::to_string(limits.size()) +
+                                                 " limits for " + std::to_string(NumJoints()) + " joints");
+  }
+  for (Eigen::Index j = 0; j < limits.size(); ++j) {
+    if (!(limits[j] > 0.0)) {
+      ContractViolation("JointVelocityLimits", "joint " + std::to_string(j) + "'s velocity limit is not positive");
+    }
+  }
+  return limits;
+}
+
+VectorX Robot::DoJointVelocityLimits() const {
+  return VectorX::Constant(NumJoints(), std::numeric_limits<double>::infinity());
 }
 
 Robot::Capabilities Robot::GetCapabilities() const {

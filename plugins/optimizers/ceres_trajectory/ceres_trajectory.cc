@@ -43,7 +43,9 @@ class CeresTrajectory : public dexplan::Optimizer {
     schema.AddDouble("max_angular_acceleration", 2.5, "largest object angular acceleration; 0: no limit")
         .Unit("rad/s^2")
         .Range(0, 1e9);
-    schema.AddDouble("joint_speed", 2.0, "largest joint speed, robots with joints").Unit("rad/s").Range(1e-9, 1e9);
+    schema.AddDouble("joint_speed", 2.0, "largest joint speed, robots with joints, where the robot gives none of its own")
+        .Unit("rad/s")
+        .Range(1e-9, 1e9);
     schema.AddDouble("joint_acceleration", 10.0, "largest joint acceleration; 0: no limit").Unit("rad/s^2").Range(0, 1e9);
     schema.AddDouble("time_smoothing", 100.0,
                      "weight of the squared accelerations (over their limits) against the total time; 0: time-optimal")
@@ -163,11 +165,13 @@ class CeresTrajectory : public dexplan::Optimizer {
     for (std::size_t i = 0; i < n; ++i) {
       if (steps[i].relocation) relocation[i] = RelocationTime(steps, i);
     }
-    const ct::TimingResult timed = ct::TimeSteps(dexplan::IntervalMotions(poses, joints), relocation, limits_, deadline);
+    ct::TimingLimits limits = limits_;
+    if (robot.NumJoints() > 0) limits.joint_speeds = robot.JointVelocityLimits();  // the URDF's, say, where it has them
+    const ct::TimingResult timed = ct::TimeSteps(dexplan::IntervalMotions(poses, joints), relocation, limits, deadline);
     result.times = timed.timing.times;
     result.relocation_times = timed.timing.relocation;
     const ct::TimingResult reference =
-        ct::FixedSpeedAtLimits(dexplan::IntervalMotions(original, original_joints), relocation, limits_);
+        ct::FixedSpeedAtLimits(dexplan::IntervalMotions(original, original_joints), relocation, limits);
     result.reference_timing = reference.timing;
     result.success = true;
     auto degrees = [](double radians) {

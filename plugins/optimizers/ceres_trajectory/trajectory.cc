@@ -420,7 +420,11 @@ namespace {
 /// limit, the largest.
 double SpeedRatio(const IntervalMotion& m, double duration, const TimingLimits& limits) {
   double need = std::max(m.translation.norm() / limits.speed, m.rotation.norm() / limits.angular_speed);
-  if (m.joints.size() > 0) need = std::max(need, m.joints.cwiseAbs().maxCoeff() / limits.joint_speed);
+  for (Eigen::Index j = 0; j < m.joints.size(); ++j) {
+    const double limit = j < limits.joint_speeds.size() && std::isfinite(limits.joint_speeds[j]) ? limits.joint_speeds[j]
+                                                                                                  : limits.joint_speed;
+    need = std::max(need, std::abs(m.joints[j]) / limit);
+  }
   return duration > 0.0 ? need / duration : (need > 0.0 ? std::numeric_limits<double>::infinity() : 0.0);
 }
 

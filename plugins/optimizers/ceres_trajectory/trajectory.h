@@ -91,6 +91,8 @@ struct TimingLimits {
   double acceleration = 0.5;          ///< length units / s^2; 0: none
   double angular_acceleration = 2.5;  ///< rad / s^2; 0: none
   double joint_speed = 2.0;           ///< rad / s (or m / s for prismatic joints)
+  /// Per joint, where the robot gives its own (Robot::JointVelocityLimits, finite); empty: joint_speed for all.
+  VectorX joint_speeds;
   double joint_acceleration = 10.0;   ///< rad / s^2; 0: none
   /// The weight of the accelerations (each over its limit, squared, integrated over time) against the total time:
   /// 0 is time-optimal, with accelerations at their limits wherever the speed changes.

@@ -511,6 +511,7 @@ Model ParseModel(const std::string& xml, const std::string& file, const SourceLo
         if (!uj->limits) reader.Fail(element, "is revolute or prismatic but has no <limit lower=... upper=...>", line);
         j.lower = uj->limits->lower;
         j.upper = uj->limits->upper;
+        if (std::isfinite(uj->limits->velocity) && uj->limits->velocity > 0.0) j.velocity = uj->limits->velocity;
         if (!Within(j.lower) || !Within(j.upper) || j.lower > j.upper) {
           reader.Fail(element, "has limits [" + std::to_string(j.lower) + ", " + std::to_string(j.upper) +
                                    "]: give finite limits with lower <= upper, each within " + kLargestText,
@@ -519,6 +520,7 @@ Model ParseModel(const std::string& xml, const std::string& file, const SourceLo
       } else if (j.type == Joint::Type::kContinuous) {
         j.lower = -std::numeric_limits<double>::infinity();
         j.upper = std::numeric_limits<double>::infinity();
+        if (uj->limits && std::isfinite(uj->limits->velocity) && uj->limits->velocity > 0.0) j.velocity = uj->limits->velocity;
       }
       const int joint_index = static_cast<int>(model.joints.size());
       if (uj->mimic) {

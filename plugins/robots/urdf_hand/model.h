@@ -46,6 +46,7 @@ struct Joint {
   Transform origin = Transform::Identity();  ///< child frame at zero, in the parent link's frame
   Vector3 axis = Vector3::UnitX();           ///< unit, in the joint (child) frame
   double lower = 0.0, upper = 0.0;           ///< continuous: -inf, inf; fixed: 0, 0
+  double velocity = 0.0;                     ///< the <limit velocity=...> (rad/s or m/s); 0 where it gives none
   int mimic = -1;                            ///< the joint it follows, or -1
   double multiplier = 1.0, offset = 0.0;     ///< value = multiplier * master + offset
 

@@ -27,6 +27,7 @@
 #include <cstdint>
 #include <cstring>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -159,6 +160,19 @@ class UrdfHand final : public dexplan::Robot {
   int DoNumFingers() const override { return kinematics_.NumFingers(); }
   int DoNumJoints() const override { return kinematics_.NumJoints(); }
   std::vector<std::string> DoJointNames() const override { return kinematics_.JointNames(); }
+
+  // The URDF's <limit velocity=...> of each joint (in the URDF's units, as the joints are), unknown where it gives none.
+  dexplan::VectorX DoJointVelocityLimits() const override {
+    dexplan::VectorX limits(kinematics_.NumJoints());
+    for (int f = 0; f < kinematics_.NumFingers(); ++f) {
+      const urdf_hand::Finger& finger = kinematics_.finger(f);
+      for (int k = 0; k < finger.size(); ++k) {
+        const double v = kinematics_.model().joints[static_cast<std::size_t>(finger.joints[static_cast<std::size_t>(k)])].velocity;
+        limits[finger.offset + k] = v > 0.0 ? v : std::numeric_limits<double>::infinity();
+      }
+    }
+    return limits;
+  }
 
   Capabilities DoGetCapabilities() const override {
     Capabilities c;

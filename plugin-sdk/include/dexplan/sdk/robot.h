@@ -166,9 +166,10 @@ class DEXPLAN_SDK_API Robot : public Plugin {
   static constexpr const char* kInterfaceName = "dexplan::Robot";
   /// 2: ExecutionStep::free_fingertips; 3: RelocationPath::order and RelocationPath::status; 4: the optional
   /// visual geometry (Capabilities::visual_geometry, VisualGeometry, VisualElement); 5: FingertipStandoff; 6:
-  /// InverseKinematics with the world. The host loads only plugins of its own interface version: a robot built
-  /// against version 5 is refused, naming both versions, until it is rebuilt (the vtable changed).
-  static constexpr std::uint32_t kInterfaceVersion = 6;
+  /// InverseKinematics with the world; 7: JointVelocityLimits. The host loads only plugins of its own interface
+  /// version: a robot built against version 6 is refused, naming both versions, until it is rebuilt (the vtable
+  /// changed).
+  static constexpr std::uint32_t kInterfaceVersion = 7;
 
   /// Which optional parts a robot provides.
   struct Capabilities {
@@ -185,6 +186,10 @@ class DEXPLAN_SDK_API Robot : public Plugin {
   /// Number of joints (the size of InverseKinematics' result and ForwardKinematics' input).
   int NumJoints() const;
   std::vector<std::string> JointNames() const;
+  /// The largest speed of each joint (rad/s for a revolute joint, length units per second for a prismatic one), in
+  /// JointNames' order, +infinity where the robot does not say (a Level-3 optimiser then uses its own limit).
+  /// @throws ContractError when the robot returns another number of limits, or one that is not positive.
+  VectorX JointVelocityLimits() const;
   Capabilities GetCapabilities() const;
   /// The contact force model of one finger.
   ContactModel FingerContactModel(int finger) const;
@@ -251,6 +256,8 @@ class DEXPLAN_SDK_API Robot : public Plugin {
   virtual int DoNumJoints() const = 0;
   /// Default: "joint_0", "joint_1", ...
   virtual std::vector<std::string> DoJointNames() const;
+  /// Default: +infinity for every joint (not known).
+  virtual VectorX DoJointVelocityLimits() const;
   /// Default: nothing optional.
   virtual Capabilities DoGetCapabilities() const;
   virtual ContactModel DoFingerContactModel(int finger) const = 0;

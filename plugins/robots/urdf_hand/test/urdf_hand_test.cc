@@ -89,6 +89,15 @@ TEST(UrdfHand, ConfiguresFromUrdfAndYaml) {
   EXPECT_TRUE(tips[0].isApprox(Vector3(0.02, 0, 0.025), 1e-12)) << tips[0].transpose();
 }
 
+TEST(UrdfHand, JointVelocityLimitsAreTheUrdfs) {
+  const auto robot = Make("urdf_hand", HandConfig());
+  const VectorX limits = robot->JointVelocityLimits();
+  ASSERT_EQ(limits.size(), 7);
+  EXPECT_EQ(robot->JointNames()[2], "index_middle");
+  EXPECT_DOUBLE_EQ(limits[2], 2.5);  // <limit ... velocity="2.5"/>
+  for (Eigen::Index j : {0, 1, 3, 4, 5, 6}) EXPECT_DOUBLE_EQ(limits[j], 1.0) << robot->JointNames()[static_cast<std::size_t>(j)];
+}
+
 TEST(UrdfHand, ScaleAndBasePoseMapTheUrdfIntoTheWorld) {
   Config c = HandConfig();
   c.Set("scale", Config::Double(100.0, At(7)));
