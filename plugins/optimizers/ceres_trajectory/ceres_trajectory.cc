@@ -97,7 +97,7 @@ class CeresTrajectory : public dexplan::Optimizer {
     std::string smoothing = "poses kept";
     if (smooth_ && n >= 3 && !deadline.Expired()) {
       const ct::SmoothingResult smoothed =
-          ct::SmoothPoses(steps, problem.translation_weight, problem.rotation_weight, smoothing_, deadline);
+          ct::SmoothPoses(steps, problem.translation_weight, problem.rotation_weight, smoothing_, deadline, problem.world);
       if (smoothed.solved) {
         const BackOff backed = BackOffWhereInvalid(steps, original, smoothed.poses, problem, tolerances, deadline);
         if (!backed.ok) {

@@ -112,6 +112,25 @@ struct OnPlane {
   }
 };
 
+/// A point of the object that penetrates the environment at the current pose (signed distance d0 < 0 at world
+/// point x0, the environment's outward normal m there) comes out of it: a hinge on its linearised signed
+/// distance d0 + m . (x - x0), zero once it is out.
+struct OutOfEnvironment {
+  Vector3 m;
+  Vector3 x0;
+  Vector3 c;
+  double d0;
+  double scale;
+  template <typename T>
+  bool operator()(const T* p, const T* q, T* r) const {
+    const Eigen::Map<const Eigen::Quaternion<T>> rot(q);
+    const Eigen::Matrix<T, 3, 1> x = rot * c.cast<T>() + Eigen::Map<const Eigen::Matrix<T, 3, 1>>(p);
+    const T d = T(d0) + m.cast<T>().dot(x - x0.cast<T>());
+    r[0] = d < T(0) ? T(-scale) * d : T(0);
+    return true;
+  }
+};
+
 bool SamePose(const Pose& a, const Pose& b) { return PoseDistance(a, b, 1.0, 1.0) < 1e-12; }
 
 ceres::LinearSolverType SparseOrDense() {
@@ -160,7 +179,7 @@ Pose BlendPose(const Pose& from, const Pose& to, double alpha) {
 }
 
 SmoothingResult SmoothPoses(const std::vector<PlanStep>& steps, double translation_weight, double rotation_weight,
-                            const SmoothingOptions& options, const Deadline& deadline) {
+                            const SmoothingOptions& options, const Deadline& deadline, const WorldView* world) {
   SmoothingResult out;
   const std::size_t n = steps.size();
   for (const PlanStep& s : steps) out.poses.push_back(s.object_pose);
@@ -257,14 +276,40 @@ SmoothingResult SmoothPoses(const std::vector<PlanStep>& steps, double translati
     problem.SetParameterBlockConstant(q[i].data());
   }
 
-  const ceres::Solver::Summary summary = SolveWithin(problem, options.max_iterations, deadline);
-  out.solved = summary.IsSolutionUsable();
-  out.message = summary.BriefReport();
-  if (!out.solved) return out;
+  auto read = [&](std::size_t i) {
+    const Eigen::Quaterniond qi(q[i][3], q[i][0], q[i][1], q[i][2]);
+    return Pose(Vector3(p[i][0], p[i][1], p[i][2]), qi.normalized());
+  };
+  // Solve; then, where the world is given, the points the smoothed poses push into the environment (the project's
+  // own contact generation finds them) come out of it, and solve again, a few rounds at most.
+  int added = 0;
+  for (int round = 0; round <= options.penetration_rounds; ++round) {
+    const ceres::Solver::Summary summary = SolveWithin(problem, options.max_iterations, deadline);
+    out.solved = summary.IsSolutionUsable();
+    out.message = summary.BriefReport();
+    if (!out.solved) return out;
+    if (world == nullptr || round == options.penetration_rounds || deadline.Expired()) break;
+    int found = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (fixed[i]) continue;
+      const Pose pose = read(i);
+      if (!pose.IsValid()) break;
+      for (const ContactPoint& c : world->EnvironmentContacts(pose)) {
+        if (!(c.signed_distance < 0.0)) continue;
+        OutOfEnvironment out_of{pose.RotateVector(c.normal), pose.TransformPoint(c.position), c.position,
+                                c.signed_distance, cs};
+        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<OutOfEnvironment, 1, 3, 4>(new OutOfEnvironment(out_of)),
+                                 nullptr, p[i].data(), q[i].data());
+        ++found;
+      }
+    }
+    if (found == 0) break;
+    added += found;
+  }
+  if (added > 0) out.message += " (" + std::to_string(added) + " penetrating points kept out)";
   for (std::size_t i = 0; i < n; ++i) {
     if (fixed[i]) continue;
-    const Eigen::Quaterniond qi(q[i][3], q[i][0], q[i][1], q[i][2]);
-    out.poses[i] = Pose(Vector3(p[i][0], p[i][1], p[i][2]), qi.normalized());
+    out.poses[i] = read(i);
     if (!out.poses[i].IsValid()) {
       out.solved = false;
       out.message = "the smoothed pose of step " + std::to_string(i) + " is not finite";

@@ -7,7 +7,8 @@
 /// 1. SmoothPoses: the object poses, on R^3 x the unit quaternions (Ceres manifolds), least squares of their
 ///    second differences (smoothness), their distance to the search's poses (fidelity) and the contact-sequence
 ///    constraints as stiff residuals: each recorded environment contact stays on the environment's tangent plane,
-///    keeps a zero normal velocity while contacting and a zero tangential one while sticking. The first and last
+///    keeps a zero normal velocity while contacting and a zero tangential one while sticking; points the smoothed
+///    poses push into the environment are kept out of it (signed-distance hinges), solving again. The first and last
 ///    step and the steps of a relocation (the object at rest while fingers move) stay where they are.
 /// 2. MaximumMarginForces: at each step, the forces that hold the object (the task mechanics' balance, through
 ///    Mechanics::Capabilities) farthest from slipping: the largest common shrinking of every sticking contact's
@@ -29,6 +30,7 @@
 #include <dexplan/sdk/termination.h>
 #include <dexplan/sdk/timing.h>
 #include <dexplan/sdk/types.h>
+#include <dexplan/sdk/world.h>
 
 namespace dexplan::ceres_trajectory {
 
@@ -44,6 +46,9 @@ struct SmoothingOptions {
   /// The tangential speed (per step) below which a contact sticks: the verifier's.
   double sliding_tolerance = 1e-3;
   int max_iterations = 50;
+  /// With a world: how many times points the smoothed poses push into the environment are added as constraints
+  /// and the poses solved again.
+  int penetration_rounds = 2;
 };
 
 struct SmoothingResult {
@@ -52,9 +57,12 @@ struct SmoothingResult {
   std::string message;
 };
 
-/// Stage 1. `steps` are the search's, `translation_weight` and `rotation_weight` the plan's pose metric.
+/// Stage 1. `steps` are the search's, `translation_weight` and `rotation_weight` the plan's pose metric; with a
+/// `world`, points of the object that the smoothed poses push into the environment (its EnvironmentContacts with a
+/// negative signed distance) are kept out by hinges on their signed distance, and the poses solved again.
 SmoothingResult SmoothPoses(const std::vector<PlanStep>& steps, double translation_weight, double rotation_weight,
-                            const SmoothingOptions& options, const Deadline& deadline);
+                            const SmoothingOptions& options, const Deadline& deadline,
+                            const WorldView* world = nullptr);
 
 /// The poses a fraction `alpha` of the way from `from` to `to` (linear in position, slerp in orientation).
 Pose BlendPose(const Pose& from, const Pose& to, double alpha);

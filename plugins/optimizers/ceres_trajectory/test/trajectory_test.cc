@@ -83,6 +83,62 @@ TEST(SmoothPoses, AJaggedStraightPushBecomesStraightAndEven) {
   EXPECT_NEAR(t[m / 2] - t[m / 2 - 1], 0.01 / 0.1, 1e-3);
 }
 
+/// A pillar |x - 0.5| < 0.6, |y| < 1, z < 1 and nothing else; the object's points are a grid on the bottom face
+/// of the box of half-size 0.05 * 10 = 0.5.
+class PillarWorld : public WorldView {
+ public:
+  bool ShapeCollidesWithEnvironment(const Shape&, const Pose&) const override { return false; }
+  bool ShapeCollidesWithObject(const Shape&, const Pose&, const Pose&) const override { return false; }
+  double DistanceToEnvironment(const Shape&, const Pose&) const override { return 1e6; }
+  std::vector<ContactPoint> EnvironmentContacts(const Pose& pose) const override {
+    std::vector<ContactPoint> out;
+    for (int a = -2; a <= 2; ++a) {
+      for (int b = -2; b <= 2; ++b) {
+        const Vector3 c(0.25 * a, 0.25 * b, -0.5);
+        const Vector3 x = pose.TransformPoint(c);
+        if (std::abs(x.x() - 0.5) < 0.6 && std::abs(x.y()) < 1.0 && x.z() < 1.02) {
+          out.emplace_back(c, pose.orientation.conjugate() * Vector3::UnitZ(), x.z() - 1.0);
+        }
+      }
+    }
+    return out;
+  }
+  const std::vector<ContactPoint>& ObjectSurfacePoints() const override { return surface_; }
+  Vector3 ObjectCenter() const override { return Vector3::Zero(); }
+
+ private:
+  std::vector<ContactPoint> surface_;
+};
+
+TEST(SmoothPoses, WithTheWorldSmoothingKeepsTheObjectOutOfTheEnvironment) {
+  // Over the pillar: up beside it, across its top 1 cm clear, down beside it. Smoothing rounds the corners of that
+  // path, into the pillar, unless the world keeps the object out.
+  std::vector<PlanStep> plan;
+  for (int i = 0; i <= 40; ++i) {
+    const double x = -1.5 + 0.1 * i;
+    const double bottom = 1.01 - std::max(0.0, std::abs(x - 0.5) - 1.1);
+    PlanStep s;
+    s.object_pose = Pose(Vector3(x, 0, bottom + 0.5), Eigen::Quaterniond::Identity());
+    s.robot_contacts = RobotContacts(1);
+    plan.push_back(s);
+  }
+  const PillarWorld world;
+  auto deepest = [&](const std::vector<Pose>& poses) {
+    double d = 0.0;
+    for (const Pose& p : poses) {
+      for (const ContactPoint& c : world.EnvironmentContacts(p)) d = std::min(d, c.signed_distance);
+    }
+    return d;
+  };
+  ASSERT_GE(deepest([&] { std::vector<Pose> p; for (const auto& s : plan) p.push_back(s.object_pose); return p; }()), 0.0);
+  const SmoothingResult blind = SmoothPoses(plan, 1.0, 1.0, SmoothingOptions{}, Deadline::After(10));
+  ASSERT_TRUE(blind.solved);
+  EXPECT_LT(deepest(blind.poses), -0.05) << "the test's arch does not straighten into the pillar";
+  const SmoothingResult seeing = SmoothPoses(plan, 1.0, 1.0, SmoothingOptions{}, Deadline::After(10), &world);
+  ASSERT_TRUE(seeing.solved) << seeing.message;
+  EXPECT_GT(deepest(seeing.poses), -1e-3) << seeing.message;
+}
+
 TEST(SmoothPoses, KeepsTheEndsAndTheRelocationsWhereTheyAre) {
   std::vector<PlanStep> plan = JaggedPush(10, 0.004);
   // A relocation at step 5: the object rests there for two steps.
