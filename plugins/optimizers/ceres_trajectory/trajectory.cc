@@ -96,36 +96,41 @@ struct ContactMotion {
   }
 };
 
-/// An environment contact stays on the environment's tangent plane at the search's pose: world normal m, world
-/// point x0 there, the contact's object-frame point c.
-struct OnPlane {
+/// The linearised signed distance of an object point from the environment's tangent plane: d0 + m . (x - x0),
+/// x the world position of the object-frame point c at pose (p, q), x0 where it was, m the plane's outward normal
+/// there (the contact normal, into the object, in the world frame).
+struct PlaneDistance {
   Vector3 m;
   Vector3 x0;
   Vector3 c;
+  double d0 = 0.0;
+  template <typename T>
+  T operator()(const T* p, const T* q) const {
+    const Eigen::Map<const Eigen::Quaternion<T>> rot(q);
+    const Eigen::Matrix<T, 3, 1> x = rot * c.cast<T>() + Eigen::Map<const Eigen::Matrix<T, 3, 1>>(p);
+    return T(d0) + m.cast<T>().dot(x - x0.cast<T>());
+  }
+};
+
+/// An environment contact stays on the environment's tangent plane at the search's pose (its gap unchanged).
+struct OnPlane {
+  PlaneDistance distance;
   double scale;
   template <typename T>
   bool operator()(const T* p, const T* q, T* r) const {
-    const Eigen::Map<const Eigen::Quaternion<T>> rot(q);
-    const Eigen::Matrix<T, 3, 1> x = rot * c.cast<T>() + Eigen::Map<const Eigen::Matrix<T, 3, 1>>(p);
-    r[0] = T(scale) * m.cast<T>().dot(x - x0.cast<T>());
+    r[0] = T(scale) * distance(p, q);
     return true;
   }
 };
 
-/// A point of the object that penetrates the environment at the current pose (signed distance d0 < 0 at world
-/// point x0, the environment's outward normal m there) comes out of it: a hinge on its linearised signed
-/// distance d0 + m . (x - x0), zero once it is out.
+/// A point of the object that penetrates the environment at the current pose (d0 < 0) comes out of it: a hinge on
+/// its linearised signed distance, zero once it is out.
 struct OutOfEnvironment {
-  Vector3 m;
-  Vector3 x0;
-  Vector3 c;
-  double d0;
+  PlaneDistance distance;
   double scale;
   template <typename T>
   bool operator()(const T* p, const T* q, T* r) const {
-    const Eigen::Map<const Eigen::Quaternion<T>> rot(q);
-    const Eigen::Matrix<T, 3, 1> x = rot * c.cast<T>() + Eigen::Map<const Eigen::Matrix<T, 3, 1>>(p);
-    const T d = T(d0) + m.cast<T>().dot(x - x0.cast<T>());
+    const T d = distance(p, q);
     r[0] = d < T(0) ? T(-scale) * d : T(0);
     return true;
   }
@@ -265,7 +270,7 @@ SmoothingResult SmoothPoses(const std::vector<PlanStep>& steps, double translati
     const Twist twist = i + 1 < n ? BodyTwistTowards(a, steps[i + 1].object_pose) : Twist::Zero();
     for (const ContactPoint& c : steps[i].environment_contacts) {
       if (ContactJacobian(c).row(2).dot(twist) > options.sliding_tolerance) continue;
-      OnPlane plane{a.RotateVector(c.normal), a.TransformPoint(c.position), c.position, cs};
+      OnPlane plane{{a.RotateVector(c.normal), a.TransformPoint(c.position), c.position, 0.0}, cs};
       problem.AddResidualBlock(new ceres::AutoDiffCostFunction<OnPlane, 1, 3, 4>(new OnPlane(plane)), nullptr,
                                p[i].data(), q[i].data());
     }
@@ -296,8 +301,9 @@ SmoothingResult SmoothPoses(const std::vector<PlanStep>& steps, double translati
       if (!pose.IsValid()) break;
       for (const ContactPoint& c : world->EnvironmentContacts(pose)) {
         if (!(c.signed_distance < 0.0)) continue;
-        OutOfEnvironment out_of{pose.RotateVector(c.normal), pose.TransformPoint(c.position), c.position,
-                                c.signed_distance, cs};
+        OutOfEnvironment out_of{{pose.RotateVector(c.normal), pose.TransformPoint(c.position), c.position,
+                                 c.signed_distance},
+                                cs};
         problem.AddResidualBlock(new ceres::AutoDiffCostFunction<OutOfEnvironment, 1, 3, 4>(new OutOfEnvironment(out_of)),
                                  nullptr, p[i].data(), q[i].data());
         ++found;
