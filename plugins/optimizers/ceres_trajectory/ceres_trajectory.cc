@@ -32,6 +32,9 @@ class CeresTrajectory : public dexplan::Optimizer {
     schema.AddDouble("fidelity_weight", 0.05, "weight of the distance to the search's poses").Unit("1").Range(0, 1e6);
     schema.AddDouble("contact_weight", 100.0, "weight of the contact-sequence constraints").Unit("1").Range(1e-3, 1e9);
     schema.AddInt("max_iterations", 50, "Ceres iterations per solve").Unit("1").Range(1, 10000);
+    schema.AddInt("penetration_rounds", 2, "times the smoothing keeps out points it pushed into the environment")
+        .Unit("1")
+        .Range(0, 10);
     schema.AddInt("cone_edges", 8, "edges of the polyhedral friction cones the forces are chosen in").Unit("1").Range(3, 64);
     schema.AddInt("margin_steps", 10, "bisection steps on the friction-cone margin").Unit("1").Range(0, 40);
     schema.AddDouble("normal_force_ratio", 2.0, "largest total normal force, as a multiple of the external force")
@@ -62,6 +65,7 @@ class CeresTrajectory : public dexplan::Optimizer {
     smoothing_.fidelity_weight = config.GetDouble("fidelity_weight");
     smoothing_.contact_weight = config.GetDouble("contact_weight");
     smoothing_.max_iterations = static_cast<int>(config.GetInt("max_iterations"));
+    smoothing_.penetration_rounds = static_cast<int>(config.GetInt("penetration_rounds"));
     forces_.cone_edges = static_cast<int>(config.GetInt("cone_edges"));
     forces_.bisection_steps = static_cast<int>(config.GetInt("margin_steps"));
     forces_.normal_force_ratio = config.GetDouble("normal_force_ratio");

@@ -96,6 +96,23 @@ struct ContactMotion {
   }
 };
 
+/// A sliding contact keeps sliding forwards: the hinge on `row` . twist (its tangential velocity along its sliding
+/// direction over the step) falling below `least`.
+struct SlidesOn {
+  Eigen::Matrix<double, 1, 6> row;
+  double least;
+  double scale;
+  template <typename T>
+  bool operator()(const T* pa, const T* qa, const T* pb, const T* qb, T* r) const {
+    T twist[6];
+    BodyTwist(pa, qa, pb, qb, twist);
+    T along(0);
+    for (int j = 0; j < 6; ++j) along += T(row(0, j)) * twist[j];
+    r[0] = along < T(least) ? T(scale) * (T(least) - along) : T(0);
+    return true;
+  }
+};
+
 /// The linearised signed distance of an object point from the environment's tangent plane: d0 + m . (x - x0),
 /// x the world position of the object-frame point c at pose (p, q), x0 where it was, m the plane's outward normal
 /// there (the contact normal, into the object, in the world frame).
@@ -259,9 +276,18 @@ SmoothingResult SmoothPoses(const std::vector<PlanStep>& steps, double translati
       if (u.z() > options.sliding_tolerance) continue;  // separating: free to leave
       ContactMotion motion{Eigen::Matrix<double, 3, 6>::Zero()};
       motion.rows.row(2) = cs * j.row(2);
-      if (u.head<2>().norm() <= options.sliding_tolerance) motion.rows.topRows<2>() = cs * j.topRows<2>();
+      const double speed = u.head<2>().norm();
+      if (speed <= options.sliding_tolerance) motion.rows.topRows<2>() = cs * j.topRows<2>();
       problem.AddResidualBlock(new ceres::AutoDiffCostFunction<ContactMotion, 3, 3, 4, 3, 4>(new ContactMotion(motion)),
                                nullptr, p[i].data(), q[i].data(), p[i + 1].data(), q[i + 1].data());
+      if (speed > options.sliding_tolerance) {
+        // A sliding contact keeps sliding the way it slid: its tangential velocity along its sliding direction at
+        // least twice the tolerance, or what it was (its direction may turn, as a smoother push turns it).
+        SlidesOn slides{(u.x() / speed) * j.row(0) + (u.y() / speed) * j.row(1),
+                        std::min(2.0 * options.sliding_tolerance, speed), cs};
+        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<SlidesOn, 1, 3, 4, 3, 4>(new SlidesOn(slides)),
+                                 nullptr, p[i].data(), q[i].data(), p[i + 1].data(), q[i + 1].data());
+      }
     }
   }
   for (std::size_t i = 0; i < n; ++i) {

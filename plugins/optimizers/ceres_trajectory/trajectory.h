@@ -7,7 +7,8 @@
 /// 1. SmoothPoses: the object poses, on R^3 x the unit quaternions (Ceres manifolds), least squares of their
 ///    second differences (smoothness), their distance to the search's poses (fidelity) and the contact-sequence
 ///    constraints as stiff residuals: each recorded environment contact stays on the environment's tangent plane,
-///    keeps a zero normal velocity while contacting and a zero tangential one while sticking; points the smoothed
+///    keeps a zero normal velocity while contacting and a zero tangential one while sticking, and one that slides
+///    keeps sliding forwards along its sliding direction (which may turn); points the smoothed
 ///    poses push into the environment are kept out of it (signed-distance hinges), solving again. The first and last
 ///    step and the steps of a relocation (the object at rest while fingers move) stay where they are.
 /// 2. MaximumMarginForces: at each step, the forces that hold the object (the task mechanics' balance, through

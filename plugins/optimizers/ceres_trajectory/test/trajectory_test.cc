@@ -63,6 +63,15 @@ TEST(SmoothPoses, AJaggedStraightPushBecomesStraightAndEven) {
   EXPECT_LT(worst_z, 1e-6) << "the box leaves the table";
   EXPECT_LT(worst_angle, 1e-6) << "the box tips";
   EXPECT_LT(longest / shortest, 1.1) << "the steps are not even";
+  // The corners still slide, forwards, in every step.
+  for (std::size_t i = 0; i + 1 < smoothed.poses.size(); ++i) {
+    const Twist twist = BodyTwistTowards(smoothed.poses[i], smoothed.poses[i + 1]);
+    const ContactMode mode = ModeOfTwist(plan[i].environment_contacts, twist, 1e-3);
+    for (std::size_t k = 0; k < mode.size(); ++k) {
+      EXPECT_TRUE(mode.IsContacting(k) && !mode.sliding[k].IsSticking()) << "step " << i << ", corner " << k;
+    }
+    EXPECT_GT(twist[0], 0.0) << "step " << i;
+  }
 
   // Timed at the limits (time-optimal), the straight push cruises at the speed limit with a symmetric profile.
   TimingLimits limits;
