@@ -100,8 +100,10 @@ class CeresTrajectory : public dexplan::Optimizer {
     std::vector<Pose> poses = original;
     std::string smoothing = "poses kept";
     if (smooth_ && n >= 3 && !deadline.Expired()) {
+      ct::SmoothingOptions options = smoothing_;
+      options.penetration_depth = 0.5 * problem.penetration_limit;
       const ct::SmoothingResult smoothed =
-          ct::SmoothPoses(steps, problem.translation_weight, problem.rotation_weight, smoothing_, deadline, problem.world);
+          ct::SmoothPoses(steps, problem.translation_weight, problem.rotation_weight, options, deadline, problem.world);
       if (smoothed.solved) {
         const BackOff backed = BackOffWhereInvalid(steps, original, smoothed.poses, problem, tolerances, deadline);
         if (!backed.ok) {

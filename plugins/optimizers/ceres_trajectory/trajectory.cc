@@ -326,7 +326,7 @@ SmoothingResult SmoothPoses(const std::vector<PlanStep>& steps, double translati
       const Pose pose = read(i);
       if (!pose.IsValid()) break;
       for (const ContactPoint& c : world->EnvironmentContacts(pose)) {
-        if (!(c.signed_distance < 0.0)) continue;
+        if (!(c.signed_distance < -options.penetration_depth)) continue;
         OutOfEnvironment out_of{{pose.RotateVector(c.normal), pose.TransformPoint(c.position), c.position,
                                  c.signed_distance},
                                 cs};

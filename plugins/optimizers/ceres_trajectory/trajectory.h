@@ -50,6 +50,9 @@ struct SmoothingOptions {
   /// With a world: how many times points the smoothed poses push into the environment are added as constraints
   /// and the poses solved again.
   int penetration_rounds = 2;
+  /// Points deeper than this (a positive length) count as pushed into the environment: half the verifier's
+  /// penetration limit, so that the contacts a plan has, which touch within the contact threshold, do not.
+  double penetration_depth = 0.025;
 };
 
 struct SmoothingResult {

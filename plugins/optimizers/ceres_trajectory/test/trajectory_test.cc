@@ -145,7 +145,7 @@ TEST(SmoothPoses, WithTheWorldSmoothingKeepsTheObjectOutOfTheEnvironment) {
   EXPECT_LT(deepest(blind.poses), -0.05) << "the test's arch does not straighten into the pillar";
   const SmoothingResult seeing = SmoothPoses(plan, 1.0, 1.0, SmoothingOptions{}, Deadline::After(10), &world);
   ASSERT_TRUE(seeing.solved) << seeing.message;
-  EXPECT_GT(deepest(seeing.poses), -1e-3) << seeing.message;
+  EXPECT_GT(deepest(seeing.poses), -SmoothingOptions{}.penetration_depth) << seeing.message;
 }
 
 TEST(SmoothPoses, KeepsTheEndsAndTheRelocationsWhereTheyAre) {
