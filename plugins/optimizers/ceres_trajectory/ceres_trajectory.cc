@@ -99,11 +99,18 @@ class CeresTrajectory : public dexplan::Optimizer {
     for (const auto& s : steps) original.push_back(s.object_pose);
     std::vector<Pose> poses = original;
     std::string smoothing = "poses kept";
-    if (smooth_ && n >= 3 && !deadline.Expired()) {
+    // A Ceres solve checks its time limit only between iterations, and setting it up and one iteration take about
+    // 0.1 ms per pose (a sanitizer build: twice that): a plan too long for the time left keeps its poses.
+    const double smoothing_seconds = 0.4 * deadline.RemainingSeconds();
+    const bool fits = 1e-4 * static_cast<double>(n) < smoothing_seconds;
+    if (smooth_ && n >= 3 && !fits) smoothing = "poses kept (too many to smooth in the time left)";
+    if (smooth_ && n >= 3 && fits) {
       ct::SmoothingOptions options = smoothing_;
       options.penetration_depth = 0.5 * problem.penetration_limit;
-      const ct::SmoothingResult smoothed =
-          ct::SmoothPoses(steps, problem.translation_weight, problem.rotation_weight, options, deadline, problem.world);
+      // Smoothing may take 40 % of the time left: checking its result, the forces and the timing need the rest.
+      const dexplan::Deadline smoothing_deadline = deadline.Sooner(smoothing_seconds);
+      const ct::SmoothingResult smoothed = ct::SmoothPoses(steps, problem.translation_weight, problem.rotation_weight,
+                                                           options, smoothing_deadline, problem.world);
       if (smoothed.solved) {
         const BackOff backed = BackOffWhereInvalid(steps, original, smoothed.poses, problem, tolerances, deadline);
         if (!backed.ok) {
@@ -122,7 +129,9 @@ class CeresTrajectory : public dexplan::Optimizer {
     // reference timing).
     const dexplan::Robot& robot = *problem.robot;
     const std::vector<dexplan::VectorX> joints = JointsAt(steps, poses, problem);
-    const std::vector<dexplan::VectorX> original_joints = smoothing == "poses kept" ? joints : JointsAt(steps, original, problem);
+    bool moved = false;
+    for (std::size_t i = 0; i < n && !moved; ++i) moved = poses[i].ToVector() != original[i].ToVector();
+    const std::vector<dexplan::VectorX> original_joints = moved ? JointsAt(steps, original, problem) : joints;
     if (robot.NumJoints() > 0) {
       result.joints.joint_names = robot.JointNames();
       result.joints.positions = joints;

@@ -321,7 +321,7 @@ SmoothingResult SmoothPoses(const std::vector<PlanStep>& steps, double translati
     if (!out.solved) return out;
     if (world == nullptr || round == options.penetration_rounds || deadline.Expired()) break;
     int found = 0;
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i < n && !deadline.Expired(); ++i) {
       if (fixed[i]) continue;
       const Pose pose = read(i);
       if (!pose.IsValid()) break;
@@ -335,7 +335,7 @@ SmoothingResult SmoothPoses(const std::vector<PlanStep>& steps, double translati
         ++found;
       }
     }
-    if (found == 0) break;
+    if (found == 0 || deadline.Expired()) break;
     added += found;
   }
   if (added > 0) out.message += " (" + std::to_string(added) + " penetrating points kept out)";
