@@ -200,20 +200,6 @@ std::vector<ContactMode> EnumerateSlidingModes(const std::vector<ContactPoint>& 
   return out;
 }
 
-ContactMode ModeOfVelocity(const std::vector<ContactPoint>& contacts, const Twist& twist, double tolerance) {
-  ContactMode mode(std::vector<ContactState>(contacts.size()), std::vector<SlidingDirection>(contacts.size()));
-  auto sign = [tolerance](double x) -> std::int8_t { return x > tolerance ? 1 : (x < -tolerance ? -1 : 0); };
-  for (std::size_t i = 0; i < contacts.size(); ++i) {
-    const Eigen::Vector3d u = ContactJacobian(contacts[i]) * twist;
-    if (u.z() > tolerance) {
-      mode.states[i] = ContactState::kSeparating;
-      continue;
-    }
-    if (u.head<2>().norm() > tolerance) mode.sliding[i] = {sign(u.x()), sign(u.y())};
-  }
-  return mode;
-}
-
 void ModeVelocityConstraints(const std::vector<ContactPoint>& contacts, const ContactMode& mode,
                              Eigen::MatrixXd& equalities, Eigen::MatrixXd& inequalities) {
   const ModeConstraints c = ConstraintsOf(contacts, mode);

@@ -78,6 +78,20 @@ std::vector<ContactPoint> LineContactPoints(const ContactPoint& contact, const V
           ContactPoint(contact.position + 0.5 * length * a, contact.normal, contact.signed_distance)};
 }
 
+ContactMode ModeOfVelocity(const std::vector<ContactPoint>& contacts, const Twist& twist, double tolerance) {
+  ContactMode mode(std::vector<ContactState>(contacts.size()), std::vector<SlidingDirection>(contacts.size()));
+  auto sign = [tolerance](double x) -> std::int8_t { return x > tolerance ? 1 : (x < -tolerance ? -1 : 0); };
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    const Vector3 u = ContactJacobian(contacts[i]) * twist;
+    if (u.z() > tolerance) {
+      mode.states[i] = ContactState::kSeparating;
+    } else if (u.head<2>().norm() > tolerance) {
+      mode.sliding[i] = {sign(u.x()), sign(u.y())};
+    }
+  }
+  return mode;
+}
+
 double FrictionConeMargin(const Vector3& force, const Vector3& normal, double mu) {
   const double fn = force.dot(normal);
   const double ft = (force - fn * normal).norm();

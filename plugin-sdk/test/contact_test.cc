@@ -77,5 +77,25 @@ TEST(ContactModels, PatchIsAnEquilateralTriangleOnTheFingertipSphere) {
   EXPECT_NEAR((line[1].position - line[0].position - Vector3(0.4, 0, 0)).norm(), 0.0, 1e-12);
 }
 
+TEST(ModeOfVelocity, LiftSeparatesSlideSlidesStillSticks) {
+  std::vector<ContactPoint> corners;  // a box's bottom corners on a table
+  for (double x : {-0.05, 0.05}) {
+    for (double y : {-0.05, 0.05}) corners.emplace_back(Vector3(x, y, -0.05), Vector3::UnitZ());
+  }
+  Twist lift;
+  lift << 0, 0, 0.01, 0, 0, 0;
+  Twist slide;
+  slide << 0.01, 0, 0, 0, 0, 0;
+  const ContactMode up = ModeOfVelocity(corners, lift, 1e-3);
+  const ContactMode along = ModeOfVelocity(corners, slide, 1e-3);
+  const ContactMode still = ModeOfVelocity(corners, Twist::Zero(), 1e-3);
+  for (std::size_t i = 0; i < corners.size(); ++i) {
+    EXPECT_FALSE(up.IsContacting(i));
+    EXPECT_TRUE(along.IsContacting(i));
+    EXPECT_FALSE(along.sliding[i].IsSticking());
+    EXPECT_TRUE(still.sliding[i].IsSticking());
+  }
+}
+
 }  // namespace
 }  // namespace dexplan

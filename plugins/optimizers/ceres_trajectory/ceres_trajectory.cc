@@ -8,6 +8,7 @@
 #include <limits>
 #include <string>
 
+#include <dexplan/sdk/contact.h>
 #include <dexplan/sdk/math.h>
 #include <dexplan/sdk/optimizer.h>
 
@@ -130,7 +131,7 @@ class CeresTrajectory : public dexplan::Optimizer {
     const dexplan::Robot& robot = *problem.robot;
     const std::vector<dexplan::VectorX> joints = JointsAt(steps, poses, problem);
     bool moved = false;
-    for (std::size_t i = 0; i < n && !moved; ++i) moved = poses[i].ToVector() != original[i].ToVector();
+    for (std::size_t i = 0; i < n && !moved; ++i) moved = !ct::Identical(poses[i], original[i]);
     const std::vector<dexplan::VectorX> original_joints = moved ? JointsAt(steps, original, problem) : joints;
     if (robot.NumJoints() > 0) {
       result.joints.joint_names = robot.JointNames();
@@ -163,7 +164,7 @@ class CeresTrajectory : public dexplan::Optimizer {
         continue;
       }
       ++forces_kept;
-      if (!(poses[i].position == original[i].position && poses[i].orientation.coeffs() == original[i].orientation.coeffs())) {
+      if (!ct::Identical(poses[i], original[i])) {
         // The search's forces were for another pose: the model's own, or none.
         dexplan::MechanicsQuery with_forces = query;
         with_forces.need_forces = true;
@@ -220,9 +221,7 @@ class CeresTrajectory : public dexplan::Optimizer {
     std::vector<int> segment(n, -1);
     int segments = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      const bool moved = !(smoothed[i].position == original[i].position &&
-                           smoothed[i].orientation.coeffs() == original[i].orientation.coeffs());
-      if (!moved) continue;
+      if (ct::Identical(smoothed[i], original[i])) continue;
       segment[i] = i > 0 && segment[i - 1] >= 0 ? segment[i - 1] : segments++;
     }
     std::vector<double> alpha(static_cast<std::size_t>(segments), 1.0);
@@ -292,7 +291,8 @@ class CeresTrajectory : public dexplan::Optimizer {
     if (step.robot_contacts.NumActive() > 0) query.robot_contacts = robot.PointContacts(step.robot_contacts, poses[i]);
     if (!step.relocation && i + 1 < steps.size()) {
       query.object_twist = dexplan::BodyTwistTowards(poses[i], poses[i + 1]);
-      query.environment_mode = ct::ModeOfTwist(step.environment_contacts, query.object_twist, forces_.sliding_tolerance);
+      query.environment_mode =
+          dexplan::ModeOfVelocity(step.environment_contacts, query.object_twist, forces_.sliding_tolerance);
     } else {
       query.environment_mode = dexplan::ContactMode::AllSticking(step.environment_contacts.size());
     }

@@ -179,20 +179,6 @@ ceres::Solver::Summary SolveWithin(ceres::Problem& problem, int iterations, cons
 
 }  // namespace
 
-ContactMode ModeOfTwist(const std::vector<ContactPoint>& contacts, const Twist& twist, double tolerance) {
-  ContactMode mode(std::vector<ContactState>(contacts.size()), std::vector<SlidingDirection>(contacts.size()));
-  auto sign = [tolerance](double x) -> std::int8_t { return x > tolerance ? 1 : (x < -tolerance ? -1 : 0); };
-  for (std::size_t i = 0; i < contacts.size(); ++i) {
-    const Vector3 u = ContactJacobian(contacts[i]) * twist;
-    if (u.z() > tolerance) {
-      mode.states[i] = ContactState::kSeparating;
-    } else if (u.head<2>().norm() > tolerance) {
-      mode.sliding[i] = {sign(u.x()), sign(u.y())};
-    }
-  }
-  return mode;
-}
-
 Pose BlendPose(const Pose& from, const Pose& to, double alpha) {
   if (alpha <= 0.0) return from;
   if (alpha >= 1.0) return to;
@@ -767,7 +753,7 @@ std::optional<Invalid> ValidateSteps(const std::vector<PlanStep>& steps, const s
         return Invalid{i, "the object jumps too far to the next step"};
       }
       query.object_twist = BodyTwistTowards(pose, poses[i + 1]);
-      query.environment_mode = ModeOfTwist(step.environment_contacts, query.object_twist, tolerances.sliding_tolerance);
+      query.environment_mode = ModeOfVelocity(step.environment_contacts, query.object_twist, tolerances.sliding_tolerance);
     } else {
       query.environment_mode = ContactMode::AllSticking(step.environment_contacts.size());
     }

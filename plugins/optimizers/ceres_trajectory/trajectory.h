@@ -35,11 +35,6 @@
 
 namespace dexplan::ceres_trajectory {
 
-/// The mode a motion puts contacts in, as the verifier computes it: separating when a contact point's normal
-/// velocity under `twist` (one step's body twist) exceeds `tolerance`, sliding (with the signs of its tangential
-/// velocity) when its tangential speed does, else sticking.
-ContactMode ModeOfTwist(const std::vector<ContactPoint>& contacts, const Twist& twist, double tolerance);
-
 struct SmoothingOptions {
   double smoothness_weight = 1.0;
   double fidelity_weight = 0.05;
@@ -67,6 +62,11 @@ struct SmoothingResult {
 SmoothingResult SmoothPoses(const std::vector<PlanStep>& steps, double translation_weight, double rotation_weight,
                             const SmoothingOptions& options, const Deadline& deadline,
                             const WorldView* world = nullptr);
+
+/// True when two poses are the same numbers (a pose the smoothing left where it was).
+inline bool Identical(const Pose& a, const Pose& b) {
+  return a.position == b.position && a.orientation.coeffs() == b.orientation.coeffs();
+}
 
 /// The poses a fraction `alpha` of the way from `from` to `to` (linear in position, slerp in orientation).
 Pose BlendPose(const Pose& from, const Pose& to, double alpha);

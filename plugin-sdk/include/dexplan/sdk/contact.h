@@ -49,6 +49,13 @@ DEXPLAN_SDK_API std::vector<ContactPoint> PatchContactPoints(const ContactPoint&
 DEXPLAN_SDK_API std::vector<ContactPoint> LineContactPoints(const ContactPoint& contact, const Vector3& axis,
                                                             double length);
 
+/// The full mode of a body twist (one step's motion): each contact separating where the normal velocity of its point
+/// under `twist` exceeds `tolerance`, else contacting, sliding in the direction of the signs of its tangential
+/// velocity components (each with the same dead band) when its tangential speed exceeds it, sticking otherwise. The
+/// verifier classifies plan steps with it, so a Level-3 optimiser can too.
+DEXPLAN_SDK_API ContactMode ModeOfVelocity(const std::vector<ContactPoint>& contacts, const Twist& twist,
+                                           double tolerance = 1e-3);
+
 /// How far a contact force is from slipping: atan(mu) - atan2(|f_t|, f_n), radians, with f_n = f . normal and f_t
 /// the rest (normal into the object). Positive inside the Coulomb cone, zero on it, negative outside (or pulling).
 DEXPLAN_SDK_API double FrictionConeMargin(const Vector3& force, const Vector3& normal, double mu);

@@ -66,7 +66,7 @@ TEST(SmoothPoses, AJaggedStraightPushBecomesStraightAndEven) {
   // The corners still slide, forwards, in every step.
   for (std::size_t i = 0; i + 1 < smoothed.poses.size(); ++i) {
     const Twist twist = BodyTwistTowards(smoothed.poses[i], smoothed.poses[i + 1]);
-    const ContactMode mode = ModeOfTwist(plan[i].environment_contacts, twist, 1e-3);
+    const ContactMode mode = ModeOfVelocity(plan[i].environment_contacts, twist, 1e-3);
     for (std::size_t k = 0; k < mode.size(); ++k) {
       EXPECT_TRUE(mode.IsContacting(k) && !mode.sliding[k].IsSticking()) << "step " << i << ", corner " << k;
     }
@@ -280,7 +280,7 @@ TEST(MaximumMarginForces, SlidingContactsPushOnTheirConeEdgeAndStickingOnesInsid
   MechanicsQuery query;
   query.environment_contacts = BottomCorners();
   query.object_twist << 0.01, 0, 0, 0, 0, 0;
-  query.environment_mode = ModeOfTwist(query.environment_contacts, query.object_twist, 1e-3);
+  query.environment_mode = ModeOfVelocity(query.environment_contacts, query.object_twist, 1e-3);
   query.robot_contacts = {ContactPoint(Vector3(-0.05, 0, 0), Vector3::UnitX())};
   ObjectProperties object;
   object.environment_friction = 0.3;
@@ -300,23 +300,6 @@ TEST(MaximumMarginForces, SlidingContactsPushOnTheirConeEdgeAndStickingOnesInsid
   // The finger pushes straight: only the corners' friction to overcome, no tangential force needed.
   EXPECT_NEAR(forces.robot[0].x(), 0.3, 1e-6);
   EXPECT_NEAR(forces.margin, std::atan(0.8), 0.02);
-}
-
-TEST(ModeOfTwist, ClassifiesAsTheVerifierDoes) {
-  const std::vector<ContactPoint> corners = BottomCorners();
-  Twist lift;
-  lift << 0, 0, 0.01, 0, 0, 0;
-  Twist slide;
-  slide << 0.01, 0, 0, 0, 0, 0;
-  const ContactMode up = ModeOfTwist(corners, lift, 1e-3);
-  const ContactMode along = ModeOfTwist(corners, slide, 1e-3);
-  const ContactMode still = ModeOfTwist(corners, Twist::Zero(), 1e-3);
-  for (std::size_t i = 0; i < corners.size(); ++i) {
-    EXPECT_FALSE(up.IsContacting(i));
-    EXPECT_TRUE(along.IsContacting(i));
-    EXPECT_FALSE(along.sliding[i].IsSticking());
-    EXPECT_TRUE(still.sliding[i].IsSticking());
-  }
 }
 
 }  // namespace

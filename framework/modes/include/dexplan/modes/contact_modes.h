@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 
+#include "dexplan/sdk/contact.h"
 #include "dexplan/sdk/types.h"
 
 namespace dexplan {
@@ -40,10 +41,7 @@ bool IsModeFeasible(const std::vector<ContactPoint>& contacts, const ContactMode
 std::vector<ContactMode> EnumerateSlidingModes(const std::vector<ContactPoint>& contacts, const ContactMode& cs_mode,
                                                std::size_t max_modes = 256, const ModeOptions& options = {});
 
-/// The full mode of a twist: separating where the normal velocity exceeds `tolerance`, else contacting, sliding in
-/// the direction of the signs of its tangential velocity components (each with the same dead band), sticking when
-/// both are within it.
-ContactMode ModeOfVelocity(const std::vector<ContactPoint>& contacts, const Twist& twist, double tolerance = 1e-3);
+// ModeOfVelocity, the full mode of a twist, is the SDK's (dexplan/sdk/contact.h).
 
 /// The linear constraints a mode puts on the object's body twist v: `equalities` * v = 0 (the normal rows of
 /// contacting contacts, and the tangential rows of sticking ones and of zero sliding signs) and
