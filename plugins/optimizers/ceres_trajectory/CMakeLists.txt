@@ -1,6 +1,6 @@
 # ceres_trajectory: the Level-3 trajectory optimiser (docs/optimizer.md). Its stages are a static library of their
 # own (ceres_trajectory_core), which the plugin and the known-answer tests link.
-add_library(ceres_trajectory_core STATIC trajectory.cc)
+add_library(ceres_trajectory_core STATIC smoothing.cc forces.cc time_scaling.cc validation.cc ceres_solve.cc)
 set_target_properties(ceres_trajectory_core PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden
                                                        VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(ceres_trajectory_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
