@@ -40,9 +40,9 @@ double AccelerationRatio(const StepAcceleration& a, const TimingLimits& limits) 
 /// The hinge on the squared acceleration ratios of one group at a step between two intervals (either may be
 /// absent: then its velocity is zero and its duration does not count). Residuals: one per component group row.
 struct AccelerationHinge {
-  /// Columns: the motion of the interval before and after, stacked (group rows); limits per row group.
-  Eigen::MatrixXd before;  // rows x 1 blocks: each row group is 3 (linear, angular) or 1 (a joint)
-  Eigen::MatrixXd after;
+  /// The motion of the interval before and after, stacked by group (3 rows linear, 3 angular, 1 per joint).
+  VectorX before;
+  VectorX after;
   std::vector<int> group_size;
   std::vector<double> limit;
   bool has_before = false;
@@ -69,8 +69,8 @@ struct AccelerationHinge {
       T squared(0);
       for (int j = 0; j < group_size[g]; ++j, ++row) {
         T dv(0);
-        if (has_after) dv += T(after(row, 0)) / *ta;
-        if (has_before) dv -= T(before(row, 0)) / *tb;
+        if (has_after) dv += T(after[row]) / *ta;
+        if (has_before) dv -= T(before[row]) / *tb;
         const T a = dv / duration;
         squared += a * a;
         if (smoothing > 0.0) {
@@ -129,13 +129,11 @@ TimingResult TimeSteps(const std::vector<IntervalMotion>& motions, const std::ve
     for (Eigen::Index j = 0; j < joints; ++j) { group_size.push_back(1); group_limit.push_back(limits.joint_acceleration); }
   }
   auto stack = [&](const IntervalMotion& x) {
-    Eigen::MatrixXd v(0, 1);
     std::vector<double> rows;
     if (limits.acceleration > 0.0) rows.insert(rows.end(), x.translation.data(), x.translation.data() + 3);
     if (limits.angular_acceleration > 0.0) rows.insert(rows.end(), x.rotation.data(), x.rotation.data() + 3);
     if (limits.joint_acceleration > 0.0) rows.insert(rows.end(), x.joints.data(), x.joints.data() + x.joints.size());
-    v = Eigen::Map<const Eigen::VectorXd>(rows.data(), static_cast<Eigen::Index>(rows.size()));
-    return v;
+    return VectorX(Eigen::Map<const VectorX>(rows.data(), static_cast<Eigen::Index>(rows.size())));
   };
 
   if (reference > 0.0 && !group_size.empty() && !deadline.Expired()) {
