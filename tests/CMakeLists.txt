@@ -147,6 +147,18 @@ if(DEXPLAN_BUILD_PLUGINS)
   # (TIMEOUT: the slide and pick plans in about 155 s under ASan; the others within seconds.)
   gtest_discover_tests(dexplan_end_to_end_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS e2e TIMEOUT 1000)
 
+  # The parallel search (--threads) on task files using every shipped robot, mechanics and task plugin: the same
+  # seed and threads give the same plan, which verifies. Label parallel: the tsan preset runs these.
+  add_executable(dexplan_parallel_tests parallel_test.cc)
+  target_link_libraries(dexplan_parallel_tests PRIVATE dexplan_framework nlohmann_json::nlohmann_json GTest::gtest
+                        GTest::gtest_main)
+  target_compile_definitions(dexplan_parallel_tests PRIVATE DEXPLAN_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")
+  add_dependencies(dexplan_parallel_tests robot_free_spheres robot_ddhand robot_delta_array robot_urdf_hand
+                   mechanics_quasidynamic mechanics_quasistatic mechanics_force_closure task_extrinsic_dexterity
+                   task_inhand)
+  dexplan_warnings(dexplan_parallel_tests)
+  gtest_discover_tests(dexplan_parallel_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "e2e;parallel" TIMEOUT 900)
+
   # dexplan bench and batch through the binary: worker isolation (a crash, a hang), resuming, and a manifest spread
   # over GNU parallel merging into the same results as one process.
   add_executable(dexplan_batch_tests batch_test.cc)

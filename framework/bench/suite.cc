@@ -135,6 +135,8 @@ json ProblemToJson(const Problem& p, const std::string& manifest_folder) {
   if (p.start) j["start"] = PoseJson(*p.start);
   if (p.goal) j["goal"] = PoseJson(*p.goal);
   if (p.goal_threshold) j["goal_threshold"] = *p.goal_threshold;
+  if (p.threads) j["threads"] = *p.threads;
+  if (p.default_threads) j["default_threads"] = *p.default_threads;
   if (!p.set.IsNull()) {
     j["set"] = ConfigToJson(p.set);
     if (!p.set_file.empty()) j["set_file"] = Relative(p.set_file, manifest_folder);
@@ -175,8 +177,8 @@ Problem ParseProblemLine(const std::string& line, int number, const std::string&
   const fs::path runs = fs::path(folder) / "runs";
   const Config root = ParseYaml(line, path, number);
   const MapReader r(root, "the manifest line",
-                    {"id", "group", "task", "seed", "time_budget_s", "start", "goal", "goal_threshold", "set",
-                     "set_file", "out", "timeout_s"});
+                    {"id", "group", "task", "seed", "time_budget_s", "start", "goal", "goal_threshold", "threads",
+                     "default_threads", "set", "set_file", "out", "timeout_s"});
   Problem p;
   p.task = Absolute(r.RequiredString("task"), folder);
   p.seed = static_cast<std::uint64_t>(r.Integer("seed", 1, 0, 9.007e15));
@@ -193,6 +195,9 @@ Problem ParseProblemLine(const std::string& line, int number, const std::string&
                           (written ? "" : "; give the line an 'id'"));
   }
   ReadOverrides(r, p);
+  // Written by bench (--threads, and the cores shared among its jobs), not by suites, which use set: {search: ...}.
+  if (r.Has("threads")) p.threads = static_cast<int>(r.Integer("threads", 1, 1, 256));
+  if (r.Has("default_threads")) p.default_threads = static_cast<int>(r.Integer("default_threads", 1, 1, 256));
   if (r.Has("set_file")) {
     p.set_file = Absolute(r.RequiredString("set_file"), folder);
     Relocate(p.set, p.set_file);
@@ -286,6 +291,8 @@ TaskSpec LoadProblemTask(const Problem& problem) {
   if (problem.start) task.start = *problem.start;
   if (problem.goal) task.goal = *problem.goal;
   if (problem.goal_threshold) task.search.rrt.goal_threshold = *problem.goal_threshold;
+  if (problem.threads) task.search.threads = *problem.threads;
+  if (problem.default_threads && task.search.threads == 0) task.search.threads = *problem.default_threads;
   return task;
 }
 
@@ -420,6 +427,8 @@ std::vector<Problem> ExpandSuite(const std::string& suite_file, const std::strin
       }
       if (options.time_budget_s) p.time_budget_s = options.time_budget_s;
       if (options.timeout_s) p.timeout_s = *options.timeout_s;
+      if (options.threads) p.threads = options.threads;
+      if (options.default_threads) p.default_threads = options.default_threads;
       if (e.goal_threshold_deg) {
         p.goal_threshold = task->search.rrt.motion.rotation_weight * *e.goal_threshold_deg * M_PI / 180.0;
       }

@@ -79,6 +79,16 @@ void CheckManifestPath(const std::string& path) {
   }
 }
 
+int Cores() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }
+
+// Runs at once times their search threads above the cores: they would slow each other down.
+void WarnIfOversubscribed(const char* who, int jobs, int threads) {
+  if (jobs * threads <= Cores()) return;
+  std::cerr << who << ": warning: " << jobs << " jobs x " << threads << " threads = " << jobs * threads
+            << " search threads on " << Cores()
+            << " cores: the runs slow each other down and their times mean less; lower --jobs or --threads\n";
+}
+
 }  // namespace
 
 int RunBatch(const BatchOptions& options) {
@@ -104,6 +114,9 @@ int RunBatch(const BatchOptions& options) {
   } else {
     for (std::size_t k = 0; k < problems.size(); ++k) indices.push_back(k);
   }
+  int threads = 1;
+  for (std::size_t k : indices) threads = std::max(threads, problems[k].threads.value_or(problems[k].default_threads.value_or(1)));
+  WarnIfOversubscribed("dexplan batch", std::min<int>(options.jobs, static_cast<int>(indices.size())), threads);
   PoolOptions pool;
   pool.jobs = options.jobs;
   pool.resume = !options.rerun;
@@ -138,8 +151,12 @@ int RunBench(const BenchOptions& options) {
   const char* const kWritableOut = "give --out a folder you can write into (it is created if needed)";
   if (options.write_manifest.empty()) CheckOutputFolder(out, kWritableOut);
   if (!options.write_manifest.empty()) CheckManifestPath(options.write_manifest);
+  const int jobs = options.jobs > 0 ? options.jobs : Cores();
   ExpandOptions expand;
   expand.seeds = options.seeds;
+  expand.threads = options.threads;
+  expand.default_threads = std::max(1, Cores() / jobs);
+  if (options.threads) WarnIfOversubscribed("dexplan bench", jobs, *options.threads);
   expand.time_budget_s = options.time_budget_s;
   expand.timeout_s = options.timeout_s;
   std::vector<Problem> problems = ExpandSuite(options.suite, out, expand);
@@ -170,9 +187,12 @@ int RunBench(const BenchOptions& options) {
   for (std::size_t k = 0; k < indices.size(); ++k) indices[k] = k;
 
   PoolOptions pool;
-  pool.jobs = options.jobs > 0 ? options.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  pool.jobs = jobs;
+  const int threads = options.threads.value_or(*expand.default_threads);
   std::cout << "dexplan bench: " << problems.size() << " runs of " << options.suite << " with " << pool.jobs
-            << " worker process" << (pool.jobs == 1 ? "" : "es") << "; results in " << out << std::endl;
+            << " worker process" << (pool.jobs == 1 ? "" : "es") << " of " << threads << " search thread"
+            << (threads == 1 ? "" : "s") << (options.threads ? "" : " (where the task sets none)") << "; results in "
+            << out << std::endl;
   std::size_t done = 0;
   pool.on_done = [&](const RunRecord& r, bool skipped) {
     ++done;

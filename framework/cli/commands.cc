@@ -255,11 +255,23 @@ std::string HeldText(const SearchDiagnosis& d) {
 
 }  // namespace
 
+namespace {
+
+std::string ThreadsText(const SearchOptions& search) {
+  const int threads = ResolveThreads(search.threads);
+  if (threads == 1) return "1 thread";
+  return std::to_string(threads) + " threads" + (search.anytime ? " (anytime: the first plan, not reproducible)" : "");
+}
+
+}  // namespace
+
 int RunPlan(const PlanOptions& options) {
   std::vector<std::string> notes;
   TaskSpec task = LoadTaskSource(options.task, Config(), &notes);
   if (options.seed) task.search.seed = *options.seed;
   if (options.time_budget_s) task.search.time_budget_s = *options.time_budget_s;  // checked by main.cc
+  if (options.threads) task.search.threads = *options.threads;
+  if (options.anytime) task.search.anytime = true;
   const TaskPlugins plugins = CreateTaskPlugins(task);
   for (const auto& w : plugins.host->warnings()) std::cerr << "dexplan: warning: " << w << "\n";
   // Everything up to the search, for a dry run too: "valid" means the plan would start.
@@ -281,7 +293,8 @@ int RunPlan(const PlanOptions& options) {
             << " surface points; robot " << plugins.robot->plugin_id() << " (" << plugins.robot->NumFingers()
             << " finger" << (plugins.robot->NumFingers() == 1 ? "" : "s") << "), mechanics "
             << plugins.mechanics->plugin_id() << ", task " << plugins.task->plugin_id() << "\n"
-            << "  seed " << task.search.seed << ", time budget " << NumberText(task.search.time_budget_s) << " s\n"
+            << "  seed " << task.search.seed << ", time budget " << NumberText(task.search.time_budget_s) << " s, "
+            << ThreadsText(task.search) << "\n"
             << std::flush;
 
   // Progress on one line, rewritten, only on a terminal (never in files or pipes).
@@ -313,8 +326,14 @@ int RunPlan(const PlanOptions& options) {
   const SearchStats& st = plan.stats;
   std::cout << "\nsearch       " << Fixed(st.total_time_s, 2) << " s, " << st.level1_iterations << " level-1 iterations, "
             << st.level1_nodes << " level-1 nodes, " << st.rrt_nodes << " RRT nodes, " << st.level2_searches
-            << " level-2 searches, " << setup.checker().counters().mechanics_calls << " mechanics checks"
+            << " level-2 searches, " << plan.stats.mechanics_checks << " mechanics checks"
             << (st.stopped_by_budget ? " (stopped by the time budget)" : "") << "\n";
+  if (st.threads > 1) {
+    std::cout << "threads      " << st.threads << " workers; "
+              << (plan.found ? "the plan is worker " + std::to_string(st.worker) + "'s, the counts above its own"
+                             : "the counts above are their sums")
+              << "\n";
+  }
   if (!plan.found) {
     const SearchDiagnosis& d = st.diagnosis;
     std::cout << "result       no plan found within " << NumberText(task.search.time_budget_s) << " s\n"

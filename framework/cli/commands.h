@@ -21,6 +21,8 @@ struct PlanOptions {
   bool dry_run = false;
   std::optional<std::uint64_t> seed;     ///< overrides search.seed
   std::optional<double> time_budget_s;   ///< overrides search.time_budget_s
+  std::optional<int> threads;            ///< overrides search.threads
+  bool anytime = false;                  ///< sets search.anytime
   std::string out;                       ///< output folder; default: <task folder>/<task name>.plan
   bool quiet = false;                    ///< no progress line
   bool explain = false;                  ///< a line per second of the search's diagnosis counts
@@ -55,6 +57,7 @@ struct BenchOptions {
   std::vector<std::string> report;      ///< --report: results JSONL files or folders to report on instead
   std::optional<int> seeds;
   int jobs = 0;                         ///< 0: the number of cores
+  std::optional<int> threads;           ///< each run's search workers; default: the cores shared among the jobs
   std::optional<double> time_budget_s;
   std::optional<double> timeout_s;
   std::string out;                      ///< default: <suite name>.bench in the current folder

@@ -28,6 +28,13 @@ int main(int argc, char** argv) {
   auto* plan_seed_opt = plan_cmd->add_option("--seed", plan_seed, "The random seed (default: the task's search.seed)");
   auto* plan_budget_opt =
       plan_cmd->add_option("--time-budget", plan_budget, "Seconds to search (default: the task's search.time_budget_s)");
+  std::string plan_threads;
+  auto* plan_threads_opt = plan_cmd->add_option(
+      "--threads", plan_threads,
+      "Parallel search workers; the same seed and --threads give the same plan (default: the task's "
+      "search.threads, else one per core)");
+  plan_cmd->add_flag("--anytime", plan.anytime,
+                     "With several threads, return the first plan any worker finds: sooner, but not reproducible");
   plan_cmd->add_option("-o,--out", plan.out, "Folder for plan.json and output.csv (default: <task name>.plan beside the task)");
   plan_cmd->add_flag("-q,--quiet", plan.quiet, "No progress line");
   plan_cmd->add_flag("--explain", plan.explain,
@@ -59,6 +66,10 @@ int main(int argc, char** argv) {
   std::string bench_budget, bench_timeout;
   auto* bench_budget_opt =
       bench_cmd->add_option("--time-budget", bench_budget, "Every run's search budget in seconds (default: each task's)");
+  std::string bench_threads;
+  auto* bench_threads_opt = bench_cmd->add_option(
+      "--threads", bench_threads,
+      "Each run's parallel search workers (default: a task's search.threads, else the cores divided among the jobs)");
   auto* bench_timeout_opt = bench_cmd->add_option(
       "--timeout", bench_timeout, "Kill a run still going after this many seconds (default: 3 x budget + 30, at least 60)");
   bench_cmd->add_option("-o,--out", bench.out, "Output folder (default: <suite name>.bench here; an existing one is resumed)");
@@ -113,8 +124,10 @@ int main(int argc, char** argv) {
     // Numbers read strictly here, before anything runs or is written.
     using dexplan::cli::WholeArgument;
     if (*plan_seed_opt) plan.seed = dexplan::cli::SeedArgument("--seed", plan_seed);
+    if (*plan_threads_opt) plan.threads = static_cast<int>(WholeArgument("--threads", plan_threads, 1, 256));
     if (*bench_seeds_opt) bench.seeds = static_cast<int>(WholeArgument("--seeds", bench_seeds, 1, 1000000));
     if (*bench_jobs_opt) bench.jobs = static_cast<int>(WholeArgument("--jobs", bench_jobs, 0, 4096));
+    if (*bench_threads_opt) bench.threads = static_cast<int>(WholeArgument("--threads", bench_threads, 1, 256));
     if (*batch_jobs_opt) batch.jobs = static_cast<int>(WholeArgument("--jobs", batch_jobs, 1, 4096));
     if (*batch_index_opt) {
       batch.index = WholeArgument("--index", batch_index, 0, std::numeric_limits<std::size_t>::max());

@@ -46,6 +46,11 @@ void FeasibilityChecker::ResetCounters() const {
   }
 }
 
+void FeasibilityChecker::StopWhenWorkExceeds(const std::atomic<std::uint64_t>* limit, Deadline stop) const {
+  work_limit_ = limit;
+  work_stop_ = std::move(stop);
+}
+
 RejectionCounts& FeasibilityChecker::Rejections() const {
   return phase_ == Phase::kLevel2 ? counters_.level2 : counters_.rrt;
 }
@@ -73,6 +78,7 @@ void FeasibilityChecker::AttributeRefusal(const Pose& pose, const Placement& pla
 bool FeasibilityChecker::RobotHolds(const Pose& pose, const Placement& placement) const {
   if (IsEmpty(placement)) return true;
   ++counters_.robot_calls;
+  Tick();
   RejectionCounts& counts = Rejections();
   ++counts.checked;
   const RobotContacts contacts = ToRobotContacts(placement);
@@ -93,6 +99,7 @@ bool FeasibilityChecker::MechanicsAllow(const Pose& pose, const Twist& twist,
                                         const std::vector<ContactPoint>& environment, const ContactMode& mode,
                                         const Placement& placement, MechanicsResult* forces) const {
   ++counters_.mechanics_calls;
+  Tick();
   MechanicsQuery query;
   query.object_pose = pose;
   query.object_twist = twist;
@@ -114,6 +121,7 @@ bool FeasibilityChecker::StepFeasible(const Pose& pose, const Twist& twist, cons
 bool FeasibilityChecker::HeldStill(const Pose& pose, const std::vector<ContactPoint>& environment,
                                    const Placement& placement) const {
   ++counters_.mechanics_calls;
+  Tick();
   MechanicsQuery query;
   query.object_pose = pose;
   query.environment_contacts = environment;

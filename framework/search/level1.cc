@@ -333,6 +333,7 @@ SearchOutcome Level1Search::Run(Rng& rng, const Deadline& deadline, const Progre
   best_.stats.level1_nodes = static_cast<int>(nodes_.size());
   best_.stats.rrt_nodes = rrt_.size();
   best_.stats.level2_searches = evaluated_;
+  best_.stats.mechanics_checks = checker_.counters().mechanics_calls;
   best_.stats.diagnosis = Diagnose();
   return best_;
 }

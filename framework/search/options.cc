@@ -74,6 +74,20 @@ std::vector<SearchOption> BuildTable() {
   b.Double("", "time_budget_s", "s", 1e-3, 1e6, "wall-clock budget of the search; it returns the best plan found by then",
            [](auto& s) -> auto& { return s.time_budget_s; });
 
+  b.Int("", "threads", 0, 256,
+        "parallel search workers, each from its own seed derived from seed; the same seed and threads give the same "
+        "plan (0: one per core of the machine)",
+        [](std::int64_t v, SearchOptions& s) { s.threads = static_cast<int>(v); },
+        [](const SearchOptions& s) { return static_cast<std::int64_t>(s.threads); });
+  {
+    SearchOption& o = b.Add("", "anytime", ParameterType::kBool, "", -kInf, kInf,
+                            "with several workers, return the first plan any of them finishes: sooner, but not "
+                            "reproducible (false: the plan a fixed rule picks, the same on every run)");
+    o.set = [](const Config& v, SearchOptions& s) { s.anytime = v.AsBool(); };
+    o.get = [](const SearchOptions& s) { return Config::Bool(s.anytime); };
+    b.Finish(o);
+  }
+
   b.Int("rrt", "max_samples", 1, 1e7, "RRT samples per expansion (one Level-1 rollout)",
         [](std::int64_t v, SearchOptions& s) { s.rrt.max_samples = static_cast<int>(v); },
         [](const SearchOptions& s) { return static_cast<std::int64_t>(s.rrt.max_samples); });

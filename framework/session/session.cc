@@ -46,8 +46,19 @@ PlanningSetup PlanningSetup::Build(const TaskSpec& task, const TaskPlugins& plug
 
 Plan PlanningSetup::MakePlan(const TaskSpec& task, const ProgressCallback& progress) const {
   const SearchOptions& options = task.search;
+  // A parallel search's other workers: plugins and checks of their own over the same (read-only) world.
+  const int threads = ResolveThreads(options.threads);
+  std::vector<TaskPlugins> worker_plugins;
+  std::vector<std::unique_ptr<FeasibilityChecker>> worker_checkers;
+  std::vector<const FeasibilityChecker*> checkers{checker_.get()};
+  for (int k = 1; k < threads; ++k) {
+    const TaskPlugins& p = worker_plugins.emplace_back(CreateWorkerPlugins(task, *plugins_));
+    worker_checkers.push_back(std::make_unique<FeasibilityChecker>(*world_, world_->object().properties(), *p.robot,
+                                                                   *p.mechanics, *p.task, options.sampling));
+    checkers.push_back(worker_checkers.back().get());
+  }
   const Deadline deadline = Deadline::After(options.time_budget_s);
-  const SearchOutcome outcome = RunPlanner(*checker_, task.start, task.goal, options, deadline, progress);
+  const SearchOutcome outcome = RunParallelPlanner(checkers, task.start, task.goal, options, deadline, progress);
   Plan plan = BuildPlan(*checker_, outcome, task.goal, options.rrt.goal_threshold,
                         options.rrt.motion.translation_weight, options.rrt.motion.rotation_weight);
   plan.dexplan_version = DEXPLAN_FRAMEWORK_VERSION;

@@ -17,4 +17,13 @@ TaskPlugins CreateTaskPlugins(const TaskSpec& spec) {
   return plugins;
 }
 
+TaskPlugins CreateWorkerPlugins(const TaskSpec& spec, const TaskPlugins& plugins) {
+  TaskPlugins worker;
+  PluginHost& host = *plugins.host;
+  worker.robot = host.Create<Robot>(spec.robot.id, spec.robot.config, spec.robot.where);
+  worker.mechanics = host.Create<Mechanics>(spec.mechanics.id, spec.mechanics.config, spec.mechanics.where);
+  worker.task = host.Create<Task>(spec.task.id, spec.task.config, spec.task.where);
+  return worker;
+}
+
 }  // namespace dexplan

@@ -19,7 +19,7 @@ TEST(SearchOptionTable, KeysAreUniqueAndDocumented) {
     // A default is a constant, or said in words where it depends on the task.
     EXPECT_NE(o.parameter.default_value.IsNull(), o.default_doc.empty()) << o.Key();
   }
-  EXPECT_EQ(keys.size(), 21u);
+  EXPECT_EQ(keys.size(), 23u);
 }
 
 // Every option's value goes through set and get unchanged, and lands in its own field only.
@@ -28,6 +28,7 @@ TEST(SearchOptionTable, SetAndGetRoundTrip) {
     SearchOptions options;
     Config value;
     switch (o.parameter.type) {
+      case ParameterType::kBool: value = Config::Bool(true); break;
       case ParameterType::kInt: value = Config::Int(7); break;
       case ParameterType::kDouble: value = Config::Double(0.25); break;
       case ParameterType::kString: value = Config::String(o.parameter.choices.back()); break;

@@ -2,7 +2,10 @@
 // on a table pushed along the table by one free spherical fingertip (free_spheres), quasi-static mechanics
 // (quasistatic) and the extrinsic-dexterity task, in a real world (framework/world). What the search returns is
 // checked again with the same plugins, step by step.
+#include <algorithm>
+#include <chrono>
 #include <memory>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -210,6 +213,167 @@ TEST_F(ShippedPlugins, PlannerFindsAPlanThatHoldsUnderTheSamePlugins) {
     EXPECT_EQ(again.robot_plan.placements[i].timestep, plan.placements[i].timestep);
     EXPECT_EQ(again.robot_plan.placements[i].placement, plan.placements[i].placement);
   }
+}
+
+// The parallel search (root parallelism): workers with plugin instances of their own over the one world.
+class ParallelSearch : public ShippedPlugins {
+ protected:
+  /// Worker k's checks over fresh instances of the fixture's plugins (the plugin contract: one thread each).
+  const FeasibilityChecker* Worker(int k) {
+    if (k == 0) return checker_.get();
+    PluginHost host = Host();
+    robots_.push_back(host.Create<Robot>("free_spheres", ConfigOf({{"fingers", Config::Int(1)},
+                                                                   {"radius", Config::Double(0.1)},
+                                                                   {"contact", Config::String("patch")}})));
+    mechanics_list_.push_back(host.Create<Mechanics>("quasistatic", Config()));
+    tasks_.push_back(host.Create<Task>("extrinsic_dexterity", Config()));
+    checkers_.push_back(std::make_unique<FeasibilityChecker>(*world_, world_->object().properties(), *robots_.back(),
+                                                             *mechanics_list_.back(), *tasks_.back()));
+    return checkers_.back().get();
+  }
+  std::vector<const FeasibilityChecker*> Workers(int n) {
+    std::vector<const FeasibilityChecker*> all;
+    for (int k = 0; k < n; ++k) all.push_back(Worker(k));
+    return all;
+  }
+  static SearchOptions Options() {
+    SearchOptions options;
+    options.seed = 7;
+    options.rrt = PushOptions();
+    options.level1.first_iterations = 3;
+    options.level1.iterations = 2;
+    options.level1.level2_first_iterations = 5;
+    options.level1.level2_iterations = 2;
+    options.level1.final_level2_first_iterations = 5;
+    options.level1.final_level2_iterations = 2;
+    return options;
+  }
+
+  std::vector<PluginPtr<Robot>> robots_;
+  std::vector<PluginPtr<Mechanics>> mechanics_list_;
+  std::vector<PluginPtr<Task>> tasks_;
+  std::vector<std::unique_ptr<FeasibilityChecker>> checkers_;
+};
+
+const Pose kStart = At(0, 0, 0.5);
+const Pose kGoal(Vector3(1.4, 0.4, 0.5), Eigen::Quaterniond(Eigen::AngleAxisd(0.5, Vector3::UnitZ())));
+
+void ExpectSamePlan(const SearchOutcome& a, const SearchOutcome& b) {
+  ASSERT_EQ(a.found, b.found);
+  EXPECT_EQ(a.level1_states, b.level1_states);
+  EXPECT_EQ(a.reward, b.reward);
+  ASSERT_EQ(a.robot_plan.placements.size(), b.robot_plan.placements.size());
+  for (std::size_t i = 0; i < a.robot_plan.placements.size(); ++i) {
+    EXPECT_EQ(a.robot_plan.placements[i].timestep, b.robot_plan.placements[i].timestep);
+    EXPECT_EQ(a.robot_plan.placements[i].placement, b.robot_plan.placements[i].placement);
+  }
+  ASSERT_EQ(a.trajectory == nullptr, b.trajectory == nullptr);
+  if (a.trajectory) {
+    ASSERT_EQ(a.trajectory->size(), b.trajectory->size());
+    for (int t = 0; t < a.trajectory->size(); ++t) {
+      EXPECT_TRUE(SamePose(a.trajectory->poses[static_cast<std::size_t>(t)], b.trajectory->poses[static_cast<std::size_t>(t)]));
+    }
+  }
+}
+
+TEST(WorkerSeeds, WorkerZeroKeepsTheSeedAndTheOthersDiffer) {
+  EXPECT_EQ(WorkerSeed(42, 0), 42u);
+  std::vector<std::uint64_t> seeds;
+  for (int k = 0; k < 64; ++k) seeds.push_back(WorkerSeed(42, k));
+  std::sort(seeds.begin(), seeds.end());
+  EXPECT_EQ(std::unique(seeds.begin(), seeds.end()), seeds.end());
+  EXPECT_EQ(WorkerSeed(42, 5), WorkerSeed(42, 5));
+  EXPECT_NE(WorkerSeed(42, 5), WorkerSeed(43, 5));
+  EXPECT_EQ(ResolveThreads(3), 3);
+  EXPECT_GE(ResolveThreads(0), 1);
+}
+
+// The rule, recomputed: each worker's search on its own (serially, with its seed) finishes with some number of
+// checks; the parallel search returns the plan of the one with the fewest, the same plan the serial search of its
+// seed finds; and the same again on a second run.
+TEST_F(ParallelSearch, ThePlanIsThatOfTheWorkerFinishingWithTheFewestChecks) {
+  const SearchOptions options = Options();
+  const std::vector<const FeasibilityChecker*> workers = Workers(3);
+  int expected = -1;
+  std::uint64_t fewest = 0;
+  std::vector<SearchOutcome> serial;
+  for (int k = 0; k < 3; ++k) {
+    SearchOptions mine = options;
+    mine.seed = WorkerSeed(options.seed, k);
+    serial.push_back(RunPlanner(*workers[static_cast<std::size_t>(k)], kStart, kGoal, mine, Deadline::After(30)));
+    ASSERT_FALSE(serial.back().stats.stopped_by_budget) << "worker " << k;
+    const std::uint64_t work = workers[static_cast<std::size_t>(k)]->work();
+    if (serial.back().found && (expected < 0 || work < fewest)) expected = k, fewest = work;
+  }
+  ASSERT_GE(expected, 0);
+  EXPECT_NE(expected, 0) << "with this seed another worker than the first should win, or the test shows little";
+  const SearchOutcome parallel = RunParallelPlanner(workers, kStart, kGoal, options, Deadline::After(30));
+  ASSERT_TRUE(parallel.found);
+  EXPECT_EQ(parallel.stats.threads, 3);
+  EXPECT_EQ(parallel.stats.worker, expected);
+  ExpectSamePlan(parallel, serial[static_cast<std::size_t>(expected)]);
+  const SearchOutcome again = RunParallelPlanner(workers, kStart, kGoal, options, Deadline::After(30));
+  EXPECT_EQ(again.stats.worker, expected);
+  ExpectSamePlan(again, parallel);
+}
+
+TEST_F(ParallelSearch, OneWorkerIsTheSerialSearch) {
+  const SearchOptions options = Options();
+  const SearchOutcome serial = RunPlanner(*checker_, kStart, kGoal, options, Deadline::After(30));
+  const SearchOutcome one = RunParallelPlanner({checker_.get()}, kStart, kGoal, options, Deadline::After(30));
+  EXPECT_EQ(one.stats.threads, 1);
+  EXPECT_EQ(one.stats.worker, 0);
+  ExpectSamePlan(one, serial);
+}
+
+TEST_F(ParallelSearch, AnytimeReturnsAFinishedPlan) {
+  SearchOptions options = Options();
+  options.anytime = true;
+  const SearchOutcome outcome = RunParallelPlanner(Workers(2), kStart, kGoal, options, Deadline::After(30));
+  ASSERT_TRUE(outcome.found);
+  EXPECT_FALSE(outcome.stats.stopped_by_budget);
+  EXPECT_EQ(outcome.stats.threads, 2);
+}
+
+// A cancel of the caller's deadline (Ctrl-C) stops every worker, and the diagnosis of no plan sums theirs.
+TEST_F(ParallelSearch, ACancelStopsEveryWorkerAndTheCountsAreSummed) {
+  const SearchOptions options = Options();
+  const Pose unreachable = At(30, 0, 0.5);  // outside the sampling box: the RRT never gets there
+  const Deadline deadline = Deadline::Never();
+  std::thread canceller([deadline] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    deadline.Cancel();
+  });
+  const auto started = std::chrono::steady_clock::now();
+  const SearchOutcome outcome = RunParallelPlanner(Workers(2), kStart, unreachable, options, deadline);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  canceller.join();
+  EXPECT_FALSE(outcome.found);
+  EXPECT_LT(seconds, 5.0);
+  EXPECT_TRUE(outcome.stats.stopped_by_budget);
+  EXPECT_EQ(outcome.stats.threads, 2);
+  const std::uint64_t checked = checker_->counters().rrt.checked + checkers_.front()->counters().rrt.checked;
+  EXPECT_EQ(outcome.stats.diagnosis.rrt.checked, checked);
+  EXPECT_GT(outcome.stats.diagnosis.rrt.checked, checker_->counters().rrt.checked);
+}
+
+/// Quasi-static mechanics that fail as a broken plugin would, on every call.
+class BrokenMechanics : public Mechanics {
+ public:
+  BrokenMechanics() { Configure(Config()); }
+
+ protected:
+  MechanicsResult DoCheckStep(const MechanicsQuery&, const ObjectProperties&) const override {
+    throw PluginError(ErrorKind::kPluginFailure, "broken mechanics: no model");
+  }
+};
+
+// A plugin error in one worker stops the others and reaches the caller.
+TEST_F(ParallelSearch, AWorkersErrorReachesTheCaller) {
+  const BrokenMechanics broken;
+  const FeasibilityChecker bad(*world_, world_->object().properties(), *robot_, broken, *task_);
+  std::vector<const FeasibilityChecker*> workers = {checker_.get(), &bad};
+  EXPECT_THROW(RunParallelPlanner(workers, kStart, kGoal, Options(), Deadline::After(30)), PluginError);
 }
 
 #else

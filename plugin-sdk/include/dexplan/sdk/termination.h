@@ -33,6 +33,10 @@ class DEXPLAN_SDK_API Deadline {
     return d;
   }
 
+  /// The same end time with a cancel flag of its own: cancelling either leaves the other running (the parallel
+  /// search stops one worker this way).
+  Deadline WithOwnCancel() const { return Deadline(end_); }
+
   bool Expired() const {
     if (cancelled_ && cancelled_->load(std::memory_order_relaxed)) return true;
     return end_ != Clock::time_point::max() && Clock::now() >= end_;

@@ -27,6 +27,10 @@ struct Problem {
   std::optional<Pose> start;
   std::optional<Pose> goal;
   std::optional<double> goal_threshold;
+  /// The parallel search's workers: `threads` for every run (bench --threads); else `default_threads` where the
+  /// task leaves search.threads at 0 (one per core), so that `jobs` runs at once share the cores.
+  std::optional<int> threads;
+  std::optional<int> default_threads;
   /// Merged into a task file's tree before it is checked (null for none); see LoadTaskSource.
   Config set;
   /// The file relative paths in `set` are relative to (its folder); empty: the manifest.
@@ -61,6 +65,8 @@ TaskSpec LoadProblemTask(const Problem& problem);
 struct ExpandOptions {
   std::optional<int> seeds;             ///< seeds per task (--seeds)
   std::optional<double> time_budget_s;  ///< every run's budget (--time-budget)
+  std::optional<int> threads;           ///< every run's parallel search workers (--threads)
+  std::optional<int> default_threads;   ///< the workers of a run whose task leaves search.threads at 0
   std::optional<double> timeout_s;      ///< every run's process time limit (--timeout)
 };
 

@@ -70,7 +70,11 @@ struct SearchStats {
   int level1_nodes = 0;
   int rrt_nodes = 0;
   int level2_searches = 0;
+  std::uint64_t mechanics_checks = 0;  ///< calls of the mechanics plugin
   bool stopped_by_budget = false;
+  /// The parallel search's workers, and the one whose plan this is (docs/parallel.md).
+  int threads = 1;
+  int worker = 0;
   /// One sample per Level-1 iteration, in order.
   std::vector<RewardSample> reward_history;
   SearchDiagnosis diagnosis;

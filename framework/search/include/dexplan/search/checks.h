@@ -4,6 +4,7 @@
 /// task mechanics of a step, the finger-relocation check, and sampling candidate robot contacts on the object
 /// surface. They go through the plugin interfaces only.
 
+#include <atomic>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -13,6 +14,7 @@
 #include "dexplan/sdk/random.h"
 #include "dexplan/sdk/robot.h"
 #include "dexplan/sdk/task.h"
+#include "dexplan/sdk/termination.h"
 #include "dexplan/sdk/world.h"
 #include "dexplan/plan/plan.h"
 
@@ -97,6 +99,12 @@ class FeasibilityChecker {
     RejectionCounts level2;
   };
   const Counters& counters() const { return counters_; }
+  /// The checks made since ResetCounters (robot and mechanics calls): the parallel search's clock, the same on
+  /// every run of the same search, whatever the machine's speed.
+  std::uint64_t work() const { return counters_.mechanics_calls + counters_.robot_calls; }
+  /// From now on, cancels `stop` as soon as work() exceeds `*limit`, which another thread may lower meanwhile (the
+  /// parallel search's rule for a worker that can no longer be the first to finish). Null: never.
+  void StopWhenWorkExceeds(const std::atomic<std::uint64_t>* limit, Deadline stop) const;
   /// Starts the counts again (a new search).
   void ResetCounters() const;
 
@@ -132,7 +140,14 @@ class FeasibilityChecker {
   int num_fingers_;
   bool has_relocation_planner_;
   bool has_contact_sampler_;
+  /// One more check made (work() grew): stops the search if it has done more than its limit.
+  void Tick() const {
+    if (work_limit_ != nullptr && work() > work_limit_->load(std::memory_order_relaxed)) work_stop_.Cancel();
+  }
+
   mutable Counters counters_;
+  mutable const std::atomic<std::uint64_t>* work_limit_ = nullptr;
+  mutable Deadline work_stop_ = Deadline::Never();
   mutable Phase phase_ = Phase::kRrt;
 };
 

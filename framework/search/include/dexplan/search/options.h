@@ -21,6 +21,10 @@ namespace dexplan {
 struct SearchOptions {
   std::uint64_t seed = 0;
   double time_budget_s = 5.0;
+  /// Parallel workers (root parallelism, docs/parallel.md); 0: one per core of the machine.
+  int threads = 0;
+  /// With several workers: the first plan any of them finishes, rather than the deterministic choice.
+  bool anytime = false;
   RrtOptions rrt;
   Level1Options level1;
   ContactSampling sampling;

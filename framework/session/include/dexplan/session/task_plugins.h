@@ -27,4 +27,9 @@ struct TaskPlugins {
 ///         fit the plugin's schema), each with the task file position.
 TaskPlugins CreateTaskPlugins(const TaskSpec& task);
 
+/// Another set of the search's plugins of a task (robot, mechanics, task: fresh instances, configured alike) from
+/// the libraries `plugins` loaded, for a parallel search's worker: one instance is only ever used by one thread at a
+/// time (the plugin contract, docs/parallel.md). Its host is null and its optimizer none; `plugins` must outlive it.
+TaskPlugins CreateWorkerPlugins(const TaskSpec& task, const TaskPlugins& plugins);
+
 }  // namespace dexplan
