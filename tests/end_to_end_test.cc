@@ -149,6 +149,26 @@ TEST(ShippedConfigs, EveryTaskFileIsPlannedAbove) {
   EXPECT_EQ(yaml_files, std::size(kConfigCases));
 }
 
+// The hard suite's task files (configs/hard, configs/suites/hard.yaml) are benchmarks, planned by `dexplan bench`,
+// not here; each is a valid task: its file, plugins, start and goal pass everything a plan checks before it
+// searches (`--dry-run`), and the suite runs every one of them.
+TEST(HardTasks, EveryOneIsValidAndInTheSuite) {
+  std::size_t files = 0;
+  std::ifstream suite_file(fs::path(kConfigs) / "suites" / "hard.yaml");
+  std::stringstream suite_text;
+  suite_text << suite_file.rdbuf();
+  const std::string suite = suite_text.str();
+  for (const auto& entry : fs::directory_iterator(fs::path(kConfigs) / "hard")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++files;
+    const CommandResult r = Dexplan("plan " + Quote(entry.path()) + " --dry-run");
+    EXPECT_EQ(r.status, 0) << entry.path() << ":\n" << r.output;
+    EXPECT_NE(suite.find("../hard/" + entry.path().filename().string()), std::string::npos)
+        << entry.path() << " is not in configs/suites/hard.yaml";
+  }
+  EXPECT_GE(files, 10u);
+}
+
 // A one-finger task: a unit box on a table with more environment bodies (YAML list entries, one per line) and a goal.
 std::string TableTask(const std::string& bodies, const std::string& goal) {
   return "object: {box: {size: [1, 1, 1]}, surface_points: 60}\n"

@@ -153,7 +153,7 @@ TEST_F(SuiteTest, BadSuitesSayWhereAndWhat) {
 
 TEST_F(SuiteTest, ProjectSuitesExpand) {
   // The suites in configs/suites that need only the repository.
-  for (const char* name : {"env", "inhand", "all", "level3"}) {
+  for (const char* name : {"env", "inhand", "all", "level3", "robots", "hard"}) {
     const auto problems = ExpandSuite(kConfigs + "/suites/" + name + ".yaml", (dir_ / "out").string());
     EXPECT_GE(problems.size(), 20u * 6) << name;
     for (const auto& p : problems) EXPECT_NO_THROW(LoadProblemTask(p)) << p.id;
