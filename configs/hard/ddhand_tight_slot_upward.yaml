@@ -1,6 +1,6 @@
 # DDHand: push a peg up into a tight slot in the ceiling (ddhand_peg_in_hole_upward, tighter): this task's gravity
-# points up (+z), so the peg rests on the "floor" above it; the hand pushes it the rest of the way into a slot only
-# 0.04 wider than the peg, with less friction to hold it by.
+# points up (+z), so the peg rests on the "floor" above it; the hand holds it a third of the way into a slot only
+# 0.04 wider than it and pushes it all the way in, regrasping on the way, with less friction to hold it by.
 # Horizontal rod fingertips, quasi-static. Lengths in cm (scale 100).
 object:
   box: {size: [1, 3.4, 3.4]}
@@ -20,7 +20,7 @@ robot:
   config: {hand_pose: [0, 0, 11, 0, 0, 0, 1], finger_type: horizontal, scale: 100, relocation_distance: 0.8}
 mechanics: {plugin: quasistatic}
 task: {plugin: extrinsic_dexterity}
-start: [0, 0, 3.4, 0, 0, 0, 1]
+start: [0, 0, 3.9, 0, 0, 0, 1]                        # a third of it in the slot
 goal: [0, 0, 1.7, 0, 0, 0, 1]
 search:
   seed: 1
@@ -33,7 +33,7 @@ search:
     extend_rotation_deg: 30
     translation_weight: 1
     rotation_weight: 0.1
-    bounds: {lower: [-1, 0, 1.7], upper: [1, 0, 3.5]}
+    bounds: {lower: [-1, 0, 1.7], upper: [1, 0, 5.2]}
     refine_distance: 0.1
   mcts: {level1_first_iterations: 10, level1_iterations: 1, level2_first_iterations: 20, level2_iterations: 5,
          final_level2_first_iterations: 20, final_level2_iterations: 5}

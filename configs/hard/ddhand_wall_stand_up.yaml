@@ -1,6 +1,7 @@
 # DDHand: stand a flat block up against a wall (ddhand_occluded_grasp, harder): the block, shorter and thicker,
 # lies with its far end against a wall taller than the block is thick and more slippery than the table; the hand
-# pivots it up the wall with one rod fingertip, the other catching it, until it stands on end against the wall.
+# pivots it up the wall with one rod fingertip, the other catching it, until it stands on end against the wall,
+# then slides it up the wall, pinched, until it is 0.3 clear of the table.
 # Horizontal rod fingertips, quasi-static. The RRT keeps the robot contacts along its tree. Lengths in cm (scale
 # 100).
 object:
@@ -20,7 +21,7 @@ robot:
 mechanics: {plugin: quasistatic}
 task: {plugin: extrinsic_dexterity}
 start: [-1.4999, 0, 0.5999, 0, 0, 0, 1]
-goal: [-0.6, 0, 1.5, 0, 0.7071068, 0, 0.7071068]        # standing on end against the wall
+goal: [-0.6, 0, 1.8, 0, 0.7071068, 0, 0.7071068]        # on end against the wall, lifted 0.3 off the table
 search:
   seed: 1
   time_budget_s: 5

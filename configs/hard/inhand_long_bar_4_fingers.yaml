@@ -6,7 +6,7 @@ object:
   box: {size: [1.2, 0.25, 0.25]}
   surface_points: 120
 physics:
-  friction: {robot: 0.5}
+  friction: {robot: 0.4}
   weight: [0, 0, -0.1, 0, 0, 0]
 robot:
   plugin: free_spheres

@@ -11,8 +11,8 @@ environment:
   - box: {size: [1, 8, 3], at: [0.5, 0, 1.5]}      # wall, its face at x = 0
   - box: {size: [8, 1, 3], at: [-3, 1.1, 1.5]}     # side wall, its face at y = 0.6
 physics:
-  friction: {robot: 0.4, environment: 0.1}
-  weight: [0, 0, -0.4, 0, 0, 0]
+  friction: {robot: 0.3, environment: 0.1}
+  weight: [0, 0, -0.6, 0, 0, 0]
 robot: {plugin: free_spheres, config: {fingers: 1, radius: 0.2, contact: patch}}
 mechanics: {plugin: quasistatic}
 task: {plugin: extrinsic_dexterity}

@@ -11,7 +11,7 @@ environment:
   - box: {size: [1, 8, 3], at: [0.5, 0, 1.5]}      # wall, its face at x = 0
   - box: {size: [8, 1, 3], at: [-3, 1.0, 1.5]}     # side wall, its face at y = 0.5
 physics:
-  friction: {robot: 0.6, environment: 0.3}
+  friction: {robot: 0.45, environment: 0.3}
   weight: [0, 0, -0.5, 0, 0, 0]
 robot: {plugin: free_spheres, config: {fingers: 1, radius: 0.2, contact: patch}}
 mechanics: {plugin: quasistatic}

@@ -1,6 +1,6 @@
 # Tip a tall box over the edge of a table and catch it: the box stands upright 1.3 from the edge; two fingertips
-# slide it to the edge and tip it about its bottom edge, let it pivot over the table's edge and hold it, lying,
-# jutting out over the edge with its centre of mass beyond it, so that only the fingers keep it from falling
+# slide it to the edge and tip it about its bottom edge, let it pivot over the table's edge and catch it: the
+# goal has it lying in the fingers' hold beside the table, below the table's top, off it altogether
 # (quasi-static).
 object:
   box: {size: [0.4, 0.5, 1.4]}
@@ -14,7 +14,7 @@ robot: {plugin: free_spheres, config: {fingers: 2, radius: 0.08, contact: patch}
 mechanics: {plugin: quasistatic}
 task: {plugin: extrinsic_dexterity}
 start: [-1.5, 0, 0.7, 0, 0, 0, 1]                        # upright, 1.3 from the edge
-goal: [0.55, 0, 0.2, 0, 0.7071068, 0, 0.7071068]          # lying over the edge, x from -0.15 to 1.25
+goal: [0.9, 0, -0.3, 0, 0.7071068, 0, 0.7071068]          # caught beside the table, lying, below its top
 search:
   seed: 1
   time_budget_s: 5
