@@ -327,6 +327,7 @@ int RunPlan(const PlanOptions& options) {
   std::cout << "\nsearch       " << Fixed(st.total_time_s, 2) << " s, " << st.level1_iterations << " level-1 iterations, "
             << st.level1_nodes << " level-1 nodes, " << st.rrt_nodes << " RRT nodes, " << st.level2_searches
             << " level-2 searches, " << plan.stats.mechanics_checks << " mechanics checks"
+            << (st.restarts > 0 ? ", " + std::to_string(st.restarts) + " restart" + (st.restarts == 1 ? "" : "s") : "")
             << (st.stopped_by_budget ? " (stopped by the time budget)" : "") << "\n";
   if (st.threads > 1) {
     std::cout << "threads      " << st.threads << " workers; "

@@ -221,7 +221,7 @@ SearchOptions ReadSearch(const Config& node, const Pose& start, const Pose& goal
   SearchOptions s;
   SetDefaultBounds(s.rrt, start, goal, length_unit);
   ReadSearchSection(node, "", s);
-  const MapReader r(node, "search", {"seed", "time_budget_s", "threads", "anytime", "rrt", "mcts"});
+  const MapReader r(node, "search", {"seed", "time_budget_s", "threads", "anytime", "restart_checks", "rrt", "mcts"});
   if (const Config* rrt = r.Optional("rrt")) {
     ReadSearchSection(*rrt, "rrt", s);
     if (s.rrt.motion.translation_weight + s.rrt.motion.rotation_weight <= 0.0) {

@@ -235,7 +235,7 @@ json PlanToJson(const Plan& plan, bool include_timings) {
   j["search"] = {{"level1_iterations", plan.stats.level1_iterations}, {"level1_nodes", plan.stats.level1_nodes},
                  {"rrt_nodes", plan.stats.rrt_nodes}, {"level2_searches", plan.stats.level2_searches},
                  {"mechanics_checks", plan.stats.mechanics_checks}, {"threads", plan.stats.threads},
-                 {"worker", plan.stats.worker},
+                 {"worker", plan.stats.worker}, {"restarts", plan.stats.restarts},
                  {"reward_history", history}};
   if (!plan.optimizer_message.empty()) j["optimizer"] = plan.optimizer_message;
   if (plan.level3.ran) {

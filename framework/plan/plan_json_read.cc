@@ -547,6 +547,7 @@ Plan ReadPlan(const Node& root) {
     if (const auto v = search->Find("mechanics_checks")) plan.stats.mechanics_checks = static_cast<std::uint64_t>(v->Int());
     if (const auto v = search->Find("threads")) plan.stats.threads = v->Int();
     if (const auto v = search->Find("worker")) plan.stats.worker = v->Int();
+    if (const auto v = search->Find("restarts")) plan.stats.restarts = v->Int();
     if (const auto history = search->Find("reward_history")) {
       for (const Node& r : history->Items()) {
         if (r.Size() != 3) r.Fail("must be [iteration, reward, best reward], not " + std::to_string(r.Size()) + " values");

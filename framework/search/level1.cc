@@ -291,6 +291,7 @@ void Level1Search::Grow(int from, int iterations, Rng& rng, const Deadline& dead
       last_progress_ = Deadline::Clock::now();
       progress_({Seconds(started_), iterations_, rrt_.size(), evaluated_, best_.reward, Diagnose()});
     }
+    if (Stalled()) return;
   }
 }
 
@@ -299,6 +300,8 @@ int Level1Search::BestChild(int index) const { return BestChildByValue(nodes_, i
 SearchOutcome Level1Search::Run(Rng& rng, const Deadline& deadline, const ProgressCallback& progress) {
   started_ = Deadline::Clock::now();
   last_progress_ = started_;
+  work_at_start_ = checker_.work();
+  work_at_progress_ = work_at_start_;
   progress_ = progress;
   // Already at the goal: the plan is to hold the object where it is.
   if (rrt_.Distance(rrt_.node(0).pose, rrt_.goal()) <= rrt_.options().goal_threshold) {
@@ -310,6 +313,7 @@ SearchOutcome Level1Search::Run(Rng& rng, const Deadline& deadline, const Progre
     while (!deadline.Expired()) {
       Grow(cur, first ? options_.first_iterations : options_.iterations, rng, deadline);
       first = false;
+      if (stalled_) break;
       if (!positive_found_) continue;  // keep searching from the root until a plan exists
       const int next = BestChild(cur);
       if (next < 0 || nodes_[static_cast<std::size_t>(next)].value <= 0.0) {
@@ -320,7 +324,8 @@ SearchOutcome Level1Search::Run(Rng& rng, const Deadline& deadline, const Progre
       if (IsTerminal(cur)) break;
     }
   }
-  best_.stats.stopped_by_budget = deadline.Expired();
+  best_.stats.stopped_by_budget = deadline.Expired() && !stalled_;
+  best_.stalled = stalled_;
   // Search more for the robot contacts of the best plan (the final Level-2 budget).
   if (best_level2_ && !deadline.Expired()) {
     const FeasibilityChecker::PhaseScope phase(checker_, FeasibilityChecker::Phase::kLevel2);
@@ -336,6 +341,25 @@ SearchOutcome Level1Search::Run(Rng& rng, const Deadline& deadline, const Progre
   best_.stats.mechanics_checks = checker_.counters().mechanics_calls;
   best_.stats.diagnosis = Diagnose();
   return best_;
+}
+
+bool Level1Search::Stalled() {
+  if (stall_min_checks_ == 0 || positive_found_ || best_.found) return false;
+  bool closer = goal_paths_ > goal_paths_seen_ || level2_best_held_ > held_seen_;
+  goal_paths_seen_ = goal_paths_;
+  held_seen_ = level2_best_held_;
+  for (; rrt_nodes_seen_ < rrt_.size(); ++rrt_nodes_seen_) {
+    const double d = rrt_.Distance(rrt_.node(rrt_nodes_seen_).pose, rrt_.goal());
+    if (closest_seen_ < 0.0 || d < closest_seen_ - 1e-9) {
+      closest_seen_ = d;
+      closer = true;
+    }
+  }
+  const std::uint64_t work = checker_.work();
+  if (closer) work_at_progress_ = work;
+  const std::uint64_t to_progress = work_at_progress_ - work_at_start_;
+  stalled_ = work - work_at_progress_ > std::max(stall_min_checks_, to_progress);
+  return stalled_;
 }
 
 SearchDiagnosis Level1Search::Diagnose() const {

@@ -11,15 +11,6 @@
 
 namespace dexplan {
 
-SearchOutcome RunPlanner(const FeasibilityChecker& checker, const Pose& start, const Pose& goal,
-                         const SearchOptions& options, const Deadline& deadline, const ProgressCallback& progress) {
-  checker.ResetCounters();  // the diagnosis counts this search's checks
-  Rng rng(options.seed);
-  ContactRrt rrt(checker, start, goal, options.rrt);
-  Level1Search search(checker, rrt, options.level1, Placement(static_cast<std::size_t>(checker.num_fingers()), -1));
-  return search.Run(rng, deadline, progress);
-}
-
 std::uint64_t WorkerSeed(std::uint64_t seed, int worker) {
   if (worker == 0) return seed;
   // SplitMix64's output function of the seed stepped `worker` times by the golden ratio.
@@ -71,9 +62,54 @@ SearchDiagnosis Merged(const std::vector<const SearchDiagnosis*>& all) {
   return d;
 }
 
+// The seed of restart `attempt` (> 0) of a search with seed `seed`: a stream apart from the workers' seeds.
+std::uint64_t RestartSeed(std::uint64_t seed, int attempt) { return WorkerSeed(seed ^ 0xd1b54a32d192ed03ULL, attempt); }
+
 constexpr std::uint64_t kNotFinished = std::numeric_limits<std::uint64_t>::max();
 
 }  // namespace
+
+SearchOutcome RunPlanner(const FeasibilityChecker& checker, const Pose& start, const Pose& goal,
+                         const SearchOptions& options, const Deadline& deadline, const ProgressCallback& progress) {
+  checker.ResetCounters();  // the diagnosis counts this search's checks, over every restart
+  const auto started = Deadline::Clock::now();
+  SearchStats before;  // the attempts given up so far, summed
+  std::vector<SearchDiagnosis> diagnoses;
+  for (int attempt = 0;; ++attempt) {
+    Rng rng(attempt == 0 ? options.seed : RestartSeed(options.seed, attempt));
+    ContactRrt rrt(checker, start, goal, options.rrt);
+    Level1Search search(checker, rrt, options.level1, Placement(static_cast<std::size_t>(checker.num_fingers()), -1));
+    if (options.restart_checks > 0) search.StopWhenStalled(options.restart_checks << std::min(attempt, 30));
+    const double offset = std::chrono::duration<double>(Deadline::Clock::now() - started).count();
+    SearchOutcome outcome = search.Run(rng, deadline, progress);
+    SearchStats& s = outcome.stats;
+    if (s.time_to_first_plan_s >= 0.0) s.time_to_first_plan_s += offset;
+    for (RewardSample& r : s.reward_history) {
+      r.iteration += before.level1_iterations;
+      r.seconds += offset;
+    }
+    s.reward_history.insert(s.reward_history.begin(), before.reward_history.begin(), before.reward_history.end());
+    s.total_time_s += offset;
+    s.level1_iterations += before.level1_iterations;
+    s.level1_nodes += before.level1_nodes;
+    s.rrt_nodes += before.rrt_nodes;
+    s.level2_searches += before.level2_searches;
+    s.restarts = attempt;
+    diagnoses.push_back(s.diagnosis);
+    if (!outcome.stalled || deadline.Expired()) {
+      if (!outcome.found && diagnoses.size() > 1) {
+        std::vector<const SearchDiagnosis*> all;
+        for (const SearchDiagnosis& d : diagnoses) all.push_back(&d);
+        s.diagnosis = Merged(all);
+        // The checker's counts are already every attempt's: keep them once.
+        s.diagnosis.rrt = diagnoses.back().rrt;
+        s.diagnosis.level2 = diagnoses.back().level2;
+      }
+      return outcome;
+    }
+    before = s;
+  }
+}
 
 SearchOutcome RunParallelPlanner(const std::vector<const FeasibilityChecker*>& checkers, const Pose& start,
                                  const Pose& goal, const SearchOptions& options, const Deadline& deadline,

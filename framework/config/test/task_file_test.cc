@@ -89,7 +89,7 @@ TEST(TaskFile, AMisspelledKeySuggestsTheValidOne) {
             "t.yaml:6:11: unknown key 'frction' in physics; did you mean 'friction'? Valid keys: friction, weight, "
             "contact_threshold");
   EXPECT_EQ(ErrorOf(Replace(kTask, "  seed: 7", "  sead: 7")),
-            "t.yaml:13:3: unknown key 'sead' in search; did you mean 'seed'? Valid keys: seed, time_budget_s, threads, anytime, rrt, mcts");
+            "t.yaml:13:3: unknown key 'sead' in search; did you mean 'seed'? Valid keys: seed, time_budget_s, threads, anytime, restart_checks, rrt, mcts");
   EXPECT_EQ(ErrorOf(Replace(kTask, "start:", "strat:")),
             "t.yaml:10:1: unknown key 'strat' in the task file; did you mean 'start'? Valid keys: plugin_paths, "
             "object, environment, physics, robot, mechanics, task, optimizer, start, goal, search");

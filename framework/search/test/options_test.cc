@@ -19,7 +19,7 @@ TEST(SearchOptionTable, KeysAreUniqueAndDocumented) {
     // A default is a constant, or said in words where it depends on the task.
     EXPECT_NE(o.parameter.default_value.IsNull(), o.default_doc.empty()) << o.Key();
   }
-  EXPECT_EQ(keys.size(), 23u);
+  EXPECT_EQ(keys.size(), 24u);
 }
 
 // Every option's value goes through set and get unchanged, and lands in its own field only.

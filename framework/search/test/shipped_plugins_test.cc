@@ -357,6 +357,47 @@ TEST_F(ParallelSearch, ACancelStopsEveryWorkerAndTheCountsAreSummed) {
   EXPECT_GT(outcome.stats.diagnosis.rrt.checked, checker_->counters().rrt.checked);
 }
 
+// Restarts: a search that stalls with no plan starts again from a new tree and seed, at points counted in checks,
+// so the same seed gives the same restarts and the same plan; the counts of the runs given up are kept.
+TEST_F(ParallelSearch, RestartsAreReproducibleAndCounted) {
+  SearchOptions options = Options();
+  options.restart_checks = 30;  // tiny: many searches stall early
+  options.rrt.max_samples = 5;
+  // The first seed whose search restarts and then finds a plan.
+  SearchOutcome first;
+  for (options.seed = 1; options.seed <= 40; ++options.seed) {
+    first = RunPlanner(*checker_, kStart, kGoal, options, Deadline::After(60));
+    if (first.found && first.stats.restarts > 0) break;
+  }
+  ASSERT_TRUE(first.found) << "no seed up to 40 restarted and found a plan";
+  EXPECT_FALSE(first.stats.stopped_by_budget);
+  EXPECT_GE(first.stats.restarts, 1);
+  ASSERT_EQ(first.stats.reward_history.size(), static_cast<std::size_t>(first.stats.level1_iterations));
+  for (std::size_t i = 1; i < first.stats.reward_history.size(); ++i) {
+    EXPECT_GT(first.stats.reward_history[i].iteration, first.stats.reward_history[i - 1].iteration);
+  }
+  const SearchOutcome again = RunPlanner(*checker_, kStart, kGoal, options, Deadline::After(60));
+  EXPECT_EQ(again.stats.restarts, first.stats.restarts);
+  ExpectSamePlan(again, first);
+  // Without restarts the same seed searches differently (the first run is given up here).
+  options.restart_checks = 0;
+  const SearchOutcome plain = RunPlanner(*checker_, kStart, kGoal, options, Deadline::After(60));
+  EXPECT_EQ(plain.stats.restarts, 0);
+}
+
+// A goal the RRT cannot reach: the search keeps restarting until its budget, and the diagnosis sums the runs.
+TEST_F(ParallelSearch, AStalledSearchRestartsUntilItsBudget) {
+  SearchOptions options = Options();
+  options.restart_checks = 200;
+  const Pose unreachable = At(30, 0, 0.5);
+  const SearchOutcome outcome = RunPlanner(*checker_, kStart, unreachable, options, Deadline::After(1.0));
+  EXPECT_FALSE(outcome.found);
+  EXPECT_TRUE(outcome.stats.stopped_by_budget);
+  EXPECT_GE(outcome.stats.restarts, 1);
+  EXPECT_EQ(outcome.stats.diagnosis.rrt.checked, checker_->counters().rrt.checked);
+  EXPECT_GT(outcome.stats.diagnosis.closest_distance, 0.0);
+}
+
 /// Quasi-static mechanics that fail as a broken plugin would, on every call.
 class BrokenMechanics : public Mechanics {
  public:

@@ -75,6 +75,8 @@ struct SearchStats {
   /// The parallel search's workers, and the one whose plan this is (docs/parallel.md).
   int threads = 1;
   int worker = 0;
+  /// Times the search (that worker's) gave up stalled and started again (search.restart_checks).
+  int restarts = 0;
   /// One sample per Level-1 iteration, in order.
   std::vector<RewardSample> reward_history;
   SearchDiagnosis diagnosis;

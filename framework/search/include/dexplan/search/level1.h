@@ -56,6 +56,8 @@ struct SearchOutcome {
   std::shared_ptr<const ObjectTrajectory> trajectory;
   RobotPlan robot_plan;
   SearchStats stats;
+  /// The search gave up early, stalled (Level1Search::StopWhenStalled), with no plan.
+  bool stalled = false;
 };
 
 /// The object trajectory through RRT nodes [start, ..., goal node], with timesteps added inside edges every
@@ -69,6 +71,12 @@ class Level1Search {
 
   /// Searches until the MCTS commits to a goal leaf or the deadline; returns the best plan found.
   SearchOutcome Run(Rng& rng, const Deadline& deadline, const ProgressCallback& progress = {});
+
+  /// Makes Run give up (outcome.stalled) while it has no plan, once it has made more checks since it last came
+  /// closer than it took to get there, and at least `min_checks` (0: never). Closer: a new closest RRT pose to
+  /// the goal, a new RRT path to the goal region, or a Level-2 search that held more of a path. Counted in checks
+  /// (FeasibilityChecker::work), so it is the same on every run of the same seed.
+  void StopWhenStalled(std::uint64_t min_checks) { stall_min_checks_ = min_checks; }
 
  private:
   struct Node {
@@ -99,6 +107,8 @@ class Level1Search {
   int BestChild(int node) const;
   double Lambda() const;
   SearchDiagnosis Diagnose() const;
+  /// Notes progress towards a plan (see StopWhenStalled) and says whether the search has stalled.
+  bool Stalled();
 
   const FeasibilityChecker& checker_;
   ContactRrt& rrt_;
@@ -115,6 +125,15 @@ class Level1Search {
   double level2_best_held_ = 0.0;
   ProgressCallback progress_;
   Deadline::Clock::time_point last_progress_;
+  // StopWhenStalled: the checks made when Run started and at the last progress, and what progress was.
+  std::uint64_t stall_min_checks_ = 0;
+  std::uint64_t work_at_start_ = 0;
+  std::uint64_t work_at_progress_ = 0;
+  int rrt_nodes_seen_ = 0;
+  double closest_seen_ = -1.0;
+  int goal_paths_seen_ = 0;
+  double held_seen_ = 0.0;
+  bool stalled_ = false;
 };
 
 }  // namespace dexplan

@@ -25,6 +25,9 @@ struct SearchOptions {
   int threads = 0;
   /// With several workers: the first plan any of them finishes, rather than the deterministic choice.
   bool anytime = false;
+  /// Restarts: a search with no plan that has stalled (Level1Search::StopWhenStalled) for at least this many
+  /// checks starts again from a fresh tree and a new seed, the least doubling each time; 0: never.
+  std::uint64_t restart_checks = 0;
   RrtOptions rrt;
   Level1Options level1;
   ContactSampling sampling;
