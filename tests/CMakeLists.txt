@@ -87,6 +87,18 @@ add_test(NAME conformance.names_the_penetrating_step
 set_tests_properties(conformance.names_the_penetrating_step PROPERTIES
   PASS_REGULAR_EXPRESSION "a push, step 1: the object penetrates the environment by 0\\.2")
 
+# The threads tier fails a task whose relocation weights take turns through a static counter that all its
+# instances share (the task tier alone passes it), and names the call and both answers.
+set(round_robin_task ${DEXPLAN_BAD_PLUGIN_DIR}/unsound_task/libbad_unsound_task.so --plugin round_robin_task)
+add_test(NAME conformance.accepts_a_round_robin_task_in_its_task_tier
+         COMMAND dexplan_plugin_check ${round_robin_task} --gtest_filter=Task/*)
+add_test(NAME conformance.rejects_state_shared_between_instances COMMAND dexplan_plugin_check ${round_robin_task})
+set_tests_properties(conformance.rejects_state_shared_between_instances PROPERTIES WILL_FAIL TRUE)
+add_test(NAME conformance.names_the_call_whose_answers_differ_between_instances
+         COMMAND dexplan_plugin_check ${round_robin_task} --gtest_filter=Threads/*)
+set_tests_properties(conformance.names_the_call_whose_answers_differ_between_instances PROPERTIES
+  PASS_REGULAR_EXPRESSION "4 instances running at once, each on a thread of its own, answer as one instance alone: RelocationTimestepWeights\\([0-9]+, [0-9]+\\): instance [1-4] of 4, round [1-3] of 3, with the other instances running at once on threads of their own, answered \\[[0-9, ]+\\]; instance 1 alone answered \\[[0-9, ]+\\]")
+
 # The robot tier passes a correct planar arm, fails the same arm with forward kinematics that do not invert its
 # inverse kinematics, with a ReachableSurfacePoints that ignores the object pose, with a contact sampler that
 # keeps state between calls and with visual geometry whose elements change with the joints, and names the broken

@@ -1,8 +1,8 @@
 #pragma once
 /// @file
 /// The conformance tiers of dexplan-plugin-check. Each tier registers GoogleTest tests for one plugin of a loaded
-/// library: the load and lifecycle tiers for every plugin, and a contract tier per kind (so far: mechanics, robot
-/// task and optimizer).
+/// library: the load and lifecycle tiers for every plugin, a contract tier per kind (mechanics, robot, task and
+/// optimizer), and the threads tier for every plugin.
 
 #include <memory>
 #include <string>
@@ -54,5 +54,14 @@ void RegisterTaskTier(const std::shared_ptr<const PluginLibrary>& library, const
 /// input gives the same output and is not modified; and on a 1500-step push it returns within 10 % of its
 /// deadline (0.3 s, and at once for a deadline that has passed).
 void RegisterOptimizerTier(const std::shared_ptr<const PluginLibrary>& library, const PluginInfo& plugin);
+
+/// Every kind (Threads/<id>.ConcurrentInstancesAgree): the SDK's concurrency contract (plugin.h), that separate
+/// instances may be used from several threads at once. 4 instances, each configured on its own, answer the probes of
+/// their kind's tier (threads_probes.h: the robot tier's determinism contacts, reachable points, contact sampler
+/// with fixed seeds and relocation planner in empty worlds; the mechanics cases; the task calls on the sample
+/// paths; the optimizer's small problems) from 4 threads at once, 3 times, and every answer must be, bit for bit,
+/// what one of them answered alone before. A mismatch names the probe, the instance, the round and both answers. In
+/// a ThreadSanitizer build a data race ends the check at its report.
+void RegisterThreadsTier(const std::shared_ptr<const PluginLibrary>& library, const PluginInfo& plugin);
 
 }  // namespace dexplan::conformance

@@ -17,9 +17,30 @@
 
 #include <gtest/gtest.h>
 
+#if defined(__SANITIZE_THREAD__)
+#define DEXPLAN_CHECKER_TSAN 1
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define DEXPLAN_CHECKER_TSAN 1
+#endif
+#endif
+
+#ifdef DEXPLAN_CHECKER_TSAN
+// Built with ThreadSanitizer: its first report ends the process with its exit status, so that a data race fails
+// the check it happened in (a child ends with _exit, where a report alone would leave its exit status 0).
+// TSAN_OPTIONS still overrides it.
+extern "C" const char* __tsan_default_options() { return "halt_on_error=1"; }
+#endif
+
 namespace dexplan::conformance {
 
 namespace {
+
+#ifdef DEXPLAN_CHECKER_TSAN
+constexpr int kSanitizerExitStatus = 66;  // ThreadSanitizer's exitcode
+#else
+constexpr int kSanitizerExitStatus = -1;
+#endif
 
 struct Isolation {
   bool enabled = true;
@@ -231,6 +252,9 @@ std::string DescribeEnd(const ChildEnd& end, double timeout_s) {
     case ChildEnd::How::kNotStarted: return "could not be run (" + end.output + ")";
     case ChildEnd::How::kExited: break;
   }
+  if (end.code == kSanitizerExitStatus) {
+    return "was ended by ThreadSanitizer (exit status " + std::to_string(end.code) + ") at its report above";
+  }
   return "ended its process with exit status " + std::to_string(end.code);
 }
 
@@ -254,12 +278,12 @@ void RunCheck(const std::function<void()>& body) {
     case ChildEnd::How::kExited: ++state.ended; break;
     case ChildEnd::How::kNotStarted: break;
   }
+  const bool ended = end.how == ChildEnd::How::kExited && end.code != kSanitizerExitStatus;
   ADD_FAILURE() << how << " in " << test
                 << (end.how == ChildEnd::How::kTimedOut ? " (the limit is --test-timeout): every call into a plugin "
                                                           "must return, and the planner makes thousands of them"
-                    : end.how == ChildEnd::How::kExited ? ": a plugin must report problems as dexplan errors, never "
-                                                          "end the process"
-                                                        : "");
+                    : ended ? ": a plugin must report problems as dexplan errors, never end the process"
+                            : "");
 }
 
 std::string IsolationSummary() {

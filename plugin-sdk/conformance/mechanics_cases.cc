@@ -343,4 +343,10 @@ std::string CompareMechanicsResults(const MechanicsResult& a, const MechanicsRes
   return s.str();
 }
 
+std::string MechanicsResultText(const MechanicsResult& result) {
+  return std::string(result.feasible ? "feasible" : "infeasible") + ", environment forces " +
+         Exact(result.environment_forces) + ", robot forces " + Exact(result.robot_forces) + ", twist " +
+         Fmt(Eigen::VectorXd(result.resulting_twist));
+}
+
 }  // namespace dexplan::conformance

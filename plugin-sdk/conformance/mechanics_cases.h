@@ -60,4 +60,7 @@ std::vector<std::string> CheckMechanicsResult(const MechanicsCase& c, const Mech
 /// The differences between two results of the same query (empty when bitwise identical).
 std::string CompareMechanicsResults(const MechanicsResult& a, const MechanicsResult& b);
 
+/// A result as text with every bit of every number: the verdict, the forces and the resulting twist.
+std::string MechanicsResultText(const MechanicsResult& result);
+
 }  // namespace dexplan::conformance

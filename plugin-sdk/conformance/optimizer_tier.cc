@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "conformance.h"
+#include "threads_probes.h"
 #include "tier_support.h"
 #include "dexplan/sdk/contact.h"
 #include "dexplan/sdk/math.h"
@@ -25,6 +26,7 @@ namespace {
 constexpr double kHalf = 0.5;        // the box's half size
 constexpr double kThreshold = 0.02;  // the environment contact threshold
 constexpr double kPenetration = 0.05;
+constexpr double kProblemSeconds = 10.0;  // the deadline of the small problems, which they are not meant to reach
 
 /// The table z <= 0 and a unit box: contacts are the box's corners within the threshold of the table.
 class TableWorld final : public WorldView {
@@ -187,21 +189,22 @@ SmallProblem Lift(int n) {
 
 std::vector<SmallProblem> SmallProblems() { return {Push(12, false), Push(12, true), Lift(8)}; }
 
-/// Runs `optimizer` on a small problem with its own world, robot and mechanics.
+/// Runs `optimizer` on a small problem with its own robot and mechanics, and its own world unless it is given one
+/// (that other runs may query at once).
 struct Run {
   TableWorld world;
   PointFingers robot;
   TableMechanics mechanics;
   OptimizationProblem problem;
 
-  explicit Run(const SmallProblem& p) : robot(p.fingers) {
+  explicit Run(const SmallProblem& p, const WorldView* shared_world = nullptr) : robot(p.fingers) {
     problem.steps = p.steps;
     problem.object.mass = 1.0;
     problem.object.robot_friction = 0.8;
     problem.object.environment_friction = 0.3;
     problem.robot = &robot;
     problem.mechanics = &mechanics;
-    problem.world = &world;
+    problem.world = shared_world != nullptr ? shared_world : &world;
     problem.max_step = 0.1;
     problem.penetration_limit = kPenetration;
     problem.contact_gap_limit = 0.03;
@@ -305,8 +308,8 @@ void RegisterOptimizerTier(const std::shared_ptr<const PluginLibrary>& library, 
       bool ran = false;
       ExpectNoError(
           [&] {
-            first = optimizer->Optimize(run.problem, Deadline::After(10));
-            second = optimizer->Optimize(run.problem, Deadline::After(10));
+            first = optimizer->Optimize(run.problem, Deadline::After(kProblemSeconds));
+            second = optimizer->Optimize(run.problem, Deadline::After(kProblemSeconds));
             ran = true;
           },
           "Optimize on " + p.name);
@@ -348,6 +351,31 @@ void RegisterOptimizerTier(const std::shared_ptr<const PluginLibrary>& library, 
       }
     }
   });
+}
+
+std::vector<Probe<Optimizer>> OptimizerProbes() {
+  const auto world = std::make_shared<const TableWorld>();
+  std::vector<Probe<Optimizer>> probes;
+  for (const SmallProblem& p : SmallProblems()) {
+    probes.push_back({"Optimize on " + p.name, [p, world](const Optimizer& optimizer) {
+                        const Run run(p, world.get());
+                        const OptimizationResult r = optimizer.Optimize(run.problem, Deadline::After(kProblemSeconds));
+                        std::string s = std::string(r.success ? "success: " : "failure: ") + r.message + "; steps";
+                        for (const PlanStep& step : r.steps) {
+                          s += " " + Exact(step.object_pose) + (step.relocation ? " relocation" : "") + " forces " +
+                               Exact(step.environment_forces) + " " + Exact(step.robot_forces) + ";";
+                        }
+                        s += " joints";
+                        for (const std::string& name : r.joints.joint_names) s += " " + name;
+                        for (const VectorX& q : r.joints.positions) s += " " + Fmt(q);
+                        for (const auto* times : {&r.times, &r.relocation_times, &r.reference_timing.times,
+                                                  &r.reference_timing.relocation}) {
+                          s += "; times " + Exact(*times);
+                        }
+                        return s;
+                      }});
+  }
+  return probes;
 }
 
 }  // namespace dexplan::conformance

@@ -57,6 +57,10 @@ void PrintHelp() {
          "  optimizer tier  (optimizer plugins) small problems with the checker's own world, robot and mechanics:\n"
          "                  results keep their start, goal and relocations and do not penetrate, failures say why,\n"
          "                  the same input gives the same output, the input stays, the deadline holds\n"
+         "  threads tier    4 instances, each configured on its own, answer their kind's probes (those of its\n"
+         "                  tier) from 4 threads at once, 3 times, as one instance answered them alone: plugins\n"
+         "                  keep no unsynchronised state shared between instances (in a ThreadSanitizer build a\n"
+         "                  data race ends the check)\n"
          "Each check runs in a child process of its own: one that crashes (\"crashed with SIGSEGV in ...\") or does\n"
          "not return in time (\"did not return within 60 s in ...\") fails, and the others still run.\n"
          "\n"
@@ -72,7 +76,8 @@ void PrintHelp() {
          "  -h, --help              this text\n"
          "\n"
          "GoogleTest's flags work too, e.g. --gtest_filter=Robot/*.*, --gtest_list_tests, --gtest_output=xml:FILE\n"
-         "(checks are named Load/ID.*, Lifecycle/ID.*, Mechanics/ID.Case_*, Robot/ID.*, Task/ID.*); --gtest_help\n"
+         "(checks are named Load/ID.*, Lifecycle/ID.*, Mechanics/ID.Case_*, Robot/ID.*, Task/ID.*, Optimizer/ID.*,\n"
+         "Threads/ID.ConcurrentInstancesAgree; --gtest_filter=Threads/* runs the threads tier alone); --gtest_help\n"
          "lists them all.\n"
          "\n"
          "Exit status: 0 every check passed; 1 a check failed; 2 bad arguments (LIB.so missing or a folder) or a bad\n"
@@ -265,6 +270,7 @@ int main(int argc, char** argv) {
     dexplan::conformance::RegisterRobotTier(library, plugin);
     dexplan::conformance::RegisterTaskTier(library, plugin);
     dexplan::conformance::RegisterOptimizerTier(library, plugin);
+    dexplan::conformance::RegisterThreadsTier(library, plugin);
   }
   std::ostringstream header;
   header << "dexplan-plugin-check: " << library_path << ": " << selected.size() << " plugin"

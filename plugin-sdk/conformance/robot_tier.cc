@@ -18,6 +18,7 @@
 #include "dexplan/sdk/robot.h"
 #include "dexplan/sdk/termination.h"
 #include "robot_probes.h"
+#include "threads_probes.h"
 #include "tier_support.h"
 
 namespace dexplan::conformance {
@@ -320,6 +321,74 @@ std::vector<ContactPoint> SamplerSurface(const Pass& pass, const Reach& reach, s
   return surface;
 }
 
+// The contact sampler's calls: per pass, from no contacts with 3 seeds and from one finger's reachable contact with
+// a fourth, each on the pass's SamplerSurface.
+struct SamplerCalls {
+  struct Call {
+    std::size_t pass = 0;
+    RobotContacts current;
+    std::uint64_t seed = 0;
+    std::string what;  ///< for messages
+  };
+  std::vector<std::vector<ContactPoint>> surfaces;  ///< per pass
+  std::vector<Call> calls;
+};
+
+SamplerCalls MakeSamplerCalls(const TierData& data, const Reach& reach) {
+  SamplerCalls out;
+  for (std::size_t p = 0; p < data.passes.size(); ++p) {
+    const Pass& pass = data.passes[p];
+    out.surfaces.push_back(SamplerSurface(pass, reach, p));
+    std::vector<RobotContacts> currents(3, RobotContacts(static_cast<std::size_t>(reach.fingers)));
+    for (int f = 0; f < reach.fingers; ++f) {
+      const auto& r = reach.reachable[p][static_cast<std::size_t>(f)];
+      if (!r.empty()) {
+        currents.push_back(Single(reach.fingers, f, pass.points[static_cast<std::size_t>(r.front())]));
+        break;
+      }
+    }
+    const std::uint64_t seeds[] = {1, 7, 12345, 0xdecafULL};
+    for (std::size_t k = 0; k < currents.size(); ++k) {
+      out.calls.push_back({p, currents[k], seeds[k],
+                           "SampleContacts " + pass.name + " from " + std::to_string(out.surfaces.back().size()) +
+                               " candidates, current " + ContactsText(currents[k]) + ", seed " +
+                               std::to_string(seeds[k])});
+    }
+  }
+  return out;
+}
+
+// The relocation planner's calls: per pass, up to 3 fingers that reach at least two candidates, each moved alone
+// between two of them (the others inactive), in an empty world.
+struct RelocationCall {
+  std::size_t pass = 0;
+  RelocationRequest request;
+  std::string what;  ///< for messages
+};
+
+std::vector<RelocationCall> RelocationCalls(const TierData& data, const Reach& reach) {
+  std::vector<RelocationCall> out;
+  for (std::size_t p = 0; p < data.passes.size(); ++p) {
+    const Pass& pass = data.passes[p];
+    std::vector<int> movers;
+    for (int f = 0; f < reach.fingers; ++f) {
+      if (reach.reachable[p][static_cast<std::size_t>(f)].size() >= 2) movers.push_back(f);
+    }
+    for (int f : Spread(movers, 3)) {
+      const std::vector<int> ends = Spread(reach.reachable[p][static_cast<std::size_t>(f)], 2);
+      RelocationCall call;
+      call.pass = p;
+      call.request.object_pose = pass.pose;
+      call.request.from = Single(reach.fingers, f, pass.points[static_cast<std::size_t>(ends[0])]);
+      call.request.to = Single(reach.fingers, f, pass.points[static_cast<std::size_t>(ends[1])]);
+      call.what = "PlanRelocation of finger " + std::to_string(f) + " from " + Candidate(pass, ends[0]) + " to " +
+                  Candidate(pass, ends[1]) + " " + pass.name + " in an empty world";
+      out.push_back(std::move(call));
+    }
+  }
+  return out;
+}
+
 void SameInputsSameResults(const TierData& data, const Reach& reach, const Robot& robot) {
   Failures repeat("the same call gives the same result");
   std::vector<std::string> what;
@@ -342,82 +411,54 @@ void SameInputsSameResults(const TierData& data, const Reach& reach, const Robot
 
   if (reach.capabilities.contact_sampler) {
     Failures sampler("SampleContacts with generators of the same seed gives the same contacts");
-    for (std::size_t p = 0; p < data.passes.size(); ++p) {
-      const Pass& pass = data.passes[p];
-      const std::vector<ContactPoint> surface = SamplerSurface(pass, reach, p);
-      std::vector<RobotContacts> currents(3, RobotContacts(static_cast<std::size_t>(reach.fingers)));
-      for (int f = 0; f < reach.fingers; ++f) {
-        const auto& r = reach.reachable[p][static_cast<std::size_t>(f)];
-        if (!r.empty()) {
-          currents.push_back(Single(reach.fingers, f, pass.points[static_cast<std::size_t>(r.front())]));
-          break;
-        }
+    const SamplerCalls calls = MakeSamplerCalls(data, reach);
+    for (const SamplerCalls::Call& c : calls.calls) {
+      const Pass& pass = data.passes[c.pass];
+      const std::vector<ContactPoint>& surface = calls.surfaces[c.pass];
+      Rng a(c.seed), b(c.seed);
+      std::optional<RobotContacts> sa, sb;
+      if (!Try(sampler, c.what, [&] { sa = robot.SampleContacts(pass.pose, surface, c.current, a); })) continue;
+      if (!Try(sampler, c.what + " (again)", [&] { sb = robot.SampleContacts(pass.pose, surface, c.current, b); })) {
+        continue;
       }
-      const std::uint64_t seeds[] = {1, 7, 12345, 0xdecafULL};
-      for (std::size_t k = 0; k < currents.size(); ++k) {
-        const std::uint64_t seed = seeds[k];
-        const std::string call = "SampleContacts " + pass.name + " from " + std::to_string(surface.size()) +
-                                 " candidates, current " + ContactsText(currents[k]) + ", seed " +
-                                 std::to_string(seed);
-        Rng a(seed), b(seed);
-        std::optional<RobotContacts> sa, sb;
-        if (!Try(sampler, call, [&] { sa = robot.SampleContacts(pass.pose, surface, currents[k], a); })) continue;
-        if (!Try(sampler, call + " (again)", [&] { sb = robot.SampleContacts(pass.pose, surface, currents[k], b); })) {
-          continue;
-        }
-        if (sa.has_value() != sb.has_value() || (sa && !SameContacts(*sa, *sb))) {
-          sampler.Add(call + ": first " + (sa ? ContactsText(*sa) : "nothing") + ", then " +
-                      (sb ? ContactsText(*sb) : "nothing"));
-        } else if (a.NextU64() != b.NextU64()) {
-          sampler.Add(call + ": the same contacts, but the two generators were advanced differently");
-        }
-        bool ok = true;
-        if (sa &&
-            Try(sampler, "IsReachable of the sample of " + call, [&] { ok = robot.IsReachable(*sa, pass.pose); }) &&
-            !ok) {
-          sampler.Add(call + ": sampled " + ContactsText(*sa) + ", which IsReachable rejects");
-        }
+      if (sa.has_value() != sb.has_value() || (sa && !SameContacts(*sa, *sb))) {
+        sampler.Add(c.what + ": first " + (sa ? ContactsText(*sa) : "nothing") + ", then " +
+                    (sb ? ContactsText(*sb) : "nothing"));
+      } else if (a.NextU64() != b.NextU64()) {
+        sampler.Add(c.what + ": the same contacts, but the two generators were advanced differently");
+      }
+      bool ok = true;
+      if (sa &&
+          Try(sampler, "IsReachable of the sample of " + c.what, [&] { ok = robot.IsReachable(*sa, pass.pose); }) &&
+          !ok) {
+        sampler.Add(c.what + ": sampled " + ContactsText(*sa) + ", which IsReachable rejects");
       }
     }
   }
 
   if (reach.capabilities.relocation_planner) {
     Failures planner("PlanRelocation gives the same path on repeat");
-    for (std::size_t p = 0; p < data.passes.size(); ++p) {
-      const Pass& pass = data.passes[p];
-      const EmptyWorld world(pass);
-      std::vector<int> movers;
-      for (int f = 0; f < reach.fingers; ++f) {
-        if (reach.reachable[p][static_cast<std::size_t>(f)].size() >= 2) movers.push_back(f);
+    for (const RelocationCall& c : RelocationCalls(data, reach)) {
+      const EmptyWorld world(data.passes[c.pass]);
+      RelocationPath paths[2];
+      bool finished = true;
+      for (RelocationPath& path : paths) {
+        const Deadline deadline = Deadline::After(kPlannerSeconds);
+        if (!Try(planner, c.what, [&] { path = robot.PlanRelocation(c.request, world, deadline); })) {
+          finished = false;
+          break;
+        }
+        if (deadline.Expired()) {
+          planner.Add(c.what + ": did not finish within " + Fmt(kPlannerSeconds) + " s");
+          finished = false;
+          break;
+        }
       }
-      for (int f : Spread(movers, 3)) {
-        const std::vector<int> ends = Spread(reach.reachable[p][static_cast<std::size_t>(f)], 2);
-        RelocationRequest request;
-        request.object_pose = pass.pose;
-        request.from = Single(reach.fingers, f, pass.points[static_cast<std::size_t>(ends[0])]);
-        request.to = Single(reach.fingers, f, pass.points[static_cast<std::size_t>(ends[1])]);
-        const std::string call = "PlanRelocation of finger " + std::to_string(f) + " from " + Candidate(pass, ends[0]) +
-                                 " to " + Candidate(pass, ends[1]) + " " + pass.name + " in an empty world";
-        RelocationPath paths[2];
-        bool finished = true;
-        for (RelocationPath& path : paths) {
-          const Deadline deadline = Deadline::After(kPlannerSeconds);
-          if (!Try(planner, call, [&] { path = robot.PlanRelocation(request, world, deadline); })) {
-            finished = false;
-            break;
-          }
-          if (deadline.Expired()) {
-            planner.Add(call + ": did not finish within " + Fmt(kPlannerSeconds) + " s");
-            finished = false;
-            break;
-          }
-        }
-        if (finished && !SamePaths(paths[0], paths[1])) {
-          planner.Add(call + ": asked twice, it gave two different paths (" + std::string(RelocationStatusName(paths[0].status)) +
-                      " then " + RelocationStatusName(paths[1].status) + ", " +
-                      std::to_string(paths[0].joint_waypoints.size()) + " then " +
-                      std::to_string(paths[1].joint_waypoints.size()) + " joint waypoints)");
-        }
+      if (finished && !SamePaths(paths[0], paths[1])) {
+        planner.Add(c.what + ": asked twice, it gave two different paths (" +
+                    std::string(RelocationStatusName(paths[0].status)) + " then " +
+                    RelocationStatusName(paths[1].status) + ", " + std::to_string(paths[0].joint_waypoints.size()) +
+                    " then " + std::to_string(paths[1].joint_waypoints.size()) + " joint waypoints)");
       }
     }
   }
@@ -651,6 +692,87 @@ void RegisterRobotTier(const std::shared_ptr<const PluginLibrary>& library, cons
       body(*data, *reach, *robot);
     });
   }
+}
+
+std::vector<Probe<Robot>> RobotProbes(const TierData& data, const Reach& reach) {
+  // One empty world per pass, which every thread queries at once.
+  auto worlds = std::make_shared<std::vector<EmptyWorld>>();
+  for (const Pass& pass : data.passes) worlds->emplace_back(pass);
+  std::vector<Probe<Robot>> probes;
+  auto joints_text = [](const std::optional<VectorX>& q) { return q ? Fmt(*q) : std::string("none"); };
+
+  std::vector<std::string> what;
+  const auto contacts = DeterminismContacts(data, reach, what);
+  for (std::size_t k = 0; k < contacts.size(); ++k) {
+    const Pose pose = data.passes[contacts[k].first].pose;
+    const RobotContacts c = contacts[k].second;
+    const std::size_t p = contacts[k].first;
+    probes.push_back({"IsReachable, " + what[k], [c, pose](const Robot& robot) {
+                        return std::string(robot.IsReachable(c, pose) ? "true" : "false");
+                      }});
+    probes.push_back({"InverseKinematics, and ForwardKinematics of its joints, " + what[k],
+                      [c, pose, joints_text](const Robot& robot) {
+                        const std::optional<VectorX> q = robot.InverseKinematics(c, pose);
+                        return joints_text(q) + (q ? " -> " + Exact(robot.ForwardKinematics(*q)) : "");
+                      }});
+    probes.push_back({"InverseKinematics in an empty world, " + what[k],
+                      [c, pose, p, worlds, joints_text](const Robot& robot) {
+                        return joints_text(robot.InverseKinematics(c, pose, (*worlds)[p]));
+                      }});
+    probes.push_back({"InCollision in an empty world, " + what[k], [c, pose, p, worlds](const Robot& robot) {
+                        return std::string(robot.InCollision(c, pose, (*worlds)[p]) ? "true" : "false");
+                      }});
+    probes.push_back({"PointContacts, " + what[k], [c, pose](const Robot& robot) {
+                        std::string s;
+                        for (const ContactPoint& point : robot.PointContacts(c, pose)) s += Exact(point) + "; ";
+                        return s;
+                      }});
+  }
+
+  const auto calls = std::make_shared<const SamplerCalls>(MakeSamplerCalls(data, reach));
+  for (std::size_t p = 0; p < data.passes.size(); ++p) {
+    const Pose pose = data.passes[p].pose;
+    for (int f : SomeFingers(reach.fingers, 4)) {
+      probes.push_back({"ReachableSurfacePoints(finger " + std::to_string(f) + ") of " +
+                            std::to_string(calls->surfaces[p].size()) + " candidates " + data.passes[p].name,
+                        [f, pose, p, calls](const Robot& robot) {
+                          std::string s;
+                          for (int i : robot.ReachableSurfacePoints(f, pose, calls->surfaces[p])) {
+                            s += std::to_string(i) + " ";
+                          }
+                          return s;
+                        }});
+    }
+  }
+  if (reach.capabilities.contact_sampler) {
+    for (std::size_t k = 0; k < calls->calls.size(); ++k) {
+      const Pose pose = data.passes[calls->calls[k].pass].pose;
+      probes.push_back({calls->calls[k].what, [k, pose, calls](const Robot& robot) {
+                          const SamplerCalls::Call& c = calls->calls[k];
+                          Rng rng(c.seed);
+                          const std::optional<RobotContacts> sampled =
+                              robot.SampleContacts(pose, calls->surfaces[c.pass], c.current, rng);
+                          return (sampled ? Exact(*sampled) : std::string("nothing")) +
+                                 ", then the generator gives " + std::to_string(rng.NextU64());
+                        }});
+    }
+  }
+  if (reach.capabilities.relocation_planner) {
+    for (const RelocationCall& c : RelocationCalls(data, reach)) {
+      const RelocationRequest request = c.request;
+      probes.push_back({c.what, [request, p = c.pass, worlds](const Robot& robot) {
+                          const RelocationPath path =
+                              robot.PlanRelocation(request, (*worlds)[p], Deadline::After(kPlannerSeconds));
+                          std::string s = std::string(RelocationStatusName(path.status)) + " " + path.failure + "; ";
+                          for (const auto& tips : path.fingertip_waypoints) s += Exact(tips) + "; ";
+                          for (const VectorX& q : path.joint_waypoints) s += Fmt(q) + " ";
+                          s += "; order";
+                          for (int f : path.order) s += " " + std::to_string(f);
+                          return s;
+                        }});
+    }
+  }
+  return probes;
 }
 
 }  // namespace dexplan::conformance

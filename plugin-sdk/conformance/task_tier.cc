@@ -2,9 +2,11 @@
 // paths and arguments, checked against the ranges the Task interface declares.
 #include <cmath>
 #include <iomanip>
+#include <memory>
 #include <set>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -12,6 +14,7 @@
 
 #include "conformance.h"
 #include "dexplan/sdk/task.h"
+#include "threads_probes.h"
 #include "tier_support.h"
 
 namespace dexplan::conformance {
@@ -140,6 +143,42 @@ std::vector<SamplePath> SamplePaths() {
   return samples;
 }
 
+// --- the arguments of the other calls -------------------------------------------------------------------------
+
+// ModeProbabilities: these numbers of modes, each with no previous mode and with the first, middle and last.
+constexpr int kModeCounts[] = {1, 2, 3, 4, 6, 9, 27, 81, 243};
+std::set<int> PreviousModes(int n) { return {-1, 0, n / 2, n - 1}; }
+// ChildProbabilities: these numbers of children.
+constexpr int kChildCounts[] = {1, 2, 3, 5, 10, 100, 1000};
+// RelocationTimestepWeights: (current, last) timesteps.
+constexpr std::pair<int, int> kRelocationSpans[] = {{0, 0}, {0, 1}, {0, 9}, {3, 3}, {3, 20}, {50, 52}, {0, 500}};
+
+// ContactCandidateWeight: each placement of the sample paths as a candidate, with the call for messages.
+std::vector<std::pair<std::string, ContactCandidate>> Candidates(const std::vector<SamplePath>& samples) {
+  std::vector<std::pair<std::string, ContactCandidate>> out;
+  for (const SamplePath& sample : samples) {
+    for (const ContactPlacement& placement : sample.path.robot_path) {
+      ContactCandidate candidate;
+      candidate.timestep = placement.timestep;
+      candidate.contacts = placement.contacts;
+      candidate.environment_contacts = sample.path.environment_contacts[static_cast<std::size_t>(placement.timestep)];
+      candidate.object_center = sample.path.object_center;
+      out.emplace_back("ContactCandidateWeight of the placement at step " + std::to_string(placement.timestep) +
+                           " of " + sample.Text(),
+                       candidate);
+    }
+  }
+  return out;
+}
+
+std::string ModeCall(int n, int previous) {
+  return "ModeProbabilities(" + std::to_string(n) + ", " + std::to_string(previous) + ")";
+}
+std::string ChildCall(int n) { return "ChildProbabilities(" + std::to_string(n) + ")"; }
+std::string RelocationCall(int current, int last) {
+  return "RelocationTimestepWeights(" + std::to_string(current) + ", " + std::to_string(last) + ")";
+}
+
 // --- checking values ------------------------------------------------------------------------------------------
 
 std::string FeaturesText(const Features& features) {
@@ -239,10 +278,9 @@ void FeaturesAndRewards(const Task& task, int level) {
 
 void ModeProbabilitiesSumToOne(const Task& task) {
   Failures failures("ModeProbabilities are non-negative and sum to 1");
-  for (const int n : {1, 2, 3, 4, 6, 9, 27, 81, 243}) {
-    std::set<int> previous = {-1, 0, n / 2, n - 1};
-    for (const int prev : previous) {
-      const std::string call = "ModeProbabilities(" + std::to_string(n) + ", " + std::to_string(prev) + ")";
+  for (const int n : kModeCounts) {
+    for (const int prev : PreviousModes(n)) {
+      const std::string call = ModeCall(n, prev);
       std::vector<double> p, again;
       if (!Try(failures, call, [&] { p = task.ModeProbabilities(n, prev); })) continue;
       CheckDistribution(failures, call, p, static_cast<std::size_t>(n), true);
@@ -255,8 +293,8 @@ void ModeProbabilitiesSumToOne(const Task& task) {
 
 void ChildProbabilitiesSumToOne(const Task& task) {
   Failures failures("ChildProbabilities are non-negative and sum to 1");
-  for (const int n : {1, 2, 3, 5, 10, 100, 1000}) {
-    const std::string call = "ChildProbabilities(" + std::to_string(n) + ")";
+  for (const int n : kChildCounts) {
+    const std::string call = ChildCall(n);
     std::vector<double> p;
     if (Try(failures, call, [&] { p = task.ChildProbabilities(n); })) {
       CheckDistribution(failures, call, p, static_cast<std::size_t>(n), true);
@@ -266,11 +304,9 @@ void ChildProbabilitiesSumToOne(const Task& task) {
 
 void RelocationTimestepWeightsAreSound(const Task& task) {
   Failures failures("RelocationTimestepWeights are non-negative, not all zero, one per candidate timestep");
-  const std::pair<int, int> arguments[] = {{0, 0}, {0, 1}, {0, 9}, {3, 3}, {3, 20}, {50, 52}, {0, 500}};
-  for (const auto& [from, to] : arguments) {
+  for (const auto& [from, to] : kRelocationSpans) {
     const int current = from, last = to;  // copies: a lambda may not capture structured bindings before C++20
-    const std::string call =
-        "RelocationTimestepWeights(" + std::to_string(current) + ", " + std::to_string(last) + ")";
+    const std::string call = RelocationCall(current, last);
     std::vector<double> w;
     if (Try(failures, call, [&] { w = task.RelocationTimestepWeights(current, last); })) {
       CheckDistribution(failures, call, w, static_cast<std::size_t>(last + 1 - current), false);
@@ -280,24 +316,16 @@ void RelocationTimestepWeightsAreSound(const Task& task) {
 
 void ContactCandidateWeightsAreSound(const Task& task) {
   Failures failures("ContactCandidateWeight is finite, non-negative and the same on repeat");
-  for (const SamplePath& sample : SamplePaths()) {
-    for (const ContactPlacement& placement : sample.path.robot_path) {
-      ContactCandidate candidate;
-      candidate.timestep = placement.timestep;
-      candidate.contacts = placement.contacts;
-      candidate.environment_contacts = sample.path.environment_contacts[static_cast<std::size_t>(placement.timestep)];
-      candidate.object_center = sample.path.object_center;
-      const std::string call = "ContactCandidateWeight of the placement at step " +
-                               std::to_string(placement.timestep) + " of " + sample.Text();
-      double weight = 0.0, again = 0.0;
-      if (!Try(failures, call, [&] { weight = task.ContactCandidateWeight(candidate); })) continue;
-      if (!std::isfinite(weight) || weight < 0.0) {
-        failures.Add(call + " = " + Fmt(weight) + "; a weight must be finite and non-negative");
-      }
-      if (Try(failures, call + ", called again", [&] { again = task.ContactCandidateWeight(candidate); }) &&
-          again != weight && !(std::isnan(again) && std::isnan(weight))) {
-        failures.Add(call + ": a repeated call gave " + Fmt(again) + " after " + Fmt(weight));
-      }
+  for (const auto& [call, candidate] : Candidates(SamplePaths())) {
+    double weight = 0.0, again = 0.0;
+    const ContactCandidate& c = candidate;  // a lambda may not capture structured bindings before C++20
+    if (!Try(failures, call, [&] { weight = task.ContactCandidateWeight(c); })) continue;
+    if (!std::isfinite(weight) || weight < 0.0) {
+      failures.Add(call + " = " + Fmt(weight) + "; a weight must be finite and non-negative");
+    }
+    if (Try(failures, call + ", called again", [&] { again = task.ContactCandidateWeight(c); }) && again != weight &&
+        !(std::isnan(again) && std::isnan(weight))) {
+      failures.Add(call + ": a repeated call gave " + Fmt(again) + " after " + Fmt(weight));
     }
   }
 }
@@ -343,6 +371,53 @@ void RegisterTaskTier(const std::shared_ptr<const PluginLibrary>& library, const
       if (task) body(*task);
     });
   }
+}
+
+std::vector<Probe<Task>> TaskProbes() {
+  std::vector<Probe<Task>> probes;
+  const auto samples = std::make_shared<const std::vector<SamplePath>>(SamplePaths());
+  for (std::size_t k = 0; k < samples->size(); ++k) {
+    for (const int level : {1, 2}) {
+      const std::string features = "Level" + std::to_string(level) + "Features";
+      probes.push_back({features + " of " + (*samples)[k].Text() + " and the Level" + std::to_string(level) +
+                            "Reward of them",
+                        [samples, k, level](const Task& task) {
+                          const PathSummary& path = (*samples)[k].path;
+                          const Features f = level == 1 ? task.Level1Features(path) : task.Level2Features(path);
+                          std::string s;
+                          for (const Feature& feature : f) s += feature.name + " " + Exact(feature.value) + ", ";
+                          return s + "reward " + Exact(level == 1 ? task.Level1Reward(f) : task.Level2Reward(f));
+                        }});
+    }
+  }
+  for (const int n : kModeCounts) {
+    for (const int prev : PreviousModes(n)) {
+      probes.push_back({ModeCall(n, prev), [n, prev](const Task& task) {
+                          return Exact(task.ModeProbabilities(n, prev));
+                        }});
+    }
+  }
+  for (const int n : kChildCounts) {
+    probes.push_back({ChildCall(n), [n](const Task& task) { return Exact(task.ChildProbabilities(n)); }});
+  }
+  for (const auto& [from, to] : kRelocationSpans) {
+    const int current = from, last = to;
+    probes.push_back({RelocationCall(current, last), [current, last](const Task& task) {
+                        return Exact(task.RelocationTimestepWeights(current, last));
+                      }});
+  }
+  for (const auto& [call, candidate] : Candidates(*samples)) {
+    const ContactCandidate c = candidate;
+    probes.push_back({call, [c](const Task& task) { return Exact(task.ContactCandidateWeight(c)); }});
+  }
+  probes.push_back({"the value estimates and lambda", [](const Task& task) {
+                      std::string s;
+                      for (const bool flag : {false, true}) {
+                        s += Exact(task.Level1ValueEstimate(flag)) + " " + Exact(task.ValueEstimateWeight(flag)) + " ";
+                      }
+                      return s + Exact(task.Level2ValueEstimate());
+                    }});
+  return probes;
 }
 
 }  // namespace dexplan::conformance

@@ -113,6 +113,39 @@ std::string PoseText(const Pose& pose) {
   return s.str() + "]";
 }
 
+std::string Exact(double v) {
+  std::ostringstream s;
+  s << std::setprecision(17) << v;
+  return s.str();
+}
+
+std::string Exact(const std::vector<double>& values) {
+  const Eigen::VectorXd v = Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+  return Fmt(v);
+}
+
+std::string Exact(const Vector3& v) { return Fmt(v, 17); }
+
+std::string Exact(const std::vector<Vector3>& points) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < points.size(); ++i) s += (i ? ", " : "") + Exact(points[i]);
+  return s + "]";
+}
+
+std::string Exact(const Pose& pose) { return Fmt(Eigen::VectorXd(pose.ToVector())); }
+
+std::string Exact(const ContactPoint& contact) {
+  return Exact(contact.position) + " n " + Exact(contact.normal) + " d " + Exact(contact.signed_distance);
+}
+
+std::string Exact(const RobotContacts& contacts) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    s += (i ? ", " : "") + (contacts.fingers[i] ? Exact(*contacts.fingers[i]) : std::string("-"));
+  }
+  return s + "]";
+}
+
 Failures::~Failures() {
   if (count_ > kMaxReported) {
     ADD_FAILURE() << check_ << ": " << (count_ - kMaxReported) << " more failures like the above (" << count_

@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -69,6 +70,17 @@ std::string Fmt(const Eigen::VectorXd& v);
 std::string Fmt(const Vector3& v, int digits = 9);
 /// A pose [x y z qx qy qz qw] with 9 significant digits.
 std::string PoseText(const Pose& pose);
+
+// --- answers compared as text (the threads tier): every bit of every number (17 significant digits) -----------
+
+std::string Exact(double v);
+std::string Exact(const std::vector<double>& values);
+std::string Exact(const Vector3& v);
+std::string Exact(const std::vector<Vector3>& points);
+std::string Exact(const Pose& pose);
+std::string Exact(const ContactPoint& contact);
+/// One contact per finger, "-" for an inactive one.
+std::string Exact(const RobotContacts& contacts);
 
 // --- collecting failures --------------------------------------------------------------------------------------
 

@@ -14,6 +14,7 @@
 #include "dexplan/sdk/optimizer.h"
 #include "dexplan/sdk/robot.h"
 #include "dexplan/sdk/task.h"
+#include "threads_probes.h"
 
 namespace dexplan::conformance {
 
@@ -361,6 +362,21 @@ void RegisterMechanicsTier(const std::shared_ptr<const PluginLibrary>& library, 
       for (const std::string& problem : CheckMechanicsResult(c, result, checks_forces, false)) ADD_FAILURE() << problem;
     }
   });
+}
+
+std::vector<Probe<Mechanics>> MechanicsProbes() {
+  std::vector<Probe<Mechanics>> probes;
+  auto add = [&](const MechanicsCase& c, const std::string& how) {
+    probes.push_back({"case '" + c.name + "' (" + c.description + "), " + c.CallName() + how,
+                      [c](const Mechanics& mechanics) { return MechanicsResultText(RunCase(mechanics, c)); }});
+  };
+  for (MechanicsCase c : CanonicalMechanicsCases()) {
+    add(c, "");
+    c.query.need_forces = false;
+    add(c, " without forces");
+  }
+  for (const MechanicsCase& c : UnusualMechanicsCases()) add(c, "");
+  return probes;
 }
 
 }  // namespace dexplan::conformance

@@ -77,9 +77,10 @@ dexplan_add_plugin(bad_crashing_mechanics KIND mechanics SOURCES crashing_mechan
 add_dependencies(dexplan_bad_plugins bad_crashing_mechanics)
 
 # Task plugins for the conformance checker's task tier: simple_task passes it, unnormalised_mode_task's mode
-# probabilities do not sum to 1, nan_reward_task's Level-1 reward is NaN on a path that stays at its start.
+# probabilities do not sum to 1, nan_reward_task's Level-1 reward is NaN on a path that stays at its start; and
+# for its threads tier: round_robin_task's relocation weights depend on a static counter all its instances share.
 dexplan_add_plugin(bad_unsound_task KIND task SOURCES unsound_task.cc
-                   PLUGINS simple_task unnormalised_mode_task nan_reward_task
+                   PLUGINS simple_task unnormalised_mode_task nan_reward_task round_robin_task
                    OUTPUT_DIRECTORY ${root}/unsound_task NO_INSTALL)
 dexplan_warnings(bad_unsound_task)
 add_dependencies(dexplan_bad_plugins bad_unsound_task)

@@ -1,7 +1,10 @@
 // Task plugins with the slips the conformance checker's task tier must catch, each in an otherwise sound design:
 // unnormalised_mode_task shares the rest of equation 4's mass among all modes instead of the others, so its mode
 // probabilities sum to less than 1 once there is a previous mode; nan_reward_task divides the path's travel by the
-// start-to-goal distance, which is 0/0, a NaN reward, for a path that stays at its start.
+// start-to-goal distance, which is 0/0, a NaN reward, for a path that stays at its start. round_robin_task is one
+// for the threads tier: it passes the task tier alone, but its relocation weights take turns through a static
+// counter that every instance shares and advances without a lock, so its answers depend on the calls other
+// instances made (and, on several threads at once, the counter is a data race).
 #include <cmath>
 
 #include <dexplan/sdk/math.h>
@@ -65,8 +68,20 @@ class NanRewardTask : public SimpleTask {
   }
 };
 
+// Spreads relocations over the candidate timesteps by weighting one of them double, each call the next.
+class RoundRobinTask : public SimpleTask {
+ protected:
+  std::vector<double> DoRelocationTimestepWeights(int current, int last) const override {
+    static std::size_t turn = 0;  // the flaw: mutable state shared by every instance, unsynchronised
+    std::vector<double> weights = SimpleTask::DoRelocationTimestepWeights(current, last);
+    weights[turn++ % weights.size()] = 2.0;
+    return weights;
+  }
+};
+
 }  // namespace
 
 DEXPLAN_EXPORT_PLUGIN(simple_task, dexplan::Task, SimpleTask, "1.0.0")
 DEXPLAN_EXPORT_PLUGIN(unnormalised_mode_task, dexplan::Task, UnnormalisedModeTask, "1.0.0")
 DEXPLAN_EXPORT_PLUGIN(nan_reward_task, dexplan::Task, NanRewardTask, "1.0.0")
+DEXPLAN_EXPORT_PLUGIN(round_robin_task, dexplan::Task, RoundRobinTask, "1.0.0")

@@ -161,6 +161,15 @@ DEXPLAN_SDK_API void SetPluginIdentity(Plugin& plugin, const char* id);
 ///
 /// Public methods are non-virtual: they check their inputs, call the protected virtual Do... method, and check
 /// its output. A non-dexplan exception escaping a Do... method becomes a PluginError naming the plugin and method.
+///
+/// Threads (the contract every plugin keeps, and dexplan-plugin-check's threads tier checks):
+/// - One instance is used by one thread at a time: the host never calls one instance from two threads at once, so
+///   an instance needs no lock for its own members (it may be called from another thread later).
+/// - Separate instances of the same plugin, from the same loaded library, may be used at the same time from
+///   different threads. So a plugin keeps no unsynchronised mutable global or static state: a function-local
+///   static that is only initialised (then read) is fine, and so is a thread_local scratch buffer that changes no
+///   answer; a cache shared by instances must be synchronised.
+/// - The WorldView the host passes may be queried from several threads at once (world.h).
 class DEXPLAN_SDK_API Plugin {
  public:
   virtual ~Plugin();

@@ -2,7 +2,8 @@
 /// @file
 /// WorldView: what a plugin may ask about the world (the fixed environment and the object), read-only.
 /// The framework implements it; plugins never see the collision library behind it. All methods are const and
-/// safe to call from several threads at once.
+/// safe to call from several threads at once: instances running on several threads may share one WorldView
+/// (the threads contract, plugin.h).
 
 #include <vector>
 
