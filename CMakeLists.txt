@@ -51,8 +51,9 @@ if(DEXPLAN_BUILD_TESTS)
   enable_testing()
   include(GoogleTest)
   # Every test has a ctest label: unit (fast, no planning: modules, the SDK, plugins, conformance checks), e2e
-  # (plans, or runs the dexplan binary), browser (the viewer in chromium), slow (installs and builds out of tree).
-  # `ctest -L unit` (the quick preset) runs the unit tests; .ci/run runs them all.
+  # (plans, or runs the dexplan binary), browser (the viewer in chromium), slow (installs and builds out of tree),
+  # parallel (concurrency: what the tsan preset runs under ThreadSanitizer). `ctest -L unit` (the quick preset)
+  # runs the unit tests; .ci/run runs them all, and the parallel ones again in the ThreadSanitizer build.
   # dexplan_label_directory_tests(<label>) labels the tests add_test() made in the calling folder that have none.
   function(dexplan_label_directory_tests label)
     get_property(tests DIRECTORY PROPERTY TESTS)
@@ -65,6 +66,31 @@ if(DEXPLAN_BUILD_TESTS)
   endfunction()
   # Tests that read ../shared (the original planner's task folders and reference data) skip when it is absent.
   get_filename_component(DEXPLAN_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
+  # The tests labelled parallel check concurrency (the threads tier of dexplan-plugin-check on every plugin); the
+  # tsan preset runs them under ThreadSanitizer with these options: stop at the first report, so that a race fails
+  # a check whose child process ends with _exit. (No suppressions: the Debian libraries the plugins use, which are
+  # not instrumented, have given no false report.) The global property DEXPLAN_PARALLEL_TEST_TARGETS lists what
+  # they run; the target dexplan_parallel_test_targets builds it (the tsan build preset builds only that).
+  if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=thread")
+    set(DEXPLAN_TSAN ON)
+  endif()
+  set(DEXPLAN_TSAN_OPTIONS "halt_on_error=1")
+  # dexplan_threads_test(<name> <plugin target> [checker arguments...]): conformance.<name>.threads, the threads
+  # tier of dexplan-plugin-check alone on the target's library (label parallel).
+  function(dexplan_threads_test name target)
+    add_test(NAME conformance.${name}.threads
+             COMMAND dexplan_plugin_check $<TARGET_FILE:${target}> ${ARGN} --gtest_filter=Threads/*)
+    set_tests_properties(conformance.${name}.threads PROPERTIES LABELS parallel
+                         ENVIRONMENT "TSAN_OPTIONS=${DEXPLAN_TSAN_OPTIONS}")
+    set_property(GLOBAL APPEND PROPERTY DEXPLAN_PARALLEL_TEST_TARGETS ${target})
+  endfunction()
+  # dexplan_conformance_test(<name> <plugin target> [checker arguments...]): conformance.<name>, every tier of
+  # dexplan-plugin-check on the target's library (label unit), and dexplan_threads_test.
+  function(dexplan_conformance_test name target)
+    add_test(NAME conformance.${name} COMMAND dexplan_plugin_check $<TARGET_FILE:${target}> ${ARGN})
+    set_tests_properties(conformance.${name} PROPERTIES LABELS unit)
+    dexplan_threads_test(${name} ${target} ${ARGN})
+  endfunction()
 endif()
 
 add_subdirectory(plugin-sdk)
@@ -79,4 +105,12 @@ if(DEXPLAN_BUILD_TESTS)
   add_subdirectory(configs/robots)
 elseif(DEXPLAN_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)
+endif()
+if(DEXPLAN_BUILD_TESTS)
+  get_property(parallel_targets GLOBAL PROPERTY DEXPLAN_PARALLEL_TEST_TARGETS)
+  add_custom_target(dexplan_parallel_test_targets)
+  add_dependencies(dexplan_parallel_test_targets dexplan_plugin_check ${parallel_targets})
+  if(TARGET dexplan_parallel_tests)
+    add_dependencies(dexplan_parallel_test_targets dexplan_parallel_tests)
+  endif()
 endif()

@@ -21,8 +21,7 @@ foreach(kind robot mechanics task optimizer)
   dexplan_warnings(test_${NAME})
   list(APPEND good_targets test_${NAME})
   # The conformance checker passes every template as it is.
-  add_test(NAME conformance.template_${kind}
-           COMMAND dexplan_plugin_check ${DEXPLAN_GOOD_PLUGIN_DIR}/libtest_${NAME}.so --kind ${kind})
+  dexplan_conformance_test(template_${kind} test_${NAME} --kind ${kind})
 endforeach()
 
 # The checker fails a plugin that lets a foreign exception escape, and says why.
@@ -88,16 +87,26 @@ set_tests_properties(conformance.names_the_penetrating_step PROPERTIES
   PASS_REGULAR_EXPRESSION "a push, step 1: the object penetrates the environment by 0\\.2")
 
 # The threads tier fails a task whose relocation weights take turns through a static counter that all its
-# instances share (the task tier alone passes it), and names the call and both answers.
+# instances share (the task tier alone passes it), and names the call and both answers. Under ThreadSanitizer the
+# same counter is a data race, which its report names and which fails the check.
 set(round_robin_task ${DEXPLAN_BAD_PLUGIN_DIR}/unsound_task/libbad_unsound_task.so --plugin round_robin_task)
 add_test(NAME conformance.accepts_a_round_robin_task_in_its_task_tier
          COMMAND dexplan_plugin_check ${round_robin_task} --gtest_filter=Task/*)
 add_test(NAME conformance.rejects_state_shared_between_instances COMMAND dexplan_plugin_check ${round_robin_task})
 set_tests_properties(conformance.rejects_state_shared_between_instances PROPERTIES WILL_FAIL TRUE)
-add_test(NAME conformance.names_the_call_whose_answers_differ_between_instances
-         COMMAND dexplan_plugin_check ${round_robin_task} --gtest_filter=Threads/*)
-set_tests_properties(conformance.names_the_call_whose_answers_differ_between_instances PROPERTIES
-  PASS_REGULAR_EXPRESSION "4 instances running at once, each on a thread of its own, answer as one instance alone: RelocationTimestepWeights\\([0-9]+, [0-9]+\\): instance [1-4] of 4, round [1-3] of 3, with the other instances running at once on threads of their own, answered \\[[0-9, ]+\\]; instance 1 alone answered \\[[0-9, ]+\\]")
+if(NOT DEXPLAN_TSAN)
+  add_test(NAME conformance.names_the_call_whose_answers_differ_between_instances
+           COMMAND dexplan_plugin_check ${round_robin_task} --gtest_filter=Threads/*)
+  set_tests_properties(conformance.names_the_call_whose_answers_differ_between_instances PROPERTIES
+    PASS_REGULAR_EXPRESSION "4 instances running at once, each on a thread of its own, answer as one instance alone: RelocationTimestepWeights\\([0-9]+, [0-9]+\\): instance [1-4] of 4, round [1-3] of 3, with the other instances running at once on threads of their own, answered \\[[0-9, ]+\\]; instance 1 alone answered \\[[0-9, ]+\\]")
+else()
+  add_test(NAME conformance.tsan_reports_state_shared_between_instances
+           COMMAND dexplan_plugin_check ${round_robin_task} --gtest_filter=Threads/*)
+  set_tests_properties(conformance.tsan_reports_state_shared_between_instances PROPERTIES LABELS parallel
+    ENVIRONMENT "TSAN_OPTIONS=${DEXPLAN_TSAN_OPTIONS}"
+    PASS_REGULAR_EXPRESSION "WARNING: ThreadSanitizer: data race.*was ended by ThreadSanitizer \\(exit status 66\\) at its report above in Threads/round_robin_task\\.ConcurrentInstancesAgree")
+  set_property(GLOBAL APPEND PROPERTY DEXPLAN_PARALLEL_TEST_TARGETS bad_unsound_task)
+endif()
 
 # The robot tier passes a correct planar arm, fails the same arm with forward kinematics that do not invert its
 # inverse kinematics, with a ReachableSurfacePoints that ignores the object pose, with a contact sampler that

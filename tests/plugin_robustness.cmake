@@ -149,6 +149,9 @@ if(TARGET robot_urdf_hand)
     ARGS $<TARGET_FILE:robot_urdf_hand> --config ${robots_dir}/check_three_finger_hand.yaml)
   set_tests_properties(conformance.urdf_hand_four_finger_hand conformance.urdf_hand_three_finger_hand PROPERTIES
                        LABELS unit)
+  foreach(hand four_finger_hand three_finger_hand)
+    dexplan_threads_test(urdf_hand_${hand} robot_urdf_hand --config ${robots_dir}/check_${hand}.yaml)
+  endforeach()
   checker_test(urdf_hand_names_a_missing_fingertip_link STATUS 2
     EXPECT "dexplan-plugin-check: config error: [^ ]*/urdf_missing_tip\\.yaml:5:5: fingertip link 'finger_3_tip' is not in [^ ]*three_finger_hand\\.urdf"
     ARGS $<TARGET_FILE:robot_urdf_hand> --config ${configs}/urdf_missing_tip.yaml)

@@ -16,9 +16,7 @@ endforeach()
 if(DEXPLAN_BUILD_TESTS)
   # The conformance checker passes every shipped mechanics plugin.
   foreach(id IN LISTS DEXPLAN_MECHANICS_PLUGINS)
-    add_test(NAME conformance.mechanics_${id}
-             COMMAND dexplan_plugin_check $<TARGET_FILE:mechanics_${id}> --kind mechanics)
-    set_tests_properties(conformance.mechanics_${id} PROPERTIES LABELS unit)
+    dexplan_conformance_test(mechanics_${id} mechanics_${id} --kind mechanics)
   endforeach()
   add_subdirectory(test)
 endif()

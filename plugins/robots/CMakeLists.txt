@@ -1,6 +1,6 @@
 # dexplan_robot_plugin_tests(<plugin target> <test source> [TEST_PREFIX <prefix>] [CONFIG <file>]): the conformance
-# check of a robot plugin's library (with its defaults, or with the config in CONFIG for a plugin whose parameters
-# need values, such as a file to read) and its own GoogleTest executable, which loads the library
+# checks of a robot plugin's library (with its defaults, or with the config in CONFIG for a plugin whose parameters
+# need values, such as a file to read; all tiers, and the threads tier alone) and its own GoogleTest executable, which loads the library
 # (DEXPLAN_ROBOT_LIBRARY) through the real loader with the helpers of test_support/robot_test_support.h.
 function(dexplan_robot_plugin_tests target source)
   cmake_parse_arguments(ARG "" "TEST_PREFIX;CONFIG" "" ${ARGN})
@@ -8,12 +8,10 @@ function(dexplan_robot_plugin_tests target source)
     return()
   endif()
   if(ARG_CONFIG)
-    add_test(NAME conformance.${target}
-             COMMAND dexplan_plugin_check $<TARGET_FILE:${target}> --kind robot --config ${ARG_CONFIG})
+    dexplan_conformance_test(${target} ${target} --kind robot --config ${ARG_CONFIG})
   else()
-    add_test(NAME conformance.${target} COMMAND dexplan_plugin_check $<TARGET_FILE:${target}> --kind robot)
+    dexplan_conformance_test(${target} ${target} --kind robot)
   endif()
-  set_tests_properties(conformance.${target} PROPERTIES LABELS unit)
   string(REPLACE "robot_" "dexplan_" tests ${target})
   set(tests ${tests}_tests)
   add_executable(${tests} ${source})

@@ -12,9 +12,7 @@ dexplan_add_plugin(optimizer_ceres_trajectory KIND optimizer SOURCES ceres_traje
 dexplan_warnings(optimizer_ceres_trajectory)
 
 if(DEXPLAN_BUILD_TESTS)
-  add_test(NAME conformance.optimizer_ceres_trajectory
-           COMMAND dexplan_plugin_check $<TARGET_FILE:optimizer_ceres_trajectory> --kind optimizer)
-  set_tests_properties(conformance.optimizer_ceres_trajectory PROPERTIES LABELS unit)
+  dexplan_conformance_test(optimizer_ceres_trajectory optimizer_ceres_trajectory --kind optimizer)
   add_executable(dexplan_ceres_trajectory_tests test/trajectory_test.cc)
   target_link_libraries(dexplan_ceres_trajectory_tests PRIVATE ceres_trajectory_core GTest::gtest GTest::gtest_main)
   dexplan_warnings(dexplan_ceres_trajectory_tests)
