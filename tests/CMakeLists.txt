@@ -178,7 +178,7 @@ if(DEXPLAN_BUILD_PLUGINS)
                    mechanics_quasidynamic mechanics_quasistatic mechanics_force_closure task_extrinsic_dexterity
                    task_inhand)
   dexplan_warnings(dexplan_parallel_tests)
-  gtest_discover_tests(dexplan_parallel_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "e2e;parallel" TIMEOUT 900)
+  gtest_discover_tests(dexplan_parallel_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS parallel TIMEOUT 900)
 
   # dexplan bench and batch through the binary: worker isolation (a crash, a hang), resuming, and a manifest spread
   # over GNU parallel merging into the same results as one process.
