@@ -255,9 +255,10 @@ TEST(UnreachableGoal, EndsWithoutAPlanWithinTheBudget) {
   EXPECT_GT(j["rrt"]["contact_checks"]["checked"].get<long>(), 0);
   EXPECT_EQ(j["cause"].get<std::string>().rfind("the RRT never reached the goal region", 0), 0u) << j["cause"];
 
-  // --explain prints the counts as the search goes, every second.
-  const CommandResult explained =
-      Dexplan("plan " + Quote(task) + " --explain --time-budget 2 --out " + Quote(dir.path() / "plan"));
+  // --explain prints the counts as the search goes, every second. (One thread: a search reports between its
+  // Level-1 iterations, and under ASan two workers sharing the cores may each finish only one in 2 s.)
+  const CommandResult explained = Dexplan("plan " + Quote(task) + " --explain --threads 1 --time-budget 2 --out " +
+                                          Quote(dir.path() / "plan"));
   EXPECT_EQ(explained.status, 1) << explained.output;
   EXPECT_NE(explained.output.find(" s: "), std::string::npos) << explained.output;
   EXPECT_NE(explained.output.find(" RRT nodes, 0 at the goal, closest "), std::string::npos) << explained.output;

@@ -385,16 +385,21 @@ TEST_F(ParallelSearch, RestartsAreReproducibleAndCounted) {
   EXPECT_EQ(plain.stats.restarts, 0);
 }
 
-// A goal the RRT cannot reach: the search keeps restarting until its budget, and the diagnosis sums the runs.
+// A finger that reaches nowhere near the box: the RRT never moves it, so the search makes no progress after its
+// first checks, keeps restarting until its budget, and the diagnosis sums the runs.
 TEST_F(ParallelSearch, AStalledSearchRestartsUntilItsBudget) {
+  PluginHost host = Host();
+  const Eigen::VectorXd far_box = (Eigen::VectorXd(6) << 5, 6, 5, 6, 5, 6).finished();
+  auto far = host.Create<Robot>("free_spheres",
+                                ConfigOf({{"fingers", Config::Int(1)}, {"workspaces", Config::VectorList({far_box})}}));
+  const FeasibilityChecker stuck(*world_, world_->object().properties(), *far, *mechanics_, *task_);
   SearchOptions options = Options();
-  options.restart_checks = 200;
-  const Pose unreachable = At(30, 0, 0.5);
-  const SearchOutcome outcome = RunPlanner(*checker_, kStart, unreachable, options, Deadline::After(1.0));
+  options.restart_checks = 20;
+  const SearchOutcome outcome = RunPlanner(stuck, kStart, kGoal, options, Deadline::After(1.0));
   EXPECT_FALSE(outcome.found);
   EXPECT_TRUE(outcome.stats.stopped_by_budget);
   EXPECT_GE(outcome.stats.restarts, 1);
-  EXPECT_EQ(outcome.stats.diagnosis.rrt.checked, checker_->counters().rrt.checked);
+  EXPECT_EQ(outcome.stats.diagnosis.rrt.checked, stuck.counters().rrt.checked);
   EXPECT_GT(outcome.stats.diagnosis.closest_distance, 0.0);
 }
 
