@@ -76,10 +76,11 @@ if(DEXPLAN_BUILD_TESTS)
   endif()
   set(DEXPLAN_TSAN_OPTIONS "halt_on_error=1")
   # dexplan_threads_test(<name> <plugin target> [checker arguments...]): conformance.<name>.threads, the threads
-  # tier of dexplan-plugin-check alone on the target's library (label parallel).
+  # tier of dexplan-plugin-check alone on the target's library (label parallel), with a check time limit of 300 s
+  # rather than 60: ThreadSanitizer runs it 5 to 15 times slower.
   function(dexplan_threads_test name target)
     add_test(NAME conformance.${name}.threads
-             COMMAND dexplan_plugin_check $<TARGET_FILE:${target}> ${ARGN} --gtest_filter=Threads/*)
+             COMMAND dexplan_plugin_check $<TARGET_FILE:${target}> ${ARGN} --gtest_filter=Threads/* --test-timeout 300)
     set_tests_properties(conformance.${name}.threads PROPERTIES LABELS parallel
                          ENVIRONMENT "TSAN_OPTIONS=${DEXPLAN_TSAN_OPTIONS}")
     set_property(GLOBAL APPEND PROPERTY DEXPLAN_PARALLEL_TEST_TARGETS ${target})
