@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
   auto* plan_threads_opt = plan_cmd->add_option(
       "--threads", plan_threads,
       "Parallel search workers; the same seed and --threads give the same plan (default: the task's "
-      "search.threads, else one per core)");
+      "search.threads, else $DEXPLAN_THREADS, else one per core)");
   plan_cmd->add_flag("--anytime", plan.anytime,
                      "With several threads, return the first plan any worker finds: sooner, but not reproducible");
   plan_cmd->add_option("-o,--out", plan.out, "Folder for plan.json and output.csv (default: <task name>.plan beside the task)");

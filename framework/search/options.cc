@@ -76,7 +76,7 @@ std::vector<SearchOption> BuildTable() {
 
   b.Int("", "threads", 0, 256,
         "parallel search workers, each from its own seed derived from seed; the same seed and threads give the same "
-        "plan (0: one per core of the machine)",
+        "plan (0: the environment variable DEXPLAN_THREADS where it is set, else one per core of the machine)",
         [](std::int64_t v, SearchOptions& s) { s.threads = static_cast<int>(v); },
         [](const SearchOptions& s) { return static_cast<std::int64_t>(s.threads); });
   {

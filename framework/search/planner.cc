@@ -1,13 +1,18 @@
 #include "dexplan/search/planner.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <cstdlib>
 #include <condition_variable>
 #include <exception>
 #include <limits>
 #include <mutex>
 #include <optional>
+#include <string>
 #include <thread>
+
+#include "dexplan/sdk/errors.h"
 
 namespace dexplan {
 
@@ -22,6 +27,17 @@ std::uint64_t WorkerSeed(std::uint64_t seed, int worker) {
 
 int ResolveThreads(int threads) {
   if (threads > 0) return threads;
+  if (const char* env = std::getenv("DEXPLAN_THREADS"); env != nullptr && *env != '\0') {
+    char* end = nullptr;
+    errno = 0;
+    const long n = std::strtol(env, &end, 10);
+    if (errno != 0 || *end != '\0' || n < 1 || n > 256) {
+      throw InputError(std::string("DEXPLAN_THREADS is '") + env +
+                       "', not a whole number of search threads from 1 to 256; set it to one, or unset it to use "
+                       "one thread per core");
+    }
+    return static_cast<int>(n);
+  }
   return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 

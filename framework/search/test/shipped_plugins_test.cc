@@ -4,12 +4,16 @@
 // checked again with the same plugins, step by step.
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <memory>
+#include <optional>
+#include <string>
 #include <thread>
 
 #include <gtest/gtest.h>
 
 #include "dexplan/plugin_host/plugin_host.h"
+#include "dexplan/sdk/errors.h"
 #include "dexplan/search/level1.h"
 #include "dexplan/search/options.h"
 #include "dexplan/search/planner.h"
@@ -286,6 +290,29 @@ TEST(WorkerSeeds, WorkerZeroKeepsTheSeedAndTheOthersDiffer) {
   EXPECT_NE(WorkerSeed(42, 5), WorkerSeed(43, 5));
   EXPECT_EQ(ResolveThreads(3), 3);
   EXPECT_GE(ResolveThreads(0), 1);
+}
+
+// DEXPLAN_THREADS is the default where neither the command line nor the task sets a number; a bad value is an
+// input error naming it, never a silent fallback.
+TEST(ResolveThreads, TakesTheDefaultFromDexplanThreads) {
+  const char* before = std::getenv("DEXPLAN_THREADS");
+  const std::optional<std::string> saved = before ? std::optional<std::string>(before) : std::nullopt;
+  setenv("DEXPLAN_THREADS", "3", 1);
+  EXPECT_EQ(ResolveThreads(0), 3);
+  EXPECT_EQ(ResolveThreads(2), 2);
+  for (const char* bad : {"0", "-2", "two", "3x", "257"}) {
+    setenv("DEXPLAN_THREADS", bad, 1);
+    try {
+      ResolveThreads(0);
+      ADD_FAILURE() << "DEXPLAN_THREADS=" << bad << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string("DEXPLAN_THREADS is '") + bad + "'"), std::string::npos);
+    }
+    EXPECT_EQ(ResolveThreads(4), 4);
+  }
+  unsetenv("DEXPLAN_THREADS");
+  EXPECT_EQ(ResolveThreads(0), std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
+  if (saved) setenv("DEXPLAN_THREADS", saved->c_str(), 1);
 }
 
 // The rule, recomputed: each worker's search on its own (serially, with its seed) finishes with some number of

@@ -23,7 +23,9 @@ SearchOutcome RunPlanner(const FeasibilityChecker& checker, const Pose& start, c
 /// is the serial search), a well-mixed function of both for the others.
 std::uint64_t WorkerSeed(std::uint64_t seed, int worker);
 
-/// The number of workers for a `threads` setting: itself, or one per core of the machine for 0.
+/// The number of workers for a `threads` setting: itself; for 0 (unset), the environment variable DEXPLAN_THREADS
+/// where it is set, else one per core of the machine. Throws InputError for a DEXPLAN_THREADS that is not a whole
+/// number from 1 to 256.
 int ResolveThreads(int threads);
 
 /// Root parallelism: one independent search per checker (each with its own plugin instances; the world they share
