@@ -241,7 +241,7 @@ ExtendResult ExtendWithContactMode(const WorldView& world, const Pose& start, co
     // the verifier derive from the two poses, so a path the check passed passes there too.
     if (since_check >= options.check_interval) {
       const Twist made = BodyTwistTowards(x, next);
-      if (!check(x, made, current, ModeOfVelocity(current, made))) {
+      if (!check(x, next, made, current, ModeOfVelocity(current, made))) {
         result.reason = StopReason::kInfeasible;
         break;
       }

@@ -247,7 +247,8 @@ Placement FeasibilityChecker::SampleContacts(const Pose& pose, const std::vector
 std::optional<Placement> FeasibilityChecker::FindFeasibleContacts(const Pose& pose, const Twist& twist,
                                                                  const std::vector<ContactPoint>& environment,
                                                                  const ContactMode& mode, const Placement& previous,
-                                                                 Rng& rng, const Placement* relocation_from) const {
+                                                                 Rng& rng, const Placement* relocation_from,
+                                                                 const Pose* holds_at) const {
   const auto reachable = has_contact_sampler_ ? std::vector<std::vector<int>>{} : ReachablePoints(pose);
   std::vector<Placement> tried;  // a placement drawn twice is checked once
   for (int k = 0; k < sampling_.candidates; ++k) {
@@ -255,6 +256,7 @@ std::optional<Placement> FeasibilityChecker::FindFeasibleContacts(const Pose& po
     if (std::find(tried.begin(), tried.end(), candidate) != tried.end()) continue;
     tried.push_back(candidate);
     if (!StepFeasible(pose, twist, environment, mode, candidate)) continue;
+    if (holds_at != nullptr && !RobotHolds(*holds_at, candidate)) continue;
     if (relocation_from != nullptr && !RelocationFeasible(pose, environment, *relocation_from, candidate)) continue;
     return candidate;
   }

@@ -90,22 +90,29 @@ bool ContactRrt::IsDuplicateChild(int parent, const Pose& pose, std::size_t cont
   return false;
 }
 
-std::optional<Placement> ContactRrt::ChainedContacts(const Pose& pose, const Twist& velocity,
+std::optional<Placement> ContactRrt::ChainedContacts(const Pose& pose, const Pose& next, const Twist& velocity,
                                                      const std::vector<ContactPoint>& contacts, const ContactMode& mode,
                                                      const Placement& held, Rng& rng) const {
-  if (auto chained = checker_.FindFeasibleContacts(pose, velocity, contacts, mode, held, rng, &held)) return chained;
-  return checker_.FindFeasibleContacts(pose, velocity, contacts, mode, held, rng);
+  if (auto chained = checker_.FindFeasibleContacts(pose, velocity, contacts, mode, held, rng, &held, &next)) {
+    return chained;
+  }
+  return checker_.FindFeasibleContacts(pose, velocity, contacts, mode, held, rng, nullptr, &next);
 }
 
-std::optional<Placement> ContactRrt::StartContacts(int near, const Twist& velocity, const ContactMode& mode,
-                                                   Rng& rng) const {
+std::optional<Placement> ContactRrt::StartContacts(int near, const Pose& next, const Twist& velocity,
+                                                   const ContactMode& mode, Rng& rng) const {
   const RrtNode& n = node(near);
   if (options_.feasibility == ContactFeasibility::kChainContacts && !checker_.IsEmpty(n.placement)) {
-    if (checker_.StepFeasible(n.pose, velocity, n.contacts, mode, n.placement)) return n.placement;
-    return ChainedContacts(n.pose, velocity, n.contacts, mode, n.placement, rng);
+    if (checker_.StepFeasible(n.pose, velocity, n.contacts, mode, n.placement) &&
+        checker_.RobotHolds(next, n.placement)) {
+      return n.placement;
+    }
+    return ChainedContacts(n.pose, next, velocity, n.contacts, mode, n.placement, rng);
   }
   if (options_.feasibility != ContactFeasibility::kKeepContacts || checker_.IsEmpty(n.placement)) {
-    return checker_.FindFeasibleContacts(n.pose, velocity, n.contacts, mode, n.placement, rng);
+    const bool chain = options_.feasibility == ContactFeasibility::kChainContacts;
+    return checker_.FindFeasibleContacts(n.pose, velocity, n.contacts, mode, n.placement, rng, nullptr,
+                                         chain ? &next : nullptr);
   }
   if (checker_.StepFeasible(n.pose, velocity, n.contacts, mode, n.placement)) return n.placement;
   // The kept contacts fail: feasible ones reachable from them by a valid relocation.
@@ -133,21 +140,35 @@ void ContactRrt::ExtendNode(int near, const Pose& target, Subtree& subtree, Rng&
       // ones, or new ones), later ones require the current contacts to keep working and, when they fail, find
       // new ones (any feasible ones; with keep_contacts the robot relocates at nodes only, so the extension ends
       // there and Level 2 has a timestep to relocate at: the next extension starts with the relocation).
+      //
+      // With chain_contacts the contacts of a step must also reach the object where the step ends, as Level 2
+      // requires of them: the robot changes contacts with the object where the last step with the old ones ended,
+      // so the old ones still hold it there, and a carried sequence of contacts passes Level 2 as it stands. The
+      // current contacts are then known to reach each step's first pose (the previous step's end).
+      const bool chain = options_.feasibility == ContactFeasibility::kChainContacts;
       std::optional<Placement> placement;
       std::vector<std::pair<Pose, Placement>> changes;  // where each new placement took over
-      const StepCheck check = [&](const Pose& pose, const Twist& velocity, const std::vector<ContactPoint>& contacts,
-                                  const ContactMode& step_mode) {
+      const StepCheck check = [&](const Pose& pose, const Pose& next, const Twist& velocity,
+                                  const std::vector<ContactPoint>& contacts, const ContactMode& step_mode) {
         if (deadline.Expired()) return false;
         if (!placement) {
-          placement = StartContacts(near, velocity, step_mode, rng);
+          placement = StartContacts(near, next, velocity, step_mode, rng);
           if (placement) changes.emplace_back(pose, *placement);
           return placement.has_value();
         }
-        if (checker_.StepFeasible(pose, velocity, contacts, step_mode, *placement)) return true;
+        if (chain ? checker_.MechanicsAllow(pose, velocity, contacts, step_mode, *placement) &&
+                        checker_.RobotHolds(next, *placement)
+                  : checker_.StepFeasible(pose, velocity, contacts, step_mode, *placement)) {
+          return true;
+        }
         if (options_.feasibility == ContactFeasibility::kKeepContacts) return false;
-        const auto found = options_.feasibility == ContactFeasibility::kChainContacts
-                               ? ChainedContacts(pose, velocity, contacts, step_mode, *placement, rng)
-                               : checker_.FindFeasibleContacts(pose, velocity, contacts, step_mode, *placement, rng);
+        // Mid-edge, chain_contacts changes contacts only by a valid relocation, so that Level 2 can keep the
+        // carried sequence; where there is none the extension ends, and the next one may start from any contacts
+        // (StartContacts), leaving Level 2 a timestep to relocate at on its own.
+        const Placement held = *placement;
+        const auto found =
+            chain ? checker_.FindFeasibleContacts(pose, velocity, contacts, step_mode, held, rng, &held, &next)
+                  : checker_.FindFeasibleContacts(pose, velocity, contacts, step_mode, held, rng);
         if (!found) return false;
         placement = *found;
         changes.emplace_back(pose, *placement);

@@ -44,7 +44,9 @@ class CubeWorld : public WorldView {
   std::vector<ContactPoint> points_;
 };
 
-bool AlwaysFeasible(const Pose&, const Twist&, const std::vector<ContactPoint>&, const ContactMode&) { return true; }
+bool AlwaysFeasible(const Pose&, const Pose&, const Twist&, const std::vector<ContactPoint>&, const ContactMode&) {
+  return true;
+}
 
 Pose At(double x, double y, double z, const Eigen::Quaterniond& q = Eigen::Quaterniond::Identity()) {
   return Pose(Vector3(x, y, z), q);
@@ -141,7 +143,8 @@ TEST(ExtendWithContactMode, ARefusedStepStopsTheExtension) {
   const CubeWorld world;
   const Pose start = At(0, 0, 0.5);
   int calls = 0;
-  const StepCheck refuse_third = [&](const Pose&, const Twist&, const std::vector<ContactPoint>&, const ContactMode&) {
+  const StepCheck refuse_third = [&](const Pose&, const Pose&, const Twist&, const std::vector<ContactPoint>&,
+                                     const ContactMode&) {
     return ++calls < 3;
   };
   const ExtendResult r =
@@ -158,9 +161,11 @@ TEST(ExtendWithContactMode, ChecksEachStepAsMadeWithTheModeOfItsMotion) {
   std::vector<Pose> poses;
   std::vector<Twist> twists;
   std::vector<ContactMode> modes;
-  const StepCheck record = [&](const Pose& pose, const Twist& velocity, const std::vector<ContactPoint>& contacts,
-                               const ContactMode& mode) {
+  std::vector<Pose> nexts;
+  const StepCheck record = [&](const Pose& pose, const Pose& next, const Twist& velocity,
+                               const std::vector<ContactPoint>& contacts, const ContactMode& mode) {
     poses.push_back(pose);
+    nexts.push_back(next);
     twists.push_back(velocity);
     modes.push_back(mode);
     EXPECT_EQ(mode, ModeOfVelocity(contacts, velocity));
@@ -172,6 +177,8 @@ TEST(ExtendWithContactMode, ChecksEachStepAsMadeWithTheModeOfItsMotion) {
   ASSERT_EQ(twists.size(), r.path.size() - 1);
   for (std::size_t j = 0; j + 1 < r.path.size(); ++j) {
     EXPECT_TRUE(poses[j].position.isApprox(r.path[j].position, 1e-12));
+    EXPECT_EQ(nexts[j].position, r.path[j + 1].position) << "step " << j;
+    EXPECT_EQ(nexts[j].orientation.coeffs(), r.path[j + 1].orientation.coeffs()) << "step " << j;
     EXPECT_TRUE(twists[j].isApprox(BodyTwistTowards(r.path[j], r.path[j + 1]), 1e-9)) << "step " << j;
   }
   // The first step moved down onto the floor as well as along it: its twist is not the unprojected one.

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "dexplan/search/level1.h"
+#include "dexplan/search/level2.h"
 #include "search_test_support.h"
 
 namespace dexplan {
@@ -169,6 +170,53 @@ TEST(ContactRrt, KeepContactsHoldsOnePlacementPerEdge) {
   std::set<Placement> on_path;
   for (std::size_t k = 1; k < path.size(); ++k) on_path.insert(rrt.node(path[k]).placement);
   EXPECT_GE(on_path.size(), 2u);
+}
+
+// chain_contacts carries contacts along edges and changes them mid-edge, as Level 2 needs them: two fingers, the
+// first reaching world x <= 0.9 only, the second x >= 0.6 only, push the cube 2.5 along +x by its -x face (at
+// world x - 0.5), so the first must hand over to the second on the way. Each step's contacts still reach the
+// object where the step ends (the robot changes contacts there), every change mid-edge is a valid relocation, and
+// the carried sequence along the path is a complete Level-2 plan as it stands.
+TEST(ContactRrt, ChainContactsCarriesASequenceLevel2Keeps) {
+  Doubles d(2, [](int finger, const Vector3& p) { return finger == 0 ? p.x() <= 0.9 : p.x() >= 0.6; },
+            /*push_only=*/true);
+  RrtOptions options = FloorOptions();
+  options.feasibility = ContactFeasibility::kChainContacts;
+  options.goal_bias = 0.9;
+  const Pose goal = At(2.5, 0, 0.5);
+  ContactRrt rrt(d.checker, At(0, 0, 0.5), goal, options);
+  Rng rng(5);
+  const std::vector<int> path = rrt.Explore(0, 0, rng, Deadline::Never());
+  ASSERT_GE(path.size(), 2u);
+  EXPECT_LE(rrt.Distance(rrt.node(path.back()).pose, goal), options.goal_threshold);
+  ExpectTreeWellFormed(rrt, d.checker);
+  int changes = 0;
+  for (int i = 1; i < rrt.size(); ++i) {
+    const RrtNode& n = rrt.node(i);
+    for (std::size_t j = 0; j + 1 < n.edge_path.size(); ++j) {
+      EXPECT_TRUE(d.checker.RobotHolds(n.edge_path[j + 1], n.edge_placements[j])) << "node " << i << " step " << j;
+      if (j == 0 || n.edge_placements[j] == n.edge_placements[j - 1]) continue;
+      ++changes;
+      EXPECT_TRUE(d.checker.RelocationFeasible(n.edge_path[j], n.edge_contacts[j], n.edge_placements[j - 1],
+                                               n.edge_placements[j]))
+          << "node " << i << " step " << j;
+    }
+  }
+  std::set<Placement> used;
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    for (const Placement& p : rrt.node(path[k]).edge_placements) used.insert(p);
+  }
+  EXPECT_GE(used.size(), 2u) << "no hand-over on the path";
+  EXPECT_GT(changes, 0);
+  // The carried sequence, as Level 1 hands it to Level 2.
+  const auto trajectory = MakeTrajectory(rrt, path, 0.3);
+  std::vector<TimedPlacement> carried;
+  for (int t = 0; t + 1 < trajectory->size(); ++t) {
+    const Placement& p = trajectory->step_placements[static_cast<std::size_t>(t)];
+    if (carried.empty() || carried.back().placement != p) carried.push_back({t, p});
+  }
+  Level2Search level2(d.checker, trajectory, Level2Options{}, rrt.node(0).placement);
+  EXPECT_TRUE(level2.AddCandidatePath(carried));
 }
 
 // The object trajectory of a path: one timestep per node (no refinement), each step the node's edge, with its

@@ -63,12 +63,11 @@ enum class StopReason {
 };
 const char* StopReasonName(StopReason reason);
 
-/// Decides whether the object may make a step: at `pose`, moving with body twist `velocity` (one step's motion,
-/// the twist from `pose` to the next pose as integrated and projected), with these environment contacts in the
-/// mode that motion has (ModeOfVelocity). The search plugs the mechanics and robot checks in here
-/// (EXTEND-FEASIBILITY-CHECK).
-using StepCheck = std::function<bool(const Pose& pose, const Twist& velocity, const std::vector<ContactPoint>& contacts,
-                                     const ContactMode& mode)>;
+/// Decides whether the object may make a step: from `pose` to `next` (as integrated and projected), moving with
+/// body twist `velocity` (the twist from `pose` to `next`), with these environment contacts in the mode that motion
+/// has (ModeOfVelocity). The search plugs the mechanics and robot checks in here (EXTEND-FEASIBILITY-CHECK).
+using StepCheck = std::function<bool(const Pose& pose, const Pose& next, const Twist& velocity,
+                                     const std::vector<ContactPoint>& contacts, const ContactMode& mode)>;
 
 struct ExtendResult {
   /// The poses visited, starting with the start pose, and the environment contacts at each.

@@ -80,13 +80,15 @@ class FeasibilityChecker {
   /// The reachable surface points of each finger at a pose (sorted).
   std::vector<std::vector<int>> ReachablePoints(const Pose& pose) const;
 
-  /// The first of up to `sampling.candidates` sampled placements that makes the step feasible (and, with
-  /// `relocation_from`, is reachable from those contacts by a valid relocation), or nothing. `previous` biases the
-  /// sampling towards keeping contacts.
+  /// The first of up to `sampling.candidates` sampled placements that makes the step feasible (with
+  /// `relocation_from`, one reachable from those contacts by a valid relocation; with `holds_at`, one the robot
+  /// still holds at that pose, where the step ends), or nothing. `previous` biases the sampling towards keeping
+  /// contacts.
   std::optional<Placement> FindFeasibleContacts(const Pose& pose, const Twist& twist,
                                                 const std::vector<ContactPoint>& environment, const ContactMode& mode,
                                                 const Placement& previous, Rng& rng,
-                                                const Placement* relocation_from = nullptr) const;
+                                                const Placement* relocation_from = nullptr,
+                                                const Pose* holds_at = nullptr) const;
 
   const ContactSampling& sampling() const { return sampling_; }
 

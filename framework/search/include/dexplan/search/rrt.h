@@ -96,9 +96,12 @@ class ContactRrt {
   /// Tries every mode of `near` (or just the selected one at the root) towards `target`; adds the new nodes.
   void ExtendNode(int near, const Pose& target, Subtree& subtree, Rng& rng, const Deadline& deadline);
   /// EXTEND-FEASIBILITY-CHECK at the start of an extension: the robot contacts to start with, or nothing.
-  std::optional<Placement> StartContacts(int near, const Twist& velocity, const ContactMode& mode, Rng& rng) const;
-  /// chain_contacts: feasible contacts a valid relocation reaches from `held`, else any feasible ones.
-  std::optional<Placement> ChainedContacts(const Pose& pose, const Twist& velocity,
+  /// The step goes from the node's pose to `next`.
+  std::optional<Placement> StartContacts(int near, const Pose& next, const Twist& velocity, const ContactMode& mode,
+                                         Rng& rng) const;
+  /// chain_contacts: contacts that make the step from `pose` to `next` feasible and still reach the object at
+  /// `next`, reached from `held` by a valid relocation where such are found, else any such contacts.
+  std::optional<Placement> ChainedContacts(const Pose& pose, const Pose& next, const Twist& velocity,
                                            const std::vector<ContactPoint>& contacts, const ContactMode& mode,
                                            const Placement& held, Rng& rng) const;
   bool IsDuplicateChild(int parent, const Pose& pose, std::size_t contacts) const;
