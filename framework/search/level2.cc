@@ -62,6 +62,25 @@ const std::vector<std::vector<int>>& Level2Search::Reachable(int t) {
   return *slot;
 }
 
+int Level2Search::AddChild(int parent, int timestep, const Placement& placement) {
+  Node child;
+  child.timestep = timestep;
+  child.placement = placement;
+  child.parent = parent;
+  child.t_max = LastFeasibleTimestep(placement, timestep);
+  child.reach = child.t_max;
+  furthest_ = std::max(furthest_, child.t_max);
+  const int child_index = static_cast<int>(nodes_.size());
+  const int reach = child.reach;
+  nodes_.push_back(std::move(child));
+  nodes_[static_cast<std::size_t>(parent)].children.push_back(child_index);
+  for (int n = parent; n >= 0 && nodes_[static_cast<std::size_t>(n)].reach < reach;
+       n = nodes_[static_cast<std::size_t>(n)].parent) {
+    nodes_[static_cast<std::size_t>(n)].reach = reach;
+  }
+  return child_index;
+}
+
 int Level2Search::Expand(int index, Rng& rng) {
   const Node node = nodes_[static_cast<std::size_t>(index)];
   const int last = trajectory_->size() - 1;
@@ -83,18 +102,7 @@ int Level2Search::Expand(int index, Rng& rng) {
     }
     return false;
   };
-  auto add_child = [&](const Placement& candidate) {
-    Node child;
-    child.timestep = t;
-    child.placement = candidate;
-    child.parent = index;
-    child.t_max = LastFeasibleTimestep(candidate, t);
-    furthest_ = std::max(furthest_, child.t_max);
-    const int child_index = static_cast<int>(nodes_.size());
-    nodes_.push_back(std::move(child));
-    nodes_[static_cast<std::size_t>(index)].children.push_back(child_index);
-    return child_index;
-  };
+  auto add_child = [&](const Placement& candidate) { return AddChild(index, t, candidate); };
   // The contacts the RRT found for this part of the path, first: random placements of many fingers rarely work.
   if (static_cast<std::size_t>(t) < hints_.size()) {
     const Placement& hint = hints_[static_cast<std::size_t>(t)];
@@ -149,15 +157,7 @@ bool Level2Search::AddCandidatePath(const std::vector<TimedPlacement>& path) {
       if (!StepValid(step.placement, t) || !checker_.RelocationFeasible(pose, env, node.placement, step.placement)) {
         return false;
       }
-      Node child;
-      child.timestep = t;
-      child.placement = step.placement;
-      child.parent = index;
-      child.t_max = LastFeasibleTimestep(step.placement, t);
-      furthest_ = std::max(furthest_, child.t_max);
-      child_index = static_cast<int>(nodes_.size());
-      nodes_.push_back(std::move(child));
-      nodes_[static_cast<std::size_t>(index)].children.push_back(child_index);
+      child_index = AddChild(index, t, step.placement);
     }
     index = child_index;
   }
@@ -174,6 +174,7 @@ int Level2Search::Select(int index, Rng& rng) {
   int best = -1;
   for (int c : node.children) {
     const Node& child = nodes_[static_cast<std::size_t>(c)];
+    if (child.dead) continue;
     const double u = child.value + lambda_v + options_.eta * std::sqrt(static_cast<double>(node.visits)) /
                                                   (1.0 + child.visits);
     if (u > best_u) {
@@ -233,7 +234,22 @@ void Level2Search::Grow(int from, int iterations, Rng& rng, const Deadline& dead
   }
 }
 
-int Level2Search::BestChild(int index) const { return BestChildByValue(nodes_, index); }
+int Level2Search::BestChild(int index) const {
+  // The best value first (a complete plan below); while no child has one, the child whose subtree holds the object
+  // furthest along the path (ties to the first): with only zero values, their order says nothing.
+  int best = -1;
+  for (int c : nodes_[static_cast<std::size_t>(index)].children) {
+    const Node& child = nodes_[static_cast<std::size_t>(c)];
+    if (child.dead) continue;
+    if (best < 0) {
+      best = c;
+      continue;
+    }
+    const Node& b = nodes_[static_cast<std::size_t>(best)];
+    if (child.value > b.value || (child.value == b.value && b.value <= 0.0 && child.reach > b.reach)) best = c;
+  }
+  return best;
+}
 
 std::vector<TimedPlacement> Level2Search::PathTo(int index) const {
   std::vector<TimedPlacement> path;
@@ -251,9 +267,19 @@ RobotPlan Level2Search::Search(int first_iterations, int iterations, Rng& rng, c
   }
   int cur = 0;
   Grow(cur, first_iterations, rng, deadline);
+  // A committed placement none of whose children gets any further is a dead end: it is set aside, and the search
+  // backs up to its parent and grows that again, at most once per timestep of the path.
+  int backtracks = 0;
   while (!deadline.Expired()) {
     const int next = BestChild(cur);
-    if (next < 0) break;
+    if (next < 0) {
+      if (cur == 0 || backtracks >= trajectory_->size()) break;
+      nodes_[static_cast<std::size_t>(cur)].dead = true;
+      cur = nodes_[static_cast<std::size_t>(cur)].parent;
+      ++backtracks;
+      Grow(cur, iterations, rng, deadline);
+      continue;
+    }
     cur = next;
     if (IsTerminal(nodes_[static_cast<std::size_t>(cur)])) break;
     Grow(cur, iterations, rng, deadline);

@@ -21,13 +21,14 @@ const Placement kFree{-1};
 
 bool InReach(int, const Vector3& p) { return p.x() >= 0.25 && p.x() <= 1.75; }
 
-/// The slide: timesteps every 0.5, integrated poses every 0.1, the environment contacts of each.
-std::shared_ptr<ObjectTrajectory> Slide(const WorldView& world) {
+/// The slide: timesteps every 0.5, integrated poses every 0.1, the environment contacts of each; at height z (0.5:
+/// on the floor).
+std::shared_ptr<ObjectTrajectory> Slide(const WorldView& world, double z = 0.5) {
   auto t = std::make_shared<ObjectTrajectory>();
   const int steps = 4;
   const int substeps = 5;
   for (int k = 0; k <= steps; ++k) {
-    const Pose pose = At(0.5 * k, 0, 0.5);
+    const Pose pose = At(0.5 * k, 0, z);
     t->poses.push_back(pose);
     t->contacts.push_back(world.EnvironmentContacts(pose));
     t->level1_state.push_back(k);
@@ -36,7 +37,7 @@ std::shared_ptr<ObjectTrajectory> Slide(const WorldView& world) {
     std::vector<Pose> path;
     std::vector<std::vector<ContactPoint>> contacts;
     for (int j = 0; j <= substeps; ++j) {
-      path.push_back(At(0.5 * k + 0.1 * j, 0, 0.5));
+      path.push_back(At(0.5 * k + 0.1 * j, 0, z));
       contacts.push_back(world.EnvironmentContacts(path.back()));
     }
     t->step_paths.push_back(std::move(path));
@@ -218,6 +219,30 @@ TEST(Level2Search, AddCandidatePathRefusesARootPlacementKeptTooLong) {
   EXPECT_FALSE(level2.AddCandidatePath({{0, kA}, {3, kB}}));
   Rng rng(1);
   EXPECT_FALSE(level2.Search(0, 0, rng, Deadline::Never()).found);
+}
+
+// The commits back out of dead ends. The cube is carried through the air (no floor to hold it), so one finger
+// cannot relocate (nothing holds the cube while it moves): the finger put down at timestep 0 must hold it all the
+// way. It reaches world points with x <= 1.2, and the +y face's centre everywhere: the +y face holds the whole
+// path, the others only its first part (B to timestep 2, the top, -y and bottom to 1, A to 0), and each of those is
+// a dead end. With one iteration per commit, the first child committed to is rarely +y; the search must back up
+// to the root and try the others, for every seed.
+TEST(Level2Search, BacksOutOfDeadEnds) {
+  Doubles d(1, [](int, const Vector3& p) { return p.y() > 0.4 || p.x() <= 1.2; });
+  const Placement plus_y{kPlusY};
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    Level2Search level2(d.checker, Slide(d.world, 1.5), SmallLevel2(), kFree);
+    ASSERT_EQ(level2.LastFeasibleTimestep(plus_y, 0), 4);
+    ASSERT_EQ(level2.LastFeasibleTimestep(kB, 0), 2);
+    ASSERT_EQ(level2.LastFeasibleTimestep(Placement{kTop}, 0), 1);
+    ASSERT_FALSE(d.checker.RelocationFeasible(level2.trajectory().poses[1], {}, kA, plus_y));
+    Rng rng(seed);
+    const RobotPlan plan = level2.Search(1, 1, rng, Deadline::Never());
+    ASSERT_TRUE(plan.found);
+    ExpectPlacements(plan, {{0, kFree}, {0, plus_y}});
+    ExpectPlanHolds(level2, d.checker, plan);
+  }
 }
 
 }  // namespace

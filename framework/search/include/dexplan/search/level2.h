@@ -62,6 +62,9 @@ class Level2Search {
 
   /// Runs `first_iterations` MCTS iterations from the root, then commits to the best child and runs `iterations`
   /// more from there, and so on until a terminal state; can be called again to search more (the tree is kept).
+  /// The best child is the one of best value, or while none has any, the one whose subtree holds the object
+  /// furthest; from a dead end (no child) the commits back up one placement and grow there again, at most as many
+  /// times as the path has timesteps.
   /// Returns the best complete plan found so far (found = false if none).
   RobotPlan Search(int first_iterations, int iterations, Rng& rng, const Deadline& deadline);
 
@@ -89,6 +92,10 @@ class Level2Search {
     int timestep = 0;
     Placement placement;
     int t_max = -1;
+    /// The largest t_max in the subtree (the node's own included): how far along the path it gets.
+    int reach = -1;
+    /// A dead end the commits backed out of: never selected or committed to again.
+    bool dead = false;
     int parent = -1;
     std::vector<int> children;
     int visits = 0;
@@ -98,6 +105,8 @@ class Level2Search {
   };
 
   bool IsTerminal(const Node& n) const;
+  /// Adds the child (timestep, placement) of `parent`, with its t_max, and passes its reach up.
+  int AddChild(int parent, int timestep, const Placement& placement);
   /// Picks the child to descend to, or samples a new action; -1 when there is none.
   int Select(int node, Rng& rng);
   /// Samples a new action from `node` (equation 6 for the timestep, equation 5 over candidate placements) and
