@@ -26,18 +26,18 @@ function(dexplan_module name)
   set_property(GLOBAL APPEND PROPERTY DEXPLAN_FRAMEWORK_MODULES ${target})
 endfunction()
 
-# dexplan_module_tests(<module> <test target> SOURCES <file>... [LINK <target>...] [LABELS <label>...])
+# dexplan_module_tests(<module> <test target> SOURCES <file>... [LINK <target>...])
 # A module's unit tests: linked with the module (and LINK), they see its own headers too; registered with ctest
-# under the label `unit` (and LABELS).
+# under the label `unit`. (One label only: gtest_discover_tests flattens a list given in PROPERTIES.)
 function(dexplan_module_tests module target)
-  cmake_parse_arguments(PARSE_ARGV 2 T "" "" "SOURCES;LINK;LABELS")
+  cmake_parse_arguments(PARSE_ARGV 2 T "" "" "SOURCES;LINK")
   add_executable(${target} ${T_SOURCES})
   target_link_libraries(${target} PRIVATE dexplan_${module} ${T_LINK} GTest::gtest GTest::gtest_main)
   target_include_directories(${target} PRIVATE $<TARGET_PROPERTY:dexplan_${module},SOURCE_DIR>)
   target_compile_definitions(${target} PRIVATE DEXPLAN_SHARED_DIR="${DEXPLAN_SHARED_DIR}"
                                                DEXPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   dexplan_warnings(${target})
-  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;${T_LABELS}")
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endfunction()
 
 # dexplan_module_bench(<module> <target> SOURCES <file>...): a Google Benchmark of the module (libbenchmark-dev),

@@ -60,8 +60,9 @@ void AddCounts(RejectionCounts& into, const RejectionCounts& c) {
   add(into.collision_by_finger, c.collision_by_finger);
 }
 
-/// Every worker's diagnosis as one: the closest pose of any, the others' counts summed.
-SearchDiagnosis Merged(const std::vector<const SearchDiagnosis*>& all) {
+/// Every worker's diagnosis as one: the closest pose of any, the others' counts summed; the refusal counts too
+/// where `add_refusals` (the workers' checkers count apart), not where they are one checker's already (restarts).
+SearchDiagnosis Merged(const std::vector<const SearchDiagnosis*>& all, bool add_refusals = true) {
   SearchDiagnosis d = *all.front();
   for (std::size_t k = 1; k < all.size(); ++k) {
     const SearchDiagnosis& o = *all[k];
@@ -72,8 +73,14 @@ SearchDiagnosis Merged(const std::vector<const SearchDiagnosis*>& all) {
     d.goal_paths += o.goal_paths;
     d.level2_searches += o.level2_searches;
     d.level2_best_held = std::max(d.level2_best_held, o.level2_best_held);
-    AddCounts(d.rrt, o.rrt);
-    AddCounts(d.level2, o.level2);
+    if (add_refusals) {
+      AddCounts(d.rrt, o.rrt);
+      AddCounts(d.level2, o.level2);
+    }
+  }
+  if (!add_refusals) {
+    d.rrt = all.back()->rrt;
+    d.level2 = all.back()->level2;
   }
   return d;
 }
@@ -116,10 +123,7 @@ SearchOutcome RunPlanner(const FeasibilityChecker& checker, const Pose& start, c
       if (!outcome.found && diagnoses.size() > 1) {
         std::vector<const SearchDiagnosis*> all;
         for (const SearchDiagnosis& d : diagnoses) all.push_back(&d);
-        s.diagnosis = Merged(all);
-        // The checker's counts are already every attempt's: keep them once.
-        s.diagnosis.rrt = diagnoses.back().rrt;
-        s.diagnosis.level2 = diagnoses.back().level2;
+        s.diagnosis = Merged(all, /*add_refusals=*/false);  // the checker's counts are every attempt's already
       }
       return outcome;
     }
