@@ -265,15 +265,24 @@ RobotPlan Level2Search::Search(int first_iterations, int iterations, Rng& rng, c
     Evaluate(0);
     return best_;
   }
+  const std::uint64_t started = checker_.work();
+  std::uint64_t backtrack_limit = 0;  // set at the first dead end
   int cur = 0;
   Grow(cur, first_iterations, rng, deadline);
   // A committed placement none of whose children gets any further is a dead end: it is set aside, and the search
-  // backs up to its parent and grows that again, at most once per timestep of the path.
+  // backs up to its parent and grows that again, at most once per timestep of the path and, after the first few
+  // times, only while it has made at most half as many checks again as it took to reach its first dead end: where
+  // a grow is costly (a relocation planner), a path Level 2 cannot hold must not take the whole budget.
+  constexpr int kFreeBacktracks = 4;
   int backtracks = 0;
   while (!deadline.Expired()) {
     const int next = BestChild(cur);
     if (next < 0) {
-      if (cur == 0 || backtracks >= trajectory_->size()) break;
+      if (backtracks == 0) backtrack_limit = checker_.work() + (checker_.work() - started) / 2;
+      if (cur == 0 || backtracks >= trajectory_->size() ||
+          (backtracks >= kFreeBacktracks && checker_.work() > backtrack_limit)) {
+        break;
+      }
       nodes_[static_cast<std::size_t>(cur)].dead = true;
       cur = nodes_[static_cast<std::size_t>(cur)].parent;
       ++backtracks;

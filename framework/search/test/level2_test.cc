@@ -223,19 +223,23 @@ TEST(Level2Search, AddCandidatePathRefusesARootPlacementKeptTooLong) {
 
 // The commits back out of dead ends. The cube is carried through the air (no floor to hold it), so one finger
 // cannot relocate (nothing holds the cube while it moves): the finger put down at timestep 0 must hold it all the
-// way. It reaches world points with x <= 1.2, and the +y face's centre everywhere: the +y face holds the whole
-// path, the others only its first part (B to timestep 2, the top, -y and bottom to 1, A to 0), and each of those is
-// a dead end. With one iteration per commit, the first child committed to is rarely +y; the search must back up
-// to the root and try the others, for every seed.
+// way. Its surface points are the centres of the +y, +x (A), -x (B) and top faces; it reaches world points with
+// x <= 1.2, and the +y face's centre everywhere: the +y face holds the whole path, the others only its first part
+// (B to timestep 2, the top to 1, A to 0), and each of those is a dead end. With one iteration per commit, the
+// first child committed to is often not +y; the search must back up to the root and try the others, for every
+// seed.
 TEST(Level2Search, BacksOutOfDeadEnds) {
-  Doubles d(1, [](int, const Vector3& p) { return p.y() > 0.4 || p.x() <= 1.2; });
-  const Placement plus_y{kPlusY};
-  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+  const auto faces = FaceCentres();
+  Doubles d(1, [](int, const Vector3& p) { return p.y() > 0.4 || p.x() <= 1.2; }, false, 0.5,
+            {faces[kPlusX], faces[kMinusX], faces[kPlusY], faces[kTop]});
+  const Placement plus_y{2};  // the index of the +y face's centre among the surface points
+  const Placement top{3};
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     Level2Search level2(d.checker, Slide(d.world, 1.5), SmallLevel2(), kFree);
     ASSERT_EQ(level2.LastFeasibleTimestep(plus_y, 0), 4);
     ASSERT_EQ(level2.LastFeasibleTimestep(kB, 0), 2);
-    ASSERT_EQ(level2.LastFeasibleTimestep(Placement{kTop}, 0), 1);
+    ASSERT_EQ(level2.LastFeasibleTimestep(top, 0), 1);
     ASSERT_FALSE(d.checker.RelocationFeasible(level2.trajectory().poses[1], {}, kA, plus_y));
     Rng rng(seed);
     const RobotPlan plan = level2.Search(1, 1, rng, Deadline::Never());

@@ -64,7 +64,8 @@ class Level2Search {
   /// more from there, and so on until a terminal state; can be called again to search more (the tree is kept).
   /// The best child is the one of best value, or while none has any, the one whose subtree holds the object
   /// furthest; from a dead end (no child) the commits back up one placement and grow there again, at most as many
-  /// times as the path has timesteps.
+  /// times as the path has timesteps and, after the first four, only while the checks made since the first dead
+  /// end are at most half of those made before it.
   /// Returns the best complete plan found so far (found = false if none).
   RobotPlan Search(int first_iterations, int iterations, Rng& rng, const Deadline& deadline);
 
