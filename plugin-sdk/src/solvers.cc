@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Cholesky>
 #include <Eigen/QR>
@@ -27,50 +28,122 @@ struct NnlsTypes {
   using Flags = Eigen::Matrix<unsigned char, Dynamic, 1, Eigen::ColMajor, MC, 1>;
 };
 
-// Least squares on the passive columns: z = argmin ||A_P z_P - b||, zero elsewhere. Returns false when the
-// passive set no longer fits the fixed capacity (callers then treat the entering column as useless).
+// The passive set of the active-set method with a Cholesky factor of its Gram matrix A_P^T A_P, kept up to date as
+// columns enter (one new row of the factor: a triangular solve) and rebuilt when they leave. Solving on the passive
+// columns is then two triangular solves, not a new factorisation. Where the factor's diagonal spreads by more than
+// 1e4 (columns close to dependent, where the normal equations lose too much precision) the rank-revealing QR of A_P
+// decides instead, until a removal makes the set well conditioned again.
 template <int MR, int MC>
-bool PassiveLeastSquares(const typename NnlsTypes<MR, MC>::Mat& A, const typename NnlsTypes<MR, MC>::VecR& b,
-                         const typename NnlsTypes<MR, MC>::Flags& passive, typename NnlsTypes<MR, MC>::VecC& z) {
+class PassiveSet {
   using T = NnlsTypes<MR, MC>;
-  const Eigen::Index m = A.rows(), n = A.cols();
-  Eigen::Index count = 0;
-  for (Eigen::Index j = 0; j < n; ++j) count += passive[j] ? 1 : 0;
-  if (MR != Dynamic && count > m) return false;
-  typename T::Passive Ap(m, count);
-  Eigen::Index k = 0;
-  for (Eigen::Index j = 0; j < n; ++j) {
-    if (passive[j]) Ap.col(k++) = A.col(j);
+  using Factor = Eigen::Matrix<double, Dynamic, Dynamic, Eigen::ColMajor, MR, MR>;
+  using Order = Eigen::Matrix<Eigen::Index, Dynamic, 1, Eigen::ColMajor, MR, 1>;
+
+ public:
+  PassiveSet(const typename T::Mat& A, const typename T::VecR& b) : A_(A), b_(b) {
+    const Eigen::Index capacity = std::min(A.rows(), A.cols());
+    L_.resize(capacity, capacity);
+    atb_.resize(capacity);
+    order_.resize(capacity);
   }
-  typename T::VecP zp;
-  bool solved = false;
-  if (count <= m) {
-    // The normal equations with a Cholesky factorisation: several times cheaper than a QR of A_P. Where the passive
-    // columns are close to dependent (a small pivot), the rank-revealing QR below decides instead.
-    using Gram = Eigen::Matrix<double, Dynamic, Dynamic, Eigen::ColMajor, MR, MR>;
-    Gram gram(count, count);
-    gram.setZero();
-    gram.template selfadjointView<Eigen::Lower>().rankUpdate(Ap.transpose());
-    const Eigen::LLT<Gram, Eigen::Lower> llt(gram);
-    if (llt.info() == Eigen::Success && count > 0) {
-      const auto diagonal = llt.matrixLLT().diagonal().cwiseAbs();
-      if (diagonal.minCoeff() > 1e-4 * diagonal.maxCoeff()) {
-        zp = llt.solve(Ap.transpose() * b);
-        solved = zp.allFinite();
+
+  // Adds column j; false when the set already has as many columns as A has rows (a further one is dependent).
+  bool Add(Eigen::Index j) {
+    if (count_ >= order_.size()) return false;
+    order_[count_] = j;
+    atb_[count_] = A_.col(j).dot(b_);
+    before_ = {factored_, smallest_, largest_};
+    if (factored_) factored_ = Extend(count_);
+    ++count_;
+    return true;
+  }
+
+  // Takes back the last Add.
+  void RemoveLast() {
+    --count_;
+    factored_ = before_.factored;
+    smallest_ = before_.smallest;
+    largest_ = before_.largest;
+  }
+
+  // Removes the columns for which drop(j) holds, keeping the others in order.
+  template <class Drop>
+  void RemoveIf(Drop drop) {
+    Eigen::Index kept = 0;
+    for (Eigen::Index i = 0; i < count_; ++i) {
+      if (drop(order_[i])) continue;
+      order_[kept] = order_[i];
+      atb_[kept] = atb_[i];
+      ++kept;
+    }
+    count_ = kept;
+    factored_ = true;
+    smallest_ = std::numeric_limits<double>::infinity();
+    largest_ = 0.0;
+    for (Eigen::Index i = 0; i < count_ && factored_; ++i) factored_ = Extend(i);
+  }
+
+  // z = argmin ||A_P z_P - b||, zero off the passive set.
+  void Solve(typename T::VecC& z) const {
+    z.setZero(A_.cols());
+    if (count_ == 0) return;
+    typename T::VecP zp;
+    if (factored_) {
+      // L L^T zp = A_P^T b, by substitution (the sizes are too small for Eigen's blocked solvers to pay).
+      zp = atb_.head(count_);
+      for (Eigen::Index i = 0; i < count_; ++i) {
+        double v = zp[i];
+        for (Eigen::Index k = 0; k < i; ++k) v -= L_(i, k) * zp[k];
+        zp[i] = v / L_(i, i);
+      }
+      for (Eigen::Index i = count_ - 1; i >= 0; --i) {
+        double v = zp[i];
+        for (Eigen::Index k = i + 1; k < count_; ++k) v -= L_(k, i) * zp[k];
+        zp[i] = v / L_(i, i);
       }
     }
+    if (!factored_ || !zp.allFinite()) {
+      typename T::Passive Ap(A_.rows(), count_);
+      for (Eigen::Index k = 0; k < count_; ++k) Ap.col(k) = A_.col(order_[k]);
+      Eigen::ColPivHouseholderQR<typename T::Passive> qr(Ap);
+      zp = qr.solve(b_);
+    }
+    for (Eigen::Index k = 0; k < count_; ++k) z[order_[k]] = zp[k];
   }
-  if (!solved) {
-    Eigen::ColPivHouseholderQR<typename T::Passive> qr(Ap);
-    zp = qr.solve(b);
+
+ private:
+  // Row i of the factor from the columns before it; false when the factor is no longer well conditioned.
+  bool Extend(Eigen::Index i) {
+    const auto a = A_.col(order_[i]);
+    double diagonal = a.squaredNorm();
+    for (Eigen::Index k = 0; k < i; ++k) {
+      double v = a.dot(A_.col(order_[k]));
+      for (Eigen::Index m = 0; m < k; ++m) v -= L_(i, m) * L_(k, m);
+      v /= L_(k, k);
+      L_(i, k) = v;
+      diagonal -= v * v;
+    }
+    if (!(diagonal > 0.0)) return false;
+    L_(i, i) = std::sqrt(diagonal);
+    smallest_ = std::min(smallest_, L_(i, i));
+    largest_ = std::max(largest_, L_(i, i));
+    return smallest_ > 1e-4 * largest_;
   }
-  z.setZero(n);
-  k = 0;
-  for (Eigen::Index j = 0; j < n; ++j) {
-    if (passive[j]) z[j] = zp[k++];
-  }
-  return true;
-}
+
+  const typename T::Mat& A_;
+  const typename T::VecR& b_;
+  Factor L_;
+  typename T::VecP atb_;
+  Order order_;
+  Eigen::Index count_ = 0;
+  bool factored_ = true;
+  double smallest_ = std::numeric_limits<double>::infinity();
+  double largest_ = 0.0;
+  struct {
+    bool factored;
+    double smallest, largest;
+  } before_{true, std::numeric_limits<double>::infinity(), 0.0};
+};
 
 template <int MR, int MC, class XOut>
 double NnlsImpl(const Eigen::Ref<const Eigen::MatrixXd>& A_in, const Eigen::Ref<const Eigen::VectorXd>& b_in,
@@ -85,19 +158,26 @@ double NnlsImpl(const Eigen::Ref<const Eigen::MatrixXd>& A_in, const Eigen::Ref<
 
   typename T::VecC x = T::VecC::Zero(n);
   typename T::VecC z(n);
-  typename T::VecC w(n);
+  typename T::VecR residual(A.rows());
   typename T::Flags passive = T::Flags::Zero(n);
   typename T::Flags set_aside = T::Flags::Zero(n);
+  PassiveSet<MR, MC> set(A, b);
   int iterations = 0;
   bool converged = false;
 
   while (iterations < cap) {
-    w.noalias() = A.transpose() * (b - A * x);
+    // The residual from the passive columns (x is zero elsewhere), and the gradient where a column may enter.
+    residual = b;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      if (passive[j]) residual -= x[j] * A.col(j);
+    }
     Eigen::Index t = -1;
     double best = tol;
     for (Eigen::Index j = 0; j < n; ++j) {
-      if (!passive[j] && !set_aside[j] && w[j] > best) {
-        best = w[j];
+      if (passive[j] || set_aside[j]) continue;
+      const double w = A.col(j).dot(residual);
+      if (w > best) {
+        best = w;
         t = j;
       }
     }
@@ -106,10 +186,18 @@ double NnlsImpl(const Eigen::Ref<const Eigen::MatrixXd>& A_in, const Eigen::Ref<
       break;
     }
     ++iterations;
-    passive[t] = 1;
-    if (!PassiveLeastSquares<MR, MC>(A, b, passive, z) || z[t] <= 0.0) {
+    bool useful = set.Add(t);
+    if (useful) {
+      passive[t] = 1;
+      set.Solve(z);
+      useful = z[t] > 0.0;
+      if (!useful) {
+        passive[t] = 0;
+        set.RemoveLast();
+      }
+    }
+    if (!useful) {
       // Anti-cycling safeguard: rounding made the entering column useless; set it aside until x changes.
-      passive[t] = 0;
       set_aside[t] = 1;
       continue;
     }
@@ -133,15 +221,16 @@ double NnlsImpl(const Eigen::Ref<const Eigen::MatrixXd>& A_in, const Eigen::Ref<
           x[j] = 0.0;
         }
       }
-      PassiveLeastSquares<MR, MC>(A, b, passive, z);
+      set.RemoveIf([&passive](Eigen::Index j) { return !passive[j]; });
+      set.Solve(z);
     }
     for (Eigen::Index j = 0; j < n; ++j) x[j] = passive[j] ? z[j] : 0.0;
     set_aside.setZero();
   }
   x_out = x;
   if (iterations_out != nullptr) *iterations_out = iterations;
-  const double residual = (A * x - b).norm();
-  return converged ? residual : -1.0 - residual;
+  const double norm = (A * x - b).norm();
+  return converged ? norm : -1.0 - norm;
 }
 
 double Nnls(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::VectorXd& x,
@@ -214,11 +303,31 @@ LseiResult LseiImpl(const Eigen::MatrixXd& E_in, const Eigen::VectorXd& f_in, co
                     double tolerance) {
   using T = LseiTypes<MN, MK>;
   const Eigen::Index n = E_in.cols();
-  const typename T::MatKN E = E_in, C = C_in, G = G_in;
-  const typename T::VecK f = f_in, d = d_in, h = h_in;
+  const typename T::MatKN E = E_in;
+  const typename T::VecK f = f_in;
   LseiResult result;
 
-  // 1. Equalities: C x = d  <=>  x = x0 + Z y, with Z an orthonormal basis of null(C).
+  // A diagonal objective, E = D with D > 0 (a weighted distance to the point D^-1 f), is a least-distance program
+  // in u = D x - f: min |u|^2 s.t. C D^-1 u = d - C D^-1 f and G D^-1 u >= h - G D^-1 f. That skips the objective's
+  // factorisation below.
+  bool diagonal = E.rows() == n && n > 0;
+  for (Eigen::Index j = 0; j < n && diagonal; ++j) {
+    diagonal = E(j, j) > 0.0 && (E.col(j).head(j).array() == 0.0).all() &&
+               (E.col(j).tail(n - j - 1).array() == 0.0).all();
+  }
+  typename T::VecN inverse, centre;
+  typename T::MatKN C = C_in, G = G_in;
+  typename T::VecK d = d_in, h = h_in;
+  if (diagonal) {
+    inverse = E.diagonal().cwiseInverse();
+    centre = f.cwiseProduct(inverse);
+    d -= C * centre;
+    h -= G * centre;
+    C = C * inverse.asDiagonal();
+    G = G * inverse.asDiagonal();
+  }
+
+  // 1. Equalities: C x = d  <=>  x = x0 + Z y, with Z an orthonormal basis of null(C) and x0 orthogonal to it.
   typename T::VecN x0 = T::VecN::Zero(n);
   typename T::MatNN Z;
   if (C.rows() > 0) {
@@ -240,7 +349,14 @@ LseiResult LseiImpl(const Eigen::MatrixXd& E_in, const Eigen::VectorXd& f_in, co
   const Eigen::Index k = Z.cols();
 
   typename T::VecN x = x0;
-  if (k > 0) {
+  if (k > 0 && diagonal) {
+    // 2'. |x0 + Z y|^2 = |x0|^2 + |y|^2: an LDP in y.
+    const typename T::MatKN H = G * Z;
+    const typename T::VecK kv = h - G * x0;
+    typename T::VecN y;
+    if (!LdpImpl<MN, MK>(H, kv, y)) return result;
+    x += Z * y;
+  } else if (k > 0) {
     // 2. The reduced problem in y: min ||E Z y - (f - E x0)||  s.t.  G Z y >= h - G x0.
     typename T::MatKN Er = E * Z;
     typename T::VecK fr = f - E * x0;
@@ -274,6 +390,14 @@ LseiResult LseiImpl(const Eigen::MatrixXd& E_in, const Eigen::VectorXd& f_in, co
     typename T::VecN u = z + g;
     R.solveInPlace(u);
     x = x0 + Z * (qe.colsPermutation() * u);
+  }
+  if (diagonal) {
+    // Back from u to x, and to the constraints as given for the residuals.
+    x = centre + inverse.cwiseProduct(x);
+    C = C_in;
+    G = G_in;
+    d = d_in;
+    h = h_in;
   }
 
   result.x = x;
@@ -339,6 +463,7 @@ LseiResult SolveLsei(const Eigen::MatrixXd& E, const Eigen::VectorXd& f, const E
   }
   const Eigen::Index rows = std::max({E.rows() + n, C.rows(), G.rows()});
   if (n <= 12 && rows <= 48) return LseiImpl<12, 48>(E, f, C, d, G, h, tolerance);
+  if (n <= 32 && rows <= 64) return LseiImpl<32, 64>(E, f, C, d, G, h, tolerance);
   return LseiImpl<Dynamic, Dynamic>(E, f, C, d, G, h, tolerance);
 }
 

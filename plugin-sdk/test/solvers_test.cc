@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/QR>
+
 #include "dexplan/sdk/random.h"
 #include "dexplan/sdk/errors.h"
 
@@ -44,6 +46,30 @@ TEST(Nnls, SatisfiesTheKktConditionsOnRandomProblems) {
       } else {
         EXPECT_LE(w[j], 1e-7) << "trial " << trial;
       }
+    }
+  }
+}
+
+TEST(Nnls, NearlyDependentColumnsStillMeetTheKktConditions) {
+  // Pairs of columns a few 1e-6 apart: the Gram factor's diagonal spreads past 1e4, and the QR decides.
+  Rng rng(5);
+  for (int trial = 0; trial < 200; ++trial) {
+    const int m = 6, half = 3 + static_cast<int>(rng.UniformInt(6));
+    Eigen::MatrixXd A(m, 2 * half);
+    for (int j = 0; j < half; ++j) {
+      for (int i = 0; i < m; ++i) {
+        A(i, 2 * j) = rng.Normal();
+        A(i, 2 * j + 1) = A(i, 2 * j) + 1e-6 * rng.Normal();
+      }
+    }
+    Eigen::VectorXd b(m);
+    for (int i = 0; i < m; ++i) b[i] = rng.Normal();
+    const NnlsResult r = SolveNnls(A, b);
+    ASSERT_TRUE(r.converged) << "trial " << trial;
+    const Eigen::VectorXd w = A.transpose() * (b - A * r.x);
+    for (int j = 0; j < A.cols(); ++j) {
+      ASSERT_GE(r.x[j], 0.0);
+      EXPECT_LE(w[j], 1e-6) << "trial " << trial;
     }
   }
 }
@@ -109,8 +135,40 @@ TEST(Lsei, ObjectiveBlindDirectionsAreRegularised) {
   EXPECT_NEAR(r.x[1], 0.0, 1e-6);
 }
 
+TEST(Lsei, ADiagonalObjectiveGivesTheSameSolutionAsTheGeneralPath) {
+  // |D x - f| = |Q (D x - f)| for an orthogonal Q: the first takes the least-distance shortcut, the second the
+  // general factorisation of the objective; both must find the same x.
+  Rng rng(23);
+  int feasible = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int n = 3 + static_cast<int>(rng.UniformInt(20));
+    const int equalities = static_cast<int>(rng.UniformInt(static_cast<std::size_t>(n)));
+    const int inequalities = static_cast<int>(rng.UniformInt(static_cast<std::size_t>(2 * n)));
+    Eigen::MatrixXd D = Eigen::MatrixXd::Zero(n, n), C(equalities, n), G(inequalities, n), Q(n, n);
+    Eigen::VectorXd f(n), d(equalities), h(inequalities);
+    for (int j = 0; j < n; ++j) {
+      D(j, j) = 0.1 + rng.Uniform01();
+      f[j] = rng.Normal();
+      for (int i = 0; i < n; ++i) Q(i, j) = rng.Normal();
+      for (int i = 0; i < equalities; ++i) C(i, j) = rng.Normal();
+      for (int i = 0; i < inequalities; ++i) G(i, j) = rng.Normal();
+    }
+    for (int i = 0; i < equalities; ++i) d[i] = rng.Normal();
+    for (int i = 0; i < inequalities; ++i) h[i] = rng.Normal();
+    const Eigen::MatrixXd orthogonal = Eigen::HouseholderQR<Eigen::MatrixXd>(Q).householderQ();
+    const LseiResult shortcut = SolveLsei(D, f, C, d, G, h);
+    const LseiResult general = SolveLsei(orthogonal * D, orthogonal * f, C, d, G, h);
+    ASSERT_EQ(shortcut.feasible, general.feasible) << "trial " << trial;
+    if (!shortcut.feasible) continue;
+    ++feasible;
+    EXPECT_NEAR((shortcut.x - general.x).norm(), 0.0, 1e-6 * std::max(1.0, general.x.norm())) << "trial " << trial;
+    EXPECT_NEAR(shortcut.objective, general.objective, 1e-6 * std::max(1.0, general.objective)) << "trial " << trial;
+  }
+  EXPECT_GT(feasible, 50);
+}
+
 TEST(Lsei, LargeProblemsUseTheHeapPath) {
-  const int n = 30;
+  const int n = 40;
   const Eigen::MatrixXd E = Eigen::MatrixXd::Identity(n, n);
   const Eigen::MatrixXd G = Eigen::MatrixXd::Identity(n, n);
   const LseiResult r = SolveLsei(E, -Eigen::VectorXd::Ones(n), Eigen::MatrixXd(0, n), Eigen::VectorXd(0), G,

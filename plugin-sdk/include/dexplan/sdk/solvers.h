@@ -4,8 +4,8 @@
 /// - non-negative least squares (contact-force feasibility: lambda >= 0 with G lambda = -F),
 /// - least-distance programming and least squares with equality and inequality constraints (the twist QP
 ///   min ||v - v_goal||_W under a contact mode; minimum-norm contact forces).
-/// They allocate nothing on the heap for the usual sizes (up to 8 rows and 128 columns for NNLS; LSEI up to 12
-/// variables and 48 constraints), and fall back to heap storage beyond.
+/// They allocate nothing on the heap for the usual sizes (up to 8 rows and 128 columns, or 16 and 64, for NNLS; LSEI
+/// up to 32 variables and 64 rows in any one block), and fall back to heap storage beyond.
 
 #include <Eigen/Core>
 
@@ -25,7 +25,9 @@ struct DEXPLAN_SDK_API NnlsResult {
 
 /// Non-negative least squares: argmin ||A x - b||_2 subject to x >= 0, by the Lawson-Hanson active-set method with
 /// its anti-cycling safeguard (a column whose coefficient comes out non-positive the moment it enters the passive
-/// set is set aside until the solution changes) and an iteration cap (default 3 * columns + 10).
+/// set is set aside until the solution changes) and an iteration cap (default 3 * columns + 10). The passive
+/// columns' least squares use a Cholesky factor of their Gram matrix that grows by one row as a column enters, and
+/// a rank-revealing QR where the factor is ill conditioned.
 DEXPLAN_SDK_API NnlsResult SolveNnls(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, int max_iterations = 0);
 
 /// The same, writing the solution into `x` (resized to A.cols() if needed) and returning the residual norm, or a
@@ -54,7 +56,9 @@ DEXPLAN_SDK_API LseiResult SolveLdp(const Eigen::MatrixXd& G, const Eigen::Vecto
 ///   argmin ||E x - f||_2  subject to  C x = d,  G x >= h.
 /// The equalities are eliminated through a null-space basis (rank-deficient C is fine; inconsistent C x = d is
 /// infeasible), the remaining problem is turned into a least-distance program and solved by NNLS. E restricted to
-/// the null space must have full column rank (a tiny Tikhonov term is added where it does not). Pass matrices with
+/// the null space must have full column rank (a tiny Tikhonov term is added where it does not). A square diagonal E
+/// with a positive diagonal (a weighted distance, as in the twist and force QPs) is scaled into a least-distance
+/// program directly, without factorising E. Pass matrices with
 /// zero rows for absent constraints (e.g. Eigen::MatrixXd(0, n)).
 /// @param tolerance relative feasibility tolerance of the constraints
 DEXPLAN_SDK_API LseiResult SolveLsei(const Eigen::MatrixXd& E, const Eigen::VectorXd& f, const Eigen::MatrixXd& C,
