@@ -348,9 +348,12 @@ bool Level1Search::Stalled() {
   bool closer = goal_paths_ > goal_paths_seen_ || level2_best_held_ > held_seen_;
   goal_paths_seen_ = goal_paths_;
   held_seen_ = level2_best_held_;
+  // A closer pose is progress when it is closer by a tenth of the goal threshold: a tree pressing against an obstacle
+  // it cannot get past creeps closer by millimetres, and that is not progress.
+  const double significant = 0.1 * rrt_.options().goal_threshold;
   for (; rrt_nodes_seen_ < rrt_.size(); ++rrt_nodes_seen_) {
     const double d = rrt_.Distance(rrt_.node(rrt_nodes_seen_).pose, rrt_.goal());
-    if (closest_seen_ < 0.0 || d < closest_seen_ - 1e-9) {
+    if (closest_seen_ < 0.0 || d < closest_seen_ - significant) {
       closest_seen_ = d;
       closer = true;
     }

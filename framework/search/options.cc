@@ -90,8 +90,9 @@ std::vector<SearchOption> BuildTable() {
 
   b.Int("", "restart_checks", 0, 1e12,
         "a search with no plan that has gone this many feasibility checks, and as many as it took to get there, "
-        "without coming closer (a closer pose, a new path to the goal region, more of a path held by Level 2) starts "
-        "again from a new tree and seed, the least doubling at each restart (0: never)",
+        "without coming closer (a pose closer by a tenth of the goal threshold, a new path to the goal region, more "
+        "of a path held by Level 2) starts again from a new tree and seed, the least doubling at each restart (0: "
+        "never)",
         [](std::int64_t v, SearchOptions& s) { s.restart_checks = static_cast<std::uint64_t>(v); },
         [](const SearchOptions& s) { return static_cast<std::int64_t>(s.restart_checks); });
 

@@ -104,7 +104,19 @@ SearchOutcome RunPlanner(const FeasibilityChecker& checker, const Pose& start, c
     Level1Search search(checker, rrt, options.level1, Placement(static_cast<std::size_t>(checker.num_fingers()), -1));
     if (options.restart_checks > 0) search.StopWhenStalled(options.restart_checks << std::min(attempt, 30));
     const double offset = std::chrono::duration<double>(Deadline::Clock::now() - started).count();
-    SearchOutcome outcome = search.Run(rng, deadline, progress);
+    // Progress counts from the planner's start, over every attempt (a restart does not start the clock again).
+    ProgressCallback reported;
+    if (progress) {
+      reported = [&progress, &before, offset](const SearchProgress& p) {
+        SearchProgress q = p;
+        q.elapsed_s += offset;
+        q.level1_iterations += before.level1_iterations;
+        q.rrt_nodes += before.rrt_nodes;
+        q.plans_evaluated += before.level2_searches;
+        progress(q);
+      };
+    }
+    SearchOutcome outcome = search.Run(rng, deadline, reported);
     SearchStats& s = outcome.stats;
     if (s.time_to_first_plan_s >= 0.0) s.time_to_first_plan_s += offset;
     for (RewardSample& r : s.reward_history) {

@@ -27,7 +27,7 @@ struct SearchOptions {
   bool anytime = false;
   /// Restarts: a search with no plan that has stalled (Level1Search::StopWhenStalled) for at least this many
   /// checks starts again from a fresh tree and a new seed, the least doubling each time; 0: never.
-  std::uint64_t restart_checks = 0;
+  std::uint64_t restart_checks = 10000;
   RrtOptions rrt;
   Level1Options level1;
   ContactSampling sampling;
