@@ -398,7 +398,7 @@ std::vector<ContactPoint> DetectEnvironmentContacts(const ObjectModel& object, c
   for (std::size_t body = 0; body < environment.size(); ++body) {
     if (environment.DistanceBound(body, origin, object.bounding_radius()) >= candidate_threshold) continue;
     // Samples within the threshold, with the body's outward normal.
-    environment.SignedDistances(body, object_pose, samples, s.distances.data(), s.normals.data());
+    environment.SignedDistances(body, object_pose, samples, s.distances.data(), s.normals.data(), candidate_threshold);
     s.candidates.clear();
     for (std::size_t i = 0; i < samples.size(); ++i) {
       if (!(s.distances[i] < candidate_threshold)) continue;

@@ -131,7 +131,7 @@ double Environment::SignedDistance(std::size_t i, const Vector3& world_point, Ve
 }
 
 void Environment::SignedDistances(std::size_t i, const Pose& frame, const std::vector<ContactPoint>& points,
-                                  double* distances, Vector3* outward_normals) const {
+                                  double* distances, Vector3* outward_normals, double exact_below) const {
   const Impl::Body& b = impl_->At(i);
   // Points to the body's frame in one transform; the shape is dispatched once, not per point.
   const Matrix3 to_body = b.rotation.transpose() * frame.Rotation();
@@ -147,13 +147,30 @@ void Environment::SignedDistances(std::size_t i, const Pose& frame, const std::v
   };
   switch (g.kind) {
     case Geometry::Kind::kBox: {
+      // max(|p| - half) is the distance inside the box and a lower bound of it outside: a far point needs no more.
       const Vector3 half = 0.5 * g.size;
-      run([&](const Vector3& p, Vector3* normal) { return world_internal::BoxSignedDistance(half, p, normal); });
+      for (std::size_t k = 0; k < n; ++k) {
+        const Vector3 p = to_body * points[k].position + offset;
+        const double bound = (p.cwiseAbs() - half).maxCoeff();
+        if (bound >= exact_below) {
+          distances[k] = bound;
+          continue;
+        }
+        Vector3 local_normal;
+        distances[k] = world_internal::BoxSignedDistance(half, p, &local_normal);
+        outward_normals[k] = b.rotation * local_normal;
+      }
       break;
     }
     case Geometry::Kind::kSphere: {
       const double r = g.size.x();
-      run([&](const Vector3& p, Vector3* normal) { return world_internal::SphereSignedDistance(r, p, normal); });
+      for (std::size_t k = 0; k < n; ++k) {
+        const Vector3 p = to_body * points[k].position + offset;
+        const double norm = p.norm();
+        distances[k] = norm - r;
+        if (distances[k] >= exact_below) continue;
+        outward_normals[k] = b.rotation * (norm > 0.0 ? Vector3(p / norm) : Vector3::UnitZ());
+      }
       break;
     }
     default:

@@ -275,6 +275,43 @@ TEST(WorldEnvironment, BodiesArePlacedAndSignedDistancesAreInTheWorld) {
   }
 }
 
+TEST(WorldEnvironment, SignedDistancesAgreeWithSignedDistanceAndBoundTheFarPoints) {
+  const Eigen::Quaterniond q = AxisAngle(30, Vector3(1, 2, 3));
+  const Environment env({Body(Box(Vector3(1, 2, 3)), Vector3(1, 2, 3), q), Body(Sphere(0.5), Vector3(-3, 0, 0)),
+                         Body(Cylinder(0.5, 2), Vector3(0, -3, 0), q), Body(Ellipsoid(Vector3(1, 0.5, 0.3)),
+                                                                               Vector3(0, 0, -4), q)});
+  Rng rng(9);
+  std::vector<ContactPoint> points;
+  for (int i = 0; i < 500; ++i) points.emplace_back(RandomPoint(rng, Vector3(6, 6, 6)), Vector3::UnitZ());
+  const Pose frame(Vector3(0.2, -0.1, 0.3), AxisAngle(40, Vector3(0, 1, 1)));
+  std::vector<double> all(points.size()), near(points.size());
+  std::vector<Vector3> all_normals(points.size()), near_normals(points.size());
+  const double exact_below = 1.0;
+  for (std::size_t b = 0; b < env.size(); ++b) {
+    env.SignedDistances(b, frame, points, all.data(), all_normals.data());
+    env.SignedDistances(b, frame, points, near.data(), near_normals.data(), exact_below);
+    int bounded = 0;
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      Vector3 n;
+      const double d = env.SignedDistance(b, frame.TransformPoint(points[k].position), &n);
+      EXPECT_NEAR(all[k], d, 1e-12) << "body " << b;
+      EXPECT_LT((all_normals[k] - n).norm(), 1e-12) << "body " << b;
+      if (d < exact_below) {
+        EXPECT_EQ(near[k], all[k]) << "body " << b;
+        EXPECT_EQ(near_normals[k], all_normals[k]) << "body " << b;
+      } else {
+        // A far point: a lower bound of its distance, still at or beyond the cut.
+        EXPECT_GE(near[k], exact_below) << "body " << b;
+        EXPECT_LE(near[k], d + 1e-12) << "body " << b;
+        bounded += near[k] < d - 1e-9 ? 1 : 0;
+      }
+    }
+    if (b == 0) {
+      EXPECT_GT(bounded, 0) << "the box gives bounds for some far points";
+    }
+  }
+}
+
 TEST(WorldEnvironment, SphereAgainstABoxWithFcl) {
   const Environment env({Body(Box(Vector3(1, 1, 1)), Vector3::Zero())});
   const Shape s = Shape::Sphere(0.1);

@@ -1,4 +1,6 @@
 #pragma once
+
+#include <limits>
 /// @file
 /// The fixed environment: boxes, cylinders, spheres, ellipsoids and meshes. Exact signed distances for contact
 /// detection, and FCL for collision queries of robot shapes. All queries are const and thread-safe.
@@ -29,9 +31,11 @@ class Environment {
 
   /// SignedDistance of many points at once, faster: the points' positions are expressed in the frame `frame` (a
   /// pose in the world, e.g. the object's); distances[k] and outward_normals[k] (world frame) are written for
-  /// points[k]. Both arrays must hold points.size() values.
+  /// points[k]. Both arrays must hold points.size() values. Points at `exact_below` or farther may get a lower bound
+  /// of their distance (still at least `exact_below`) and no normal: contact detection needs only the near ones.
   void SignedDistances(std::size_t i, const Pose& frame, const std::vector<ContactPoint>& points, double* distances,
-                       Vector3* outward_normals) const;
+                       Vector3* outward_normals,
+                       double exact_below = std::numeric_limits<double>::infinity()) const;
 
   /// Whether the surface of body i at the world point `surface_point`, whose outward normal is `outward_normal`, is
   /// covered by another body: the point `probe` out from it along the normal is more than probe / 2 inside another
