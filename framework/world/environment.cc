@@ -138,43 +138,38 @@ void Environment::SignedDistances(std::size_t i, const Pose& frame, const std::v
   const Vector3 offset = b.rotation.transpose() * (frame.position - b.translation);
   const std::size_t n = points.size();
   const Geometry& g = b.spec.geometry;
-  auto run = [&](const auto& sdf) {
+  // `bound(p)` is a lower bound of the distance at p: a point where it reaches exact_below keeps it as its distance
+  // and gets no normal.
+  auto run = [&](const auto& bound, const auto& sdf) {
     for (std::size_t k = 0; k < n; ++k) {
+      const Vector3 p = to_body * points[k].position + offset;
+      const double lower = bound(p);
+      if (lower >= exact_below) {
+        distances[k] = lower;
+        continue;
+      }
       Vector3 local_normal;
-      distances[k] = sdf(to_body * points[k].position + offset, &local_normal);
+      distances[k] = sdf(p, &local_normal);
       outward_normals[k] = b.rotation * local_normal;
     }
   };
   switch (g.kind) {
     case Geometry::Kind::kBox: {
-      // max(|p| - half) is the distance inside the box and a lower bound of it outside: a far point needs no more.
+      // max(|p| - half) is the distance inside the box and a lower bound of it outside.
       const Vector3 half = 0.5 * g.size;
-      for (std::size_t k = 0; k < n; ++k) {
-        const Vector3 p = to_body * points[k].position + offset;
-        const double bound = (p.cwiseAbs() - half).maxCoeff();
-        if (bound >= exact_below) {
-          distances[k] = bound;
-          continue;
-        }
-        Vector3 local_normal;
-        distances[k] = world_internal::BoxSignedDistance(half, p, &local_normal);
-        outward_normals[k] = b.rotation * local_normal;
-      }
+      run([&](const Vector3& p) { return (p.cwiseAbs() - half).maxCoeff(); },
+          [&](const Vector3& p, Vector3* normal) { return world_internal::BoxSignedDistance(half, p, normal); });
       break;
     }
     case Geometry::Kind::kSphere: {
       const double r = g.size.x();
-      for (std::size_t k = 0; k < n; ++k) {
-        const Vector3 p = to_body * points[k].position + offset;
-        const double norm = p.norm();
-        distances[k] = norm - r;
-        if (distances[k] >= exact_below) continue;
-        outward_normals[k] = b.rotation * (norm > 0.0 ? Vector3(p / norm) : Vector3::UnitZ());
-      }
+      run([&](const Vector3& p) { return p.norm() - r; },
+          [&](const Vector3& p, Vector3* normal) { return world_internal::SphereSignedDistance(r, p, normal); });
       break;
     }
     default:
-      run([&](const Vector3& p, Vector3* normal) { return b.LocalSignedDistance(p, normal); });
+      run([](const Vector3&) { return -std::numeric_limits<double>::infinity(); },
+          [&](const Vector3& p, Vector3* normal) { return b.LocalSignedDistance(p, normal); });
       break;
   }
 }

@@ -310,11 +310,7 @@ LseiResult LseiImpl(const Eigen::MatrixXd& E_in, const Eigen::VectorXd& f_in, co
   // A diagonal objective, E = D with D > 0 (a weighted distance to the point D^-1 f), is a least-distance program
   // in u = D x - f: min |u|^2 s.t. C D^-1 u = d - C D^-1 f and G D^-1 u >= h - G D^-1 f. That skips the objective's
   // factorisation below.
-  bool diagonal = E.rows() == n && n > 0;
-  for (Eigen::Index j = 0; j < n && diagonal; ++j) {
-    diagonal = E(j, j) > 0.0 && (E.col(j).head(j).array() == 0.0).all() &&
-               (E.col(j).tail(n - j - 1).array() == 0.0).all();
-  }
+  const bool diagonal = E.rows() == n && n > 0 && E.isDiagonal(0.0) && (E.diagonal().array() > 0.0).all();
   typename T::VecN inverse, centre;
   typename T::MatKN C = C_in, G = G_in;
   typename T::VecK d = d_in, h = h_in;

@@ -1,10 +1,9 @@
 #pragma once
-
-#include <limits>
 /// @file
 /// The fixed environment: boxes, cylinders, spheres, ellipsoids and meshes. Exact signed distances for contact
 /// detection, and FCL for collision queries of robot shapes. All queries are const and thread-safe.
 
+#include <limits>
 #include <memory>
 #include <vector>
 
