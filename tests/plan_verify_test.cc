@@ -235,7 +235,7 @@ TEST(ChainContacts, EdgesRecordTheirContactsAndTimestepsSplitWhereTheyChange) {
     // a change of contacts inside an edge starts a new timestep.
     std::vector<int> branch;
     for (int k = n; k >= 0; k = rrt.node(k).parent) branch.insert(branch.begin(), k);
-    const auto trajectory = MakeTrajectory(rrt, branch, 0.0);
+    const auto trajectory = MakeTrajectory(rrt, branch, 0.0, /*at_contact_changes=*/true);
     ASSERT_EQ(trajectory->step_placements.size(), trajectory->step_paths.size());
     for (std::size_t t = 0; t < trajectory->step_paths.size(); ++t) {
       const Pose& first = trajectory->step_paths[t].front();

@@ -15,7 +15,7 @@ double Seconds(Deadline::Clock::time_point since) {
 }  // namespace
 
 std::shared_ptr<ObjectTrajectory> MakeTrajectory(const ContactRrt& rrt, const std::vector<int>& nodes,
-                                                 double refine_distance) {
+                                                 double refine_distance, bool at_contact_changes) {
   auto t = std::make_shared<ObjectTrajectory>();
   const RrtNode& first = rrt.node(nodes.front());
   t->poses.push_back(first.pose);
@@ -26,16 +26,25 @@ std::shared_ptr<ObjectTrajectory> MakeTrajectory(const ContactRrt& rrt, const st
     const auto& path = n.edge_path;
     const auto& contacts = n.edge_contacts;
     const auto& placements = n.edge_placements;
+    // placements[j]: the contacts the RRT checked step j (path[j] to path[j + 1]) with.
+    const bool per_step = at_contact_changes && !placements.empty() && placements.size() + 1 == path.size();
+    const bool chain = rrt.options().feasibility == ContactFeasibility::kChainContacts;
+    auto changes_at = [&](std::size_t j) { return j < placements.size() && placements[j - 1] != placements[j]; };
     std::size_t begin = 0;
     for (std::size_t j = 1; j < path.size(); ++j) {
       const bool end = j + 1 == path.size();
-      // A timestep where the RRT changed the robot contacts, so that Level 2 can relocate there.
-      // (chain_contacts; otherwise a step's contacts are those the edge ended with).
-      const bool chain = rrt.options().feasibility == ContactFeasibility::kChainContacts && placements.size() + 1 == path.size();
-      const bool changed = chain && placements[j - 1] != placements[std::min(j, placements.size() - 1)];
+      // A timestep where the RRT changed the robot contacts, so that Level 2 can relocate there (otherwise a
+      // step's contacts are those the edge ended with). With chain_contacts the old contacts still held the
+      // object there. Otherwise they may not have (they stopped working at that pose): a timestep one pose
+      // before too, the last they were checked at, so that Level 2 can relocate before the step they failed on.
+      const bool changed = per_step && (changes_at(j) || (!chain && changes_at(j + 1)));
       const bool split = changed || (refine_distance > 0 && rrt.Distance(path[begin], path[j]) >= refine_distance);
       if (!end && !split) continue;
-      t->step_placements.push_back(chain ? placements[begin] : n.placement);
+      // The contacts to try first on this step: with chain_contacts those of its first pose (the RRT checked
+      // them at its end too); otherwise those checked at its last pose (the new ones on the step into a change).
+      t->step_placements.push_back(!per_step ? n.placement
+                                   : chain   ? placements[begin]
+                                             : placements[std::min(j, placements.size() - 1)]);
       t->step_paths.emplace_back(path.begin() + static_cast<std::ptrdiff_t>(begin),
                                  path.begin() + static_cast<std::ptrdiff_t>(j + 1));
       t->step_contacts.emplace_back(contacts.begin() + static_cast<std::ptrdiff_t>(begin),
@@ -173,31 +182,48 @@ double Level1Search::Evaluate(int leaf, Rng& rng, const Deadline& deadline) {
   std::reverse(pose_nodes.begin(), pose_nodes.end());
   std::vector<int> states;
   for (int n : pose_nodes) states.push_back(nodes_[static_cast<std::size_t>(n)].rrt_node);
-  auto trajectory = MakeTrajectory(rrt_, states, options_.refine_distance);
   const FeasibilityChecker::PhaseScope phase(checker_, FeasibilityChecker::Phase::kLevel2);
-  auto level2 = std::make_shared<Level2Search>(checker_, trajectory, options_.level2, initial_);
-  // The contacts the RRT held each timestep's edge with (the last timestep: those of the last edge). Level 2
-  // tries them first at each timestep; with keep_contacts they are a candidate plan as they stand.
-  std::vector<Placement> edge_contacts = trajectory->step_placements;
-  if (!edge_contacts.empty()) edge_contacts.push_back(edge_contacts.back());
-  std::vector<TimedPlacement> carried;
-  if (rrt_.options().feasibility != ContactFeasibility::kAnyContacts) {
-    for (int t = 0; t + 1 < trajectory->size(); ++t) {
-      const Placement& p = edge_contacts[static_cast<std::size_t>(t)];
-      if (carried.empty() || carried.back().placement != p) carried.push_back({t, p});
+  const ContactFeasibility feasibility = rrt_.options().feasibility;
+  // Level 2 on a trajectory of the path (with chain_contacts, a timestep at each change of contacts inside an
+  // edge). Returns the Level-1 state up to which a placement sequence held the object (-1: none).
+  std::shared_ptr<ObjectTrajectory> trajectory;
+  std::shared_ptr<Level2Search> level2;
+  RobotPlan plan;
+  auto search_level2 = [&](std::shared_ptr<ObjectTrajectory> path) {
+    trajectory = std::move(path);
+    level2 = std::make_shared<Level2Search>(checker_, trajectory, options_.level2, initial_);
+    // The contacts the RRT held each timestep's edge with (the last timestep: those of the last edge). Level 2
+    // tries them first at each timestep; with keep_contacts they are a candidate plan as they stand.
+    std::vector<Placement> edge_contacts = trajectory->step_placements;
+    if (!edge_contacts.empty()) edge_contacts.push_back(edge_contacts.back());
+    std::vector<TimedPlacement> carried;
+    if (feasibility != ContactFeasibility::kAnyContacts) {
+      for (int t = 0; t + 1 < trajectory->size(); ++t) {
+        const Placement& p = edge_contacts[static_cast<std::size_t>(t)];
+        if (carried.empty() || carried.back().placement != p) carried.push_back({t, p});
+      }
     }
+    level2->SetHints(std::move(edge_contacts));
+    if (!carried.empty()) level2->AddCandidatePath(carried);
+    plan = level2->Search(options_.level2_first_iterations, options_.level2_iterations, rng, deadline);
+    const int furthest = level2->furthest_timestep();
+    if (trajectory->size() > 1) {
+      level2_best_held_ = std::max(level2_best_held_, std::max(furthest, 0) / (trajectory->size() - 1.0));
+    }
+    return furthest >= 0 ? trajectory->level1_state[static_cast<std::size_t>(furthest)] : -1;
+  };
+  int passed_state = search_level2(MakeTrajectory(rrt_, states, options_.refine_distance,
+                                                  feasibility == ContactFeasibility::kChainContacts));
+  // With any_contacts the RRT replaced contacts inside an edge wherever those it had stopped working. When no
+  // placement sequence relocating only at the path's own timesteps holds the object, Level 2 searches again with
+  // a timestep at each of those changes: a plan with more relocations, where the first search found none.
+  if (!plan.found && !best_.found && feasibility == ContactFeasibility::kAnyContacts && !deadline.Expired()) {
+    auto finer = MakeTrajectory(rrt_, states, options_.refine_distance, /*at_contact_changes=*/true);
+    if (finer->size() > trajectory->size()) passed_state = std::max(passed_state, search_level2(std::move(finer)));
   }
-  level2->SetHints(std::move(edge_contacts));
-  if (!carried.empty()) level2->AddCandidatePath(carried);
-  const RobotPlan plan = level2->Search(options_.level2_first_iterations, options_.level2_iterations, rng, deadline);
   ++evaluated_;
 
   // Value estimates: the states up to the furthest one a placement sequence reached are "passed".
-  const int furthest = level2->furthest_timestep();
-  if (trajectory->size() > 1) {
-    level2_best_held_ = std::max(level2_best_held_, std::max(furthest, 0) / (trajectory->size() - 1.0));
-  }
-  const int passed_state = furthest >= 0 ? trajectory->level1_state[static_cast<std::size_t>(furthest)] : -1;
   for (std::size_t i = 0; i < pose_nodes.size(); ++i) {
     const double v = checker_.task().Level1ValueEstimate(static_cast<int>(i) <= passed_state);
     nodes_[static_cast<std::size_t>(pose_nodes[i])].value_estimate = v;

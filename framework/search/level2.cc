@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "dexplan/sdk/math.h"
 #include "dexplan/modes/contact_modes.h"
@@ -111,14 +112,22 @@ int Level2Search::Expand(int index, Rng& rng) {
       return add_child(hint);
     }
   }
-  // Equation 5: candidate placements weighted by the task, drawn without replacement until one is valid.
+  // Equation 5: candidate placements weighted by the task, drawn without replacement until one is valid. A
+  // placement sampled several times is one candidate with the sum of its weights: drawn with the same chance as
+  // any of its copies, and checked once (a copy of a refused placement is refused too).
   std::vector<Placement> candidates;
   std::vector<double> weights;
+  std::map<Placement, std::size_t> index_of;
   const auto& reachable = Reachable(t);
   for (int k = 0; k < options_.candidates; ++k) {
     double w = 1.0;
     Placement p = checker_.SampleContacts(pose, reachable, env, node.placement, rng, &w);
     if (p == node.placement) continue;
+    const auto [it, added] = index_of.emplace(p, candidates.size());
+    if (!added) {
+      weights[it->second] += w;
+      continue;
+    }
     candidates.push_back(std::move(p));
     weights.push_back(w);
   }

@@ -230,5 +230,46 @@ TEST(Level1Search, FindsNothingWhenNothingCanMoveTheObjectAndStopsAtTheDeadline)
   EXPECT_FALSE(outcome.robot_plan.found);
 }
 
+
+// With any_contacts the RRT changes the robot contacts inside an edge where those it has stop working. Here the
+// lift to the goal takes two fingers in turn on the cube's sides: finger 0 reaches them up to a height of 1,
+// finger 1 from 0.8 up. No placement holds the whole edge, so Level 2 on the path's own two timesteps finds
+// nothing; Level 1 then gives it a timestep where the RRT handed over, and the plan relocates there from finger 0
+// to finger 1.
+TEST(Level1Search, WithAnyContactsLevel2MayRelocateWhereTheRrtChangedContacts) {
+  std::vector<ContactPoint> sides = FaceCentres();
+  sides.resize(4);  // +x, -x, +y, -y
+  Doubles d(
+      2, [](int finger, const Vector3& p) { return finger == 0 ? p.z() <= 1.0 : p.z() >= 0.8; }, false, 0.5, sides);
+  ContactRrt rrt(d.checker, At(0, 0, 0.5), At(0, 0, 1.5), LiftOptions());
+  ASSERT_EQ(rrt.options().feasibility, ContactFeasibility::kAnyContacts);
+  d.task.mode_prior = LiftPrior(rrt.Modes(0).size(), 0.4);
+  Level1Search search(d.checker, rrt, SmallLevel1(), Placement{-1, -1});
+  Rng rng(1);
+  const SearchOutcome outcome = search.Run(rng, SafetyNet());
+
+  ASSERT_TRUE(outcome.found);
+  ASSERT_EQ(outcome.level1_states.size(), 2u);
+  ASSERT_NE(outcome.trajectory, nullptr);
+  const int last = outcome.trajectory->size() - 1;
+  EXPECT_GT(last, 1) << "no timestep inside the edge";
+  // On the path's own timesteps Level 2 has no plan.
+  const auto coarse = MakeTrajectory(rrt, outcome.level1_states, 0.0, /*at_contact_changes=*/false);
+  ASSERT_EQ(coarse->size(), 2);
+  Level2Search level2(d.checker, coarse, SmallLevel1().level2, Placement{-1, -1});
+  EXPECT_FALSE(level2.Search(20, 5, rng, SafetyNet()).found);
+  // The plan: finger 0 first, then finger 1 from a timestep inside the edge on.
+  const auto& placements = outcome.robot_plan.placements;
+  ASSERT_GE(placements.size(), 3u);
+  bool handed_over = false;
+  for (std::size_t i = 1; i < placements.size(); ++i) {
+    const Placement& before = placements[i - 1].placement;
+    const Placement& after = placements[i].placement;
+    handed_over = handed_over || (before[0] >= 0 && after[1] >= 0 && after[0] < 0 && placements[i].timestep > 0 &&
+                                  placements[i].timestep < last);
+  }
+  EXPECT_TRUE(handed_over);
+}
+
 }  // namespace
 }  // namespace dexplan

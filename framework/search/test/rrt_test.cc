@@ -209,7 +209,7 @@ TEST(ContactRrt, ChainContactsCarriesASequenceLevel2Keeps) {
   EXPECT_GE(used.size(), 2u) << "no hand-over on the path";
   EXPECT_GT(changes, 0);
   // The carried sequence, as Level 1 hands it to Level 2.
-  const auto trajectory = MakeTrajectory(rrt, path, 0.3);
+  const auto trajectory = MakeTrajectory(rrt, path, 0.3, /*at_contact_changes=*/true);
   std::vector<TimedPlacement> carried;
   for (int t = 0; t + 1 < trajectory->size(); ++t) {
     const Placement& p = trajectory->step_placements[static_cast<std::size_t>(t)];
@@ -229,7 +229,7 @@ TEST(MakeTrajectory, FollowsThePathsEdges) {
   const std::vector<int> path = rrt.Explore(0, 0, rng, Deadline::Never());
   ASSERT_GE(path.size(), 3u);
 
-  const auto coarse = MakeTrajectory(rrt, path, 0.0);
+  const auto coarse = MakeTrajectory(rrt, path, 0.0, false);
   ASSERT_EQ(coarse->size(), static_cast<int>(path.size()));
   ASSERT_EQ(coarse->step_paths.size(), path.size() - 1);
   ASSERT_EQ(coarse->step_contacts.size(), path.size() - 1);
@@ -248,7 +248,7 @@ TEST(MakeTrajectory, FollowsThePathsEdges) {
   }
 
   const double refine = 0.3;
-  const auto fine = MakeTrajectory(rrt, path, refine);
+  const auto fine = MakeTrajectory(rrt, path, refine, false);
   ASSERT_GT(fine->size(), coarse->size());
   ASSERT_EQ(fine->step_paths.size() + 1, static_cast<std::size_t>(fine->size()));
   ASSERT_EQ(fine->level1_state.size(), static_cast<std::size_t>(fine->size()));

@@ -318,22 +318,30 @@ TEST(ResolveThreads, TakesTheDefaultFromDexplanThreads) {
 // The rule, recomputed: each worker's search on its own (serially, with its seed) finishes with some number of
 // checks; the parallel search returns the plan of the one with the fewest, the same plan the serial search of its
 // seed finds; and the same again on a second run.
+//
+// The test needs a seed where another worker than the first wins (else it shows little): the first of seeds 7, 8,
+// ... that gives one.
 TEST_F(ParallelSearch, ThePlanIsThatOfTheWorkerFinishingWithTheFewestChecks) {
-  const SearchOptions options = Options();
+  SearchOptions options = Options();
   const std::vector<const FeasibilityChecker*> workers = Workers(3);
   int expected = -1;
-  std::uint64_t fewest = 0;
   std::vector<SearchOutcome> serial;
-  for (int k = 0; k < 3; ++k) {
-    SearchOptions mine = options;
-    mine.seed = WorkerSeed(options.seed, k);
-    serial.push_back(RunPlanner(*workers[static_cast<std::size_t>(k)], kStart, kGoal, mine, Deadline::After(30)));
-    ASSERT_FALSE(serial.back().stats.stopped_by_budget) << "worker " << k;
-    const std::uint64_t work = workers[static_cast<std::size_t>(k)]->work();
-    if (serial.back().found && (expected < 0 || work < fewest)) expected = k, fewest = work;
+  for (; options.seed < Options().seed + 10 && expected <= 0; ++options.seed) {
+    expected = -1;
+    std::uint64_t fewest = 0;
+    serial.clear();
+    for (int k = 0; k < 3; ++k) {
+      SearchOptions mine = options;
+      mine.seed = WorkerSeed(options.seed, k);
+      serial.push_back(RunPlanner(*workers[static_cast<std::size_t>(k)], kStart, kGoal, mine, Deadline::After(30)));
+      ASSERT_FALSE(serial.back().stats.stopped_by_budget) << "worker " << k;
+      const std::uint64_t work = workers[static_cast<std::size_t>(k)]->work();
+      if (serial.back().found && (expected < 0 || work < fewest)) expected = k, fewest = work;
+    }
   }
-  ASSERT_GE(expected, 0);
-  EXPECT_NE(expected, 0) << "with this seed another worker than the first should win, or the test shows little";
+  --options.seed;
+  ASSERT_GT(expected, 0) << "in seeds " << Options().seed << " to " << options.seed
+                         << " the first worker always won or none found a plan";
   const SearchOutcome parallel = RunParallelPlanner(workers, kStart, kGoal, options, Deadline::After(30));
   ASSERT_TRUE(parallel.found);
   EXPECT_EQ(parallel.stats.threads, 3);

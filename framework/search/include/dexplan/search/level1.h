@@ -61,9 +61,11 @@ struct SearchOutcome {
 };
 
 /// The object trajectory through RRT nodes [start, ..., goal node], with timesteps added inside edges every
-/// `refine_distance` of travel (0: none).
+/// `refine_distance` of travel (0: none) and, with `at_contact_changes`, wherever the RRT changed the robot
+/// contacts inside an edge (each step then records the contacts the RRT held it with; otherwise those its edge
+/// ended with).
 std::shared_ptr<ObjectTrajectory> MakeTrajectory(const ContactRrt& rrt, const std::vector<int>& nodes,
-                                                 double refine_distance);
+                                                 double refine_distance, bool at_contact_changes);
 
 class Level1Search {
  public:
