@@ -131,9 +131,20 @@ bool FeasibilityChecker::HeldStill(const Pose& pose, const std::vector<ContactPo
   return mechanics_.CheckRelocation(query, object_).feasible;
 }
 
+Placement FeasibilityChecker::PresentThroughout(const Placement& before, const Placement& after) {
+  Placement present(std::max(before.size(), after.size()), -1);
+  for (std::size_t f = 0; f < present.size(); ++f) {
+    const int b = f < before.size() ? before[f] : -1;
+    const int a = f < after.size() ? after[f] : -1;
+    if (a == b || b < 0) present[f] = a;  // stays (or stays free), or newly placed: put down before any is lifted
+  }
+  return present;
+}
+
 bool FeasibilityChecker::RelocationFeasible(const Pose& pose, const std::vector<ContactPoint>& environment,
                                             const Placement& before, const Placement& after) const {
-  Placement present(static_cast<std::size_t>(num_fingers_), -1);
+  Placement present = PresentThroughout(before, after);
+  present.resize(static_cast<std::size_t>(num_fingers_), -1);
   Placement staying(static_cast<std::size_t>(num_fingers_), -1);  // present, less the newly placed
   bool relocates = false;
   bool changes = false;
@@ -142,10 +153,8 @@ bool FeasibilityChecker::RelocationFeasible(const Pose& pose, const std::vector<
     const int a = f < after.size() ? after[f] : -1;
     changes = changes || a != b;
     if (a == b) {
-      present[f] = staying[f] = a;  // stays (or stays free)
-    } else if (b < 0) {
-      present[f] = a;  // newly placed: put down before anything is lifted
-    } else {
+      staying[f] = a;
+    } else if (b >= 0) {
       relocates = true;  // lifted, moved or released: absent during the transition
     }
   }

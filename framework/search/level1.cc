@@ -170,6 +170,24 @@ int Level1Search::ExploreNew(int mode_node, Rng& rng, const Deadline& deadline) 
   return -1;
 }
 
+bool Level1Search::ContactChangesHoldStill(const std::vector<int>& states) const {
+  bool some = false;
+  for (std::size_t k = 1; k < states.size(); ++k) {
+    const RrtNode& n = rrt_.node(states[k]);
+    const auto& placements = n.edge_placements;
+    if (placements.size() + 1 != n.edge_path.size()) continue;
+    for (std::size_t j = 1; j < placements.size(); ++j) {
+      if (placements[j - 1] == placements[j]) continue;
+      if (!checker_.HeldStill(n.edge_path[j], n.edge_contacts[j],
+                              FeasibilityChecker::PresentThroughout(placements[j - 1], placements[j]))) {
+        return false;
+      }
+      some = true;
+    }
+  }
+  return some;
+}
+
 double Level1Search::Evaluate(int leaf, Rng& rng, const Deadline& deadline) {
   Node& node = nodes_[static_cast<std::size_t>(leaf)];
   if (!IsTerminal(leaf)) return 0.0;
@@ -217,9 +235,13 @@ double Level1Search::Evaluate(int leaf, Rng& rng, const Deadline& deadline) {
   // With any_contacts the RRT replaced contacts inside an edge wherever those it had stopped working. When no
   // placement sequence relocating only at the path's own timesteps holds the object, Level 2 searches again with
   // a timestep at each of those changes: a plan with more relocations, where the first search found none.
-  if (!plan.found && !best_.found && feasibility == ContactFeasibility::kAnyContacts && !deadline.Expired()) {
-    auto finer = MakeTrajectory(rrt_, states, options_.refine_distance, /*at_contact_changes=*/true);
-    if (finer->size() > trajectory->size()) passed_state = std::max(passed_state, search_level2(std::move(finer)));
+  // Level 2 gains from those timesteps only by relocating at them: unless the object can be held still while the
+  // RRT changes contacts at each of them (not so with one finger on an object the environment cannot hold
+  // alone), the second search is not made.
+  if (!plan.found && !best_.found && feasibility == ContactFeasibility::kAnyContacts && !deadline.Expired() &&
+      ContactChangesHoldStill(states)) {
+    passed_state = std::max(passed_state, search_level2(MakeTrajectory(rrt_, states, options_.refine_distance,
+                                                                       /*at_contact_changes=*/true)));
   }
   ++evaluated_;
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 
 #include "dexplan/sdk/math.h"
 #include "dexplan/modes/contact_modes.h"
@@ -115,21 +114,34 @@ int Level2Search::Expand(int index, Rng& rng) {
   // Equation 5: candidate placements weighted by the task, drawn without replacement until one is valid. A
   // placement sampled several times is one candidate with the sum of its weights: drawn with the same chance as
   // any of its copies, and checked once (a copy of a refused placement is refused too).
-  std::vector<Placement> candidates;
-  std::vector<double> weights;
-  std::map<Placement, std::size_t> index_of;
+  std::vector<Placement> sampled;
+  std::vector<double> sampled_weights;
   const auto& reachable = Reachable(t);
   for (int k = 0; k < options_.candidates; ++k) {
     double w = 1.0;
     Placement p = checker_.SampleContacts(pose, reachable, env, node.placement, rng, &w);
     if (p == node.placement) continue;
-    const auto [it, added] = index_of.emplace(p, candidates.size());
-    if (!added) {
-      weights[it->second] += w;
+    sampled.push_back(std::move(p));
+    sampled_weights.push_back(w);
+  }
+  // Copies found by sorting: first[i] is the first sample equal to sample i.
+  const std::size_t n = sampled.size();
+  std::vector<std::size_t> order(n), first(n), slot(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return sampled[a] < sampled[b]; });
+  for (std::size_t i = 0; i < n; ++i) {
+    first[order[i]] = i > 0 && sampled[order[i]] == sampled[order[i - 1]] ? first[order[i - 1]] : order[i];
+  }
+  std::vector<Placement> candidates;
+  std::vector<double> weights;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (first[i] != i) {
+      weights[slot[first[i]]] += sampled_weights[i];
       continue;
     }
-    candidates.push_back(std::move(p));
-    weights.push_back(w);
+    slot[i] = candidates.size();
+    candidates.push_back(std::move(sampled[i]));
+    weights.push_back(sampled_weights[i]);
   }
   // Counted, not summed: a running sum of the weights left can stay above zero by rounding when none is.
   std::size_t left = 0;

@@ -70,6 +70,11 @@ class FeasibilityChecker {
   bool RelocationFeasible(const Pose& pose, const std::vector<ContactPoint>& environment, const Placement& before,
                           const Placement& after) const;
 
+  /// These contacts and the environment hold the object still at pose (a relocation's check).
+  bool HeldStill(const Pose& pose, const std::vector<ContactPoint>& environment, const Placement& placement) const;
+  /// The fingers present throughout a relocation from `before` to `after`: those that stay, and those newly placed.
+  static Placement PresentThroughout(const Placement& before, const Placement& after);
+
   /// A candidate placement near `previous` (see ContactSampling), with its equation-5 weight from the task.
   Placement SampleContacts(const Pose& pose, const std::vector<ContactPoint>& environment, const Placement& previous,
                            Rng& rng, double* weight = nullptr) const;
@@ -127,8 +132,6 @@ class FeasibilityChecker {
   };
 
  private:
-  /// These contacts and the environment hold the object still at pose (a relocation's check).
-  bool HeldStill(const Pose& pose, const std::vector<ContactPoint>& environment, const Placement& placement) const;
   RejectionCounts& Rejections() const;
   /// For a sample of the robot's refusals: which fingers are refused on their own.
   void AttributeRefusal(const Pose& pose, const Placement& placement, bool unreachable) const;

@@ -104,6 +104,9 @@ class Level1Search {
   /// RRT-EXPLORE from a mode node and graft the path; returns the new leaf or -1.
   int ExploreNew(int mode_node, Rng& rng, const Deadline& deadline);
   double Evaluate(int leaf, Rng& rng, const Deadline& deadline);
+  /// Whether the RRT changed the robot contacts inside an edge of the path through `states` (RRT nodes) and, at
+  /// each change, the fingers present throughout and the environment hold the object still.
+  bool ContactChangesHoldStill(const std::vector<int>& states) const;
   void Backpropagate(int node, double reward);
   void Grow(int from, int iterations, Rng& rng, const Deadline& deadline);
   int BestChild(int node) const;
