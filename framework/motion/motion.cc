@@ -94,6 +94,8 @@ std::vector<int> TrackContacts(const std::vector<ContactPoint>& before, const st
 
 bool ProjectToContactsMaintained(const WorldView& world, const std::vector<ContactPoint>& maintained, Pose& pose,
                                  std::vector<ContactPoint>& contacts, const MotionOptions& options) {
+  double best = std::numeric_limits<double>::infinity();
+  int stalled = 0;
   for (int it = 0; it <= options.projection_iterations; ++it) {
     contacts = world.EnvironmentContacts(pose);
     if (maintained.empty()) return true;
@@ -110,6 +112,14 @@ bool ProjectToContactsMaintained(const WorldView& world, const std::vector<Conta
     if (std::find(found.begin(), found.end(), false) != found.end()) return false;  // a maintained contact is gone
     if (worst <= 0.5 * options.projection_tolerance) return true;
     if (it == options.projection_iterations) break;
+    // Gauss-Newton that no longer closes the gaps (contacts that cannot all be kept) will not: three iterations
+    // without the worst gap falling by a tenth of the tolerance end it.
+    if (worst < best - 0.1 * options.projection_tolerance) {
+      best = worst;
+      stalled = 0;
+    } else if (++stalled == 3) {
+      break;
+    }
     // Damped Gauss-Newton on the gaps: N delta = -d, with N the normal rows (moving along +n opens a gap).
     Eigen::MatrixXd N(static_cast<Eigen::Index>(rows.size()), 6);
     Eigen::VectorXd d(static_cast<Eigen::Index>(rows.size()));
@@ -196,10 +206,20 @@ ExtendResult ExtendWithContactMode(const WorldView& world, const Pose& start, co
     }
     if (!lost_a_maintained_contact() && drift > options.projection_tolerance) {
       std::vector<ContactPoint> maintained;
+      double lever = 0.0;  // the farthest maintained contact from the object's origin
       for (std::size_t i = 0; i < current.size(); ++i) {
-        if (Maintained(current_mode, i)) maintained.push_back(current[i]);
+        if (!Maintained(current_mode, i)) continue;
+        maintained.push_back(current[i]);
+        lever = std::max(lever, current[i].position.norm());
       }
-      if (!ProjectToContactsMaintained(world, maintained, next, now, options)) {
+      // A projection may move the object by at most two steps (below), which changes the gap of a point at
+      // distance r from the origin by at most 2 step (1 / translation_weight + r / rotation_weight): a drift
+      // beyond that (the step went deep into something) cannot be projected away, so shrink the step at once.
+      const double reach = 2.0 * options.step *
+                           (1.0 / std::max(options.translation_weight, 1e-12) +
+                            lever / std::max(options.rotation_weight, 1e-12));
+      if (drift > reach + options.projection_tolerance ||
+          !ProjectToContactsMaintained(world, maintained, next, now, options)) {
         if (shrink_or_stop(StopReason::kProjectionFailed)) break;
         continue;
       }

@@ -298,9 +298,22 @@ void AppendEnvironmentEdgeContacts(const ObjectModel& object, const Environment&
         const double off2 = (origin - a - along * dir).squaredNorm();
         if (off2 >= reach * reach) continue;
         const double half_chord = std::sqrt(reach * reach - off2);
-        const double t0 = std::max(0.0, along - half_chord), t1 = std::min(length, along + half_chord);
+        double t0 = std::max(0.0, along - half_chord), t1 = std::min(length, along + half_chord);
+        // And of that, the part inside the object's box grown by the threshold (in the object frame): only there
+        // can a point be within the threshold of a face.
+        const Vector3 start = rotation_t * (a - origin), direction = rotation_t * dir;
+        for (int j = 0; j < 3 && t0 < t1; ++j) {
+          const double limit = half[j] + options.threshold;
+          if (std::abs(direction[j]) < 1e-12) {
+            if (std::abs(start[j]) > limit) t1 = t0;
+            continue;
+          }
+          const double ta = (-limit - start[j]) / direction[j], tb = (limit - start[j]) / direction[j];
+          t0 = std::max(t0, std::min(ta, tb));
+          t1 = std::min(t1, std::max(ta, tb));
+        }
         if (t1 <= t0) continue;
-        const int n = std::min(400, static_cast<int>(std::ceil((t1 - t0) / spacing)) + 1);
+        const int n = std::min(400, static_cast<int>(std::ceil((t1 - t0) / spacing - 1e-6)) + 1);
         bool in_run = false;
         ContactPoint run_first, run_last;
         auto close_run = [&] {

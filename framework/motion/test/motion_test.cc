@@ -195,6 +195,32 @@ TEST(ExtendWithContactMode, ProjectsDriftingContactsBackOntoTheFloor) {
   EXPECT_NEAR(r.path[1].position.z(), 0.5, 1e-3);
 }
 
+// A maintained contact whose gap no motion closes (here: a world that reports the same gap wherever the cube is)
+// fails the projection, and it stops as soon as its Gauss-Newton iterations stop closing the gap, not after all of
+// them: every iteration is a full contact detection.
+TEST(ProjectToContactsMaintained, GivesUpWhenTheGapsStopClosing) {
+  class StuckWorld : public CubeWorld {
+   public:
+    std::vector<ContactPoint> EnvironmentContacts(const Pose&) const override {
+      ++calls;
+      return {ContactPoint(Vector3(0, 0, -0.5), Vector3::UnitZ(), 0.01)};
+    }
+    mutable int calls = 0;
+  };
+  const StuckWorld world;
+  Pose pose = At(0, 0, 0.51);
+  std::vector<ContactPoint> contacts;
+  const MotionOptions options;
+  ASSERT_GE(options.projection_iterations, 10);
+  EXPECT_FALSE(ProjectToContactsMaintained(world, world.EnvironmentContacts(pose), pose, contacts, options));
+  EXPECT_LE(world.calls, 1 + 5) << "of at most " << options.projection_iterations + 1;
+  // A gap that can be closed still is.
+  const CubeWorld floor;
+  pose = At(0, 0, 0.51);
+  EXPECT_TRUE(ProjectToContactsMaintained(floor, floor.EnvironmentContacts(pose), pose, contacts, options));
+  EXPECT_NEAR(pose.position.z(), 0.5, options.projection_tolerance);
+}
+
 // The occluded-grasp start (configs/ddhand_occluded_grasp.yaml) in the real world: a 3.4 x 3.4 x 1 block lying on
 // the table (top z = 0) with its end face against a 1.5 cube standing on the table (its face at x = 0), touching or
 // penetrating both by 1e-4. The block must be able to move towards standing on end against the cube: pivoting

@@ -85,6 +85,50 @@ TEST(WorldContacts, ABoxTiltedAboutAnEdgeGivesTheTwoCornersOfThatEdge) {
   }
 }
 
+// A plate tipped over the top edge of a wall touches it along a line across its bottom face: the wall's edge gives
+// two contacts at the ends of that line, with the face's inward normal. They stay at the same places across the
+// face (y) as the plate pivots about the edge, slides along it, or slides over it (the line moves along x on the
+// face): the edge is sampled from where it enters the object's box, not from points that shift along it as the
+// object moves over it, which made such contacts jump by a sample spacing from one step to the next.
+TEST(WorldContacts, AFaceOnAWallsTopEdgeTouchesItAtTheSamePlacesAcrossTheFaceAsItMoves) {
+  const ObjectModel plate = MakeObject(Box(Vector3(1, 0.9733, 0.2)));  // no edge sample on a boundary
+  const Environment env({Body(Box(Vector3(0.2, 4, 1)), Vector3(0, 0, 0.5))});  // the top edges: x = +-0.1, z = 1
+  // Tilted by `degrees` about y (the +x end down), the bottom face's line x = `line` on the wall's edge x = 0.1,
+  // z = 1, slid along it by `slide`.
+  auto edge_contacts = [&](double degrees, double line, double slide) {
+    const Eigen::Quaterniond q = AxisAngle(degrees, Vector3::UnitY());
+    const Vector3 centre = Vector3(0.1, slide, 1.0) - q * Vector3(line, 0, -0.1);
+    std::vector<ContactPoint> on_edge;
+    for (const auto& c : DetectEnvironmentContacts(plate, env, At(centre, q))) {
+      if (std::abs(c.position.x() - line) < 1e-9) on_edge.push_back(c);
+    }
+    std::sort(on_edge.begin(), on_edge.end(),
+              [](const ContactPoint& a, const ContactPoint& b) { return a.position.y() < b.position.y(); });
+    return on_edge;
+  };
+  const auto first = edge_contacts(20, 0.23, 0.0);
+  ASSERT_EQ(first.size(), 2u);
+  for (const auto& c : first) {
+    EXPECT_NEAR(c.position.z(), -0.1, 1e-12);
+    EXPECT_LT((c.normal - Vector3::UnitZ()).norm(), 1e-12);
+    EXPECT_NEAR(c.signed_distance, 0.0, 1e-9);
+  }
+  EXPECT_LT(first[0].position.y(), -0.4);  // near the face's two sides
+  EXPECT_GT(first[1].position.y(), 0.4);
+  for (const double degrees : {20.0, 31.3}) {
+    for (const double line : {0.23, 0.2671, 0.3113, 0.4}) {
+      for (const double slide : {0.0, 0.0123, -0.0457}) {
+        const auto moved = edge_contacts(degrees, line, slide);
+        ASSERT_EQ(moved.size(), 2u) << degrees << " degrees, line " << line << ", slid by " << slide;
+        for (std::size_t i = 0; i < 2; ++i) {
+          EXPECT_NEAR(moved[i].position.y(), first[i].position.y(), 1e-9)
+              << degrees << " degrees, line " << line << ", slid by " << slide;
+        }
+      }
+    }
+  }
+}
+
 TEST(WorldContacts, ARotatedBoxGivesItsNormalInTheObjectFrame) {
   const ObjectModel box = MakeObject(Box(Vector3::Ones()));
   const Environment env({Table()});

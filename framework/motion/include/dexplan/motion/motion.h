@@ -90,7 +90,9 @@ ExtendResult ExtendWithContactMode(const WorldView& world, const Pose& start, co
 
 /// PROJECT-TO-CONTACTS-MAINTAINED: moves the object from `pose` so that the contacts that track `maintained` (the
 /// contacting ones at the previous pose) have zero gap, by damped Gauss-Newton steps on their signed distances.
-/// Returns false when they cannot be brought within the tolerance.
+/// Returns false when they cannot be brought within the tolerance: when a maintained contact is lost, after
+/// `projection_iterations`, or as soon as three iterations in a row do not reduce the largest gap by a tenth of
+/// the tolerance.
 bool ProjectToContactsMaintained(const WorldView& world, const std::vector<ContactPoint>& maintained, Pose& pose,
                                  std::vector<ContactPoint>& contacts, const MotionOptions& options = {});
 
