@@ -141,14 +141,41 @@ Placement FeasibilityChecker::PresentThroughout(const Placement& before, const P
   return present;
 }
 
-bool FeasibilityChecker::RelocationFeasible(const Pose& pose, const std::vector<ContactPoint>& environment,
-                                            const Placement& before, const Placement& after) const {
+bool FeasibilityChecker::RelocationHoldsStill(const Pose& pose, const std::vector<ContactPoint>& environment,
+                                              const Placement& before, const Placement& after,
+                                              RelocationMemo* memo, bool screen) const {
   Placement present = PresentThroughout(before, after);
   present.resize(static_cast<std::size_t>(num_fingers_), -1);
+  bool changes = false;
+  for (std::size_t f = 0; f < present.size(); ++f) {
+    changes = changes || (f < after.size() ? after[f] : -1) != (f < before.size() ? before[f] : -1);
+  }
+  if (!changes) return true;
+  auto verdict = [&] {
+    if (memo == nullptr) return HeldStill(pose, environment, present);
+    for (const auto& [fingers, held] : memo->held_still) {
+      if (fingers == present) return held;
+    }
+    // Screening, an unknown verdict is checked only where the environment must hold the object alone: that one
+    // is shared by every candidate that moves all the fingers (with one finger, every candidate). Others are
+    // left to RelocationFeasible, after the candidate's own checks, which usually refuse it sooner.
+    if (screen && !IsEmpty(present)) return true;
+    const bool held = HeldStill(pose, environment, present);
+    memo->held_still.emplace_back(present, held);
+    return held;
+  };
+  const bool held = verdict();
+  if (!held) ++Rejections().relocation_not_held;
+  return held;
+}
+
+bool FeasibilityChecker::RelocationFeasible(const Pose& pose, const std::vector<ContactPoint>& environment,
+                                            const Placement& before, const Placement& after,
+                                            RelocationMemo* memo) const {
   Placement staying(static_cast<std::size_t>(num_fingers_), -1);  // present, less the newly placed
   bool relocates = false;
   bool changes = false;
-  for (std::size_t f = 0; f < present.size(); ++f) {
+  for (std::size_t f = 0; f < staying.size(); ++f) {
     const int b = f < before.size() ? before[f] : -1;
     const int a = f < after.size() ? after[f] : -1;
     changes = changes || a != b;
@@ -161,10 +188,7 @@ bool FeasibilityChecker::RelocationFeasible(const Pose& pose, const std::vector<
   if (!RobotHolds(pose, after)) return false;
   // Placing fingers holds the object still too (the verifier checks every relocation step so): the step before may
   // have moved it in a mode that cannot hold it at rest, e.g. quasi-dynamically in the air from one finger.
-  if (changes && !HeldStill(pose, environment, present)) {
-    ++Rejections().relocation_not_held;
-    return false;
-  }
+  if (!RelocationHoldsStill(pose, environment, before, after, memo)) return false;
   // A robot with a relocation planner must also find the fingers' path, placing new fingers included.
   if (has_relocation_planner_ && changes) {
     RelocationRequest request;
@@ -260,13 +284,22 @@ std::optional<Placement> FeasibilityChecker::FindFeasibleContacts(const Pose& po
                                                                  const Pose* holds_at) const {
   const auto reachable = has_contact_sampler_ ? std::vector<std::vector<int>>{} : ReachablePoints(pose);
   std::vector<Placement> tried;  // a placement drawn twice is checked once
+  RelocationMemo memo;
   for (int k = 0; k < sampling_.candidates; ++k) {
     Placement candidate = SampleContacts(pose, reachable, environment, previous, rng);
     if (std::find(tried.begin(), tried.end(), candidate) != tried.end()) continue;
     tried.push_back(candidate);
+    // A relocation that cannot hold the object still refuses the candidate whatever its step, and candidates
+    // that change the same fingers share that verdict: screened first.
+    if (relocation_from != nullptr &&
+        !RelocationHoldsStill(pose, environment, *relocation_from, candidate, &memo, /*screen=*/true)) {
+      continue;
+    }
     if (!StepFeasible(pose, twist, environment, mode, candidate)) continue;
     if (holds_at != nullptr && !RobotHolds(*holds_at, candidate)) continue;
-    if (relocation_from != nullptr && !RelocationFeasible(pose, environment, *relocation_from, candidate)) continue;
+    if (relocation_from != nullptr && !RelocationFeasible(pose, environment, *relocation_from, candidate, &memo)) {
+      continue;
+    }
     return candidate;
   }
   return std::nullopt;

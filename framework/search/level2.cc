@@ -103,13 +103,18 @@ int Level2Search::Expand(int index, Rng& rng) {
     return false;
   };
   auto add_child = [&](const Placement& candidate) { return AddChild(index, t, candidate); };
+  // Whether the relocation holds the object still depends only on which fingers change: screened first, for the
+  // candidates that share a verdict, before their (costlier) step checks.
+  RelocationMemo memo;
+  auto relocates = [&](const Placement& candidate) {
+    return checker_.RelocationHoldsStill(pose, env, node.placement, candidate, &memo, /*screen=*/true) &&
+           StepValid(candidate, t) &&
+           checker_.RelocationFeasible(pose, env, node.placement, candidate, &memo);
+  };
   // The contacts the RRT found for this part of the path, first: random placements of many fingers rarely work.
   if (static_cast<std::size_t>(t) < hints_.size()) {
     const Placement& hint = hints_[static_cast<std::size_t>(t)];
-    if (!hint.empty() && hint != node.placement && !is_child(hint) && StepValid(hint, t) &&
-        checker_.RelocationFeasible(pose, env, node.placement, hint)) {
-      return add_child(hint);
-    }
+    if (!hint.empty() && hint != node.placement && !is_child(hint) && relocates(hint)) return add_child(hint);
   }
   // Equation 5: candidate placements weighted by the task, drawn without replacement until one is valid. A
   // placement sampled several times is one candidate with the sum of its weights: drawn with the same chance as
@@ -150,8 +155,7 @@ int Level2Search::Expand(int index, Rng& rng) {
     const std::size_t k = rng.Discrete(weights);
     weights[k] = 0.0;
     const Placement& candidate = candidates[k];
-    if (is_child(candidate) || !StepValid(candidate, t)) continue;
-    if (!checker_.RelocationFeasible(pose, env, node.placement, candidate)) continue;
+    if (is_child(candidate) || !relocates(candidate)) continue;
     return add_child(candidate);
   }
   return -1;

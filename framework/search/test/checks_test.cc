@@ -61,3 +61,39 @@ TEST(FeasibilityCheckerCounts, ARegraspTheFingersPresentCannotHoldIsARelocationR
 
 }  // namespace
 }  // namespace dexplan
+
+namespace dexplan {
+namespace {
+
+using namespace dexplan::search_test;
+
+// Whether a relocation holds the object still depends only on the fingers present throughout it: a memo keeps one
+// verdict per set, so candidates that share it cost one check; screening checks an unknown verdict only where no
+// finger is present (the environment alone), and leaves other unknown sets to the full relocation check.
+TEST(FeasibilityChecker, RelocationHoldsStillIsCheckedOncePerSetOfFingersPresent) {
+  Doubles d(2);
+  const Pose air = At(0, 0, 1.5);  // no environment contact: only a finger present holds the cube
+  const Placement before{kPlusX, kMinusX};
+  RelocationMemo memo;
+  // Both fingers move: nothing is present throughout, and the cube falls.
+  EXPECT_FALSE(d.checker.RelocationHoldsStill(air, {}, before, {kPlusY, kMinusY}, &memo, /*screen=*/true));
+  const int after_first = d.mechanics.calls;
+  EXPECT_EQ(after_first, 1);
+  EXPECT_FALSE(d.checker.RelocationHoldsStill(air, {}, before, {kMinusY, kPlusY}, &memo, /*screen=*/true));
+  EXPECT_FALSE(d.checker.RelocationFeasible(air, {}, before, {kMinusY, -1}, &memo));
+  EXPECT_EQ(d.mechanics.calls, after_first) << "the verdict for no finger present was checked again";
+  EXPECT_EQ(d.checker.counters().rrt.relocation_not_held, 3u);
+  // Finger 0 stays: unknown, so screening lets it pass unchecked; the relocation check then checks and keeps it.
+  EXPECT_TRUE(d.checker.RelocationHoldsStill(air, {}, before, {kPlusX, kPlusY}, &memo, /*screen=*/true));
+  EXPECT_EQ(d.mechanics.calls, after_first);
+  EXPECT_TRUE(d.checker.RelocationFeasible(air, {}, before, {kPlusX, kPlusY}, &memo));
+  EXPECT_EQ(d.mechanics.calls, after_first + 1);
+  EXPECT_TRUE(d.checker.RelocationHoldsStill(air, {}, before, {kPlusX, kMinusY}, &memo, /*screen=*/true));
+  EXPECT_EQ(d.mechanics.calls, after_first + 1);
+  // No change: nothing to check.
+  EXPECT_TRUE(d.checker.RelocationHoldsStill(air, {}, before, before, &memo));
+  EXPECT_EQ(d.mechanics.calls, after_first + 1);
+}
+
+}  // namespace
+}  // namespace dexplan

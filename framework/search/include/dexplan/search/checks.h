@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "dexplan/sdk/mechanics.h"
@@ -35,6 +36,12 @@ struct ContactSampling {
 };
 
 /// The plugins and the world as the search uses them.
+/// The held-still verdicts of relocations from one placement at one pose, by the fingers present throughout them
+/// (FeasibilityChecker::RelocationHoldsStill).
+struct RelocationMemo {
+  std::vector<std::pair<Placement, bool>> held_still;
+};
+
 class FeasibilityChecker {
  public:
   FeasibilityChecker(const WorldView& world, const ObjectProperties& object, const Robot& robot,
@@ -67,8 +74,18 @@ class FeasibilityChecker {
   /// present throughout (those that stay, and newly placed ones, which can be put down before any is lifted) and
   /// the environment contacts hold the object at rest; the robot can reach and hold `after`; and where the robot
   /// has a relocation planner, it finds a path.
+  /// `memo`, when given, remembers the held-still verdicts (see RelocationHoldsStill).
   bool RelocationFeasible(const Pose& pose, const std::vector<ContactPoint>& environment, const Placement& before,
-                          const Placement& after) const;
+                          const Placement& after, RelocationMemo* memo = nullptr) const;
+  /// The held-still part of RelocationFeasible alone: whether the fingers present throughout a relocation from
+  /// `before` to `after` and the environment hold the object still at `pose` (true when nothing changes); a
+  /// refusal is counted as relocation_not_held. It depends only on which fingers change, so `memo` (one per pose,
+  /// environment contacts and `before`) keeps each verdict for the candidates of one relocation that share it, and
+  /// they can be screened by it before their own step checks. With `screen`, an unknown verdict is checked only
+  /// where no finger is present throughout (the environment alone holds the object: the verdict every candidate
+  /// moving all the fingers shares); for other sets an unknown verdict passes.
+  bool RelocationHoldsStill(const Pose& pose, const std::vector<ContactPoint>& environment, const Placement& before,
+                            const Placement& after, RelocationMemo* memo = nullptr, bool screen = false) const;
 
   /// These contacts and the environment hold the object still at pose (a relocation's check).
   bool HeldStill(const Pose& pose, const std::vector<ContactPoint>& environment, const Placement& placement) const;
