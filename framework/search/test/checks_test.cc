@@ -59,14 +59,6 @@ TEST(FeasibilityCheckerCounts, ARegraspTheFingersPresentCannotHoldIsARelocationR
   EXPECT_EQ(d.checker.counters().rrt.refused(), 0u);
 }
 
-}  // namespace
-}  // namespace dexplan
-
-namespace dexplan {
-namespace {
-
-using namespace dexplan::search_test;
-
 // Whether a relocation holds the object still depends only on the fingers present throughout it: a memo keeps one
 // verdict per set, so candidates that share it cost one check; screening checks an unknown verdict only where no
 // finger is present (the environment alone), and leaves other unknown sets to the full relocation check.
