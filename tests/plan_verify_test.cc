@@ -1,9 +1,11 @@
 // Plans through the framework's API: a plan of a shipped task verifies, survives plan.json unchanged, gives the
 // original's output.csv layout, and the verifier finds each kind of damage done to it.
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include <unistd.h>
 
@@ -199,6 +201,56 @@ TEST(VerifyForces, AQuasiStaticPlansForcesMustBalance) {
   bool mentioned = false;
   for (const auto& issue : report.issues) mentioned = mentioned || issue.problem.find("do not balance") != std::string::npos;
   EXPECT_TRUE(mentioned) << report.Summary();
+}
+
+// A stop given to MakePlan ends the search as its budget would: cancelled from another thread (the Python module's
+// Ctrl-C), a search with a minute's budget returns within a fraction of a second, with no plan.
+TEST(MakePlan, AStopCancelledFromAnotherThreadEndsTheSearch) {
+  TaskSpec task = LoadTaskFile(std::string(DEXPLAN_CONFIGS_DIR) + "/pushing.yaml");
+  task.search.time_budget_s = 60;
+  task.search.threads = 1;
+  task.goal.position.z() += 40;  // out of reach: the search would run its whole budget
+  const TaskPlugins plugins = CreateTaskPlugins(task);
+  const PlanningSetup setup = PlanningSetup::Build(task, plugins);
+  const Deadline stop = Deadline::Never();
+  std::thread canceller([&stop] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    stop.Cancel();
+  });
+  const auto started = std::chrono::steady_clock::now();
+  const Plan plan = setup.MakePlan(task, {}, &stop);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  canceller.join();
+  EXPECT_FALSE(plan.found);
+  EXPECT_GE(seconds, 0.25) << "the search ended before the cancel: this test did not test it";
+  EXPECT_LT(seconds, 10.0) << "the cancel did not reach the search";
+}
+
+// What `dexplan verify` and the Python module's verify say when a task is not the one a plan was made for.
+TEST_F(PlanAndVerify, PluginMismatchesNameEachPluginThatDiffers) {
+  EXPECT_TRUE(PluginMismatches(*plan_, *plugins_).empty());
+  Plan other = *plan_;
+  for (PluginRecord& r : other.plugins) {
+    if (r.kind == "mechanics") r.id = "force_closure";
+  }
+  const std::vector<std::string> lines = PluginMismatches(other, *plugins_);
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_EQ(lines[0], "the plan was made with mechanics 'force_closure', the task now names '" +
+                          plugins_->mechanics->plugin_id() + "'");
+}
+
+TEST_F(PlanAndVerify, PlanForTaskChecksAgainstTheTasksStartAndGoal) {
+  bool differs = true;
+  Plan same = PlanForTask(*plan_, *task_, &differs);
+  EXPECT_FALSE(differs);
+  EXPECT_TRUE(setup_->Verify(same).ok);
+  TaskSpec moved = *task_;
+  moved.goal.position.x() += 1.0;
+  const Plan checked = PlanForTask(*plan_, moved, &differs);
+  EXPECT_TRUE(differs);
+  EXPECT_EQ(checked.goal.position, moved.goal.position);
+  const VerifyReport report = setup_->Verify(checked);
+  EXPECT_FALSE(report.ok) << "a plan that ends 1 from the goal it is checked against verified";
 }
 
 // rrt.feasibility chain_contacts: the RRT records the contacts each step of an edge was checked with, prefers

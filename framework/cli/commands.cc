@@ -392,16 +392,7 @@ int RunVerify(const VerifyOptions& options) {
   TaskSpec task = LoadTaskSource(task_path);
   task.search.seed = plan.seed;  // the world is built from the run's seed (surface point subsampling)
   const TaskPlugins plugins = CreateTaskPlugins(task);
-  for (const auto& record : plan.plugins) {
-    const Plugin* used = record.kind == "robot"       ? static_cast<const Plugin*>(plugins.robot.get())
-                         : record.kind == "mechanics" ? plugins.mechanics.get()
-                         : record.kind == "task"      ? static_cast<const Plugin*>(plugins.task.get())
-                                                      : static_cast<const Plugin*>(plugins.optimizer.get());
-    if (used == nullptr || used->plugin_id() != record.id) {
-      std::cerr << "dexplan: warning: the plan was made with " << record.kind << " '" << record.id << "', the task "
-                << "now names " << (used ? "'" + used->plugin_id() + "'" : "none") << "\n";
-    }
-  }
+  for (const std::string& line : PluginMismatches(plan, plugins)) std::cerr << "dexplan: warning: " << line << "\n";
   const PlanningSetup setup = PlanningSetup::Build(task, plugins);
   if (!plan.found) {
     std::cout << options.plan << ": holds no plan (the search found none)\n";
@@ -411,17 +402,12 @@ int RunVerify(const VerifyOptions& options) {
   // plan records (which hold any overrides of the run, from a manifest, say, and are used without --task).
   Plan checked = plan;
   if (!options.task.empty()) {
-    const double threshold = task.search.rrt.goal_threshold;
-    const bool same = PoseDistance(plan.start, task.start, 1, 1) <= 1e-9 &&
-                      PoseDistance(plan.goal, task.goal, 1, 1) <= 1e-9 &&
-                      std::abs(plan.goal_threshold - threshold) <= 1e-12;
-    if (!same) {
+    bool differs = false;
+    checked = PlanForTask(plan, task, &differs);
+    if (differs) {
       std::cout << options.plan << ": made for another start, goal or goal threshold than " << options.task
                 << "'s; checking it against the task's\n";
     }
-    checked.start = task.start;
-    checked.goal = task.goal;
-    checked.goal_threshold = threshold;
   }
   const VerifyReport report = setup.Verify(checked);
   std::cout << options.plan << ": " << report.Summary() << "\n";

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 
 #include "dexplan/sdk/math.h"
@@ -44,7 +45,7 @@ PlanningSetup PlanningSetup::Build(const TaskSpec& task, const TaskPlugins& plug
   return setup;
 }
 
-Plan PlanningSetup::MakePlan(const TaskSpec& task, const ProgressCallback& progress) const {
+Plan PlanningSetup::MakePlan(const TaskSpec& task, const ProgressCallback& progress, const Deadline* stop) const {
   const SearchOptions& options = task.search;
   // A parallel search's other workers: plugins and checks of their own over the same (read-only) world.
   const int threads = ResolveThreads(options.threads);
@@ -57,7 +58,8 @@ Plan PlanningSetup::MakePlan(const TaskSpec& task, const ProgressCallback& progr
                                                                    *p.mechanics, *p.task, options.sampling));
     checkers.push_back(worker_checkers.back().get());
   }
-  const Deadline deadline = Deadline::After(options.time_budget_s);
+  const Deadline deadline =
+      stop != nullptr ? stop->Sooner(options.time_budget_s) : Deadline::After(options.time_budget_s);
   const SearchOutcome outcome = RunParallelPlanner(checkers, task.start, task.goal, options, deadline, progress);
   Plan plan = BuildPlan(*checker_, outcome, task.goal, options.rrt.goal_threshold,
                         options.rrt.motion.translation_weight, options.rrt.motion.rotation_weight);
@@ -91,7 +93,8 @@ Plan PlanningSetup::MakePlan(const TaskSpec& task, const ProgressCallback& progr
   // What is left of the budget, and never less than a tenth of it: the plan is already found.
   const double seconds = std::max(deadline.RemainingSeconds(), 0.1 * task.search.time_budget_s);
   const auto started = std::chrono::steady_clock::now();
-  const OptimizationResult result = plugins_->optimizer->Optimize(problem, Deadline::After(seconds));
+  const OptimizationResult result =
+      plugins_->optimizer->Optimize(problem, stop != nullptr ? stop->Sooner(seconds) : Deadline::After(seconds));
   plan.level3.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   // The search's plan at one fixed speed: the optimizer's reference timing, or the template's.
   const bool reference = result.success && result.reference_timing.times.size() == plan.steps.size();
@@ -180,6 +183,34 @@ std::vector<PluginRecord> PluginRecords(const TaskPlugins& plugins) {
   add("task", plugins.task);
   add("optimizer", plugins.optimizer);
   return records;
+}
+
+std::vector<std::string> PluginMismatches(const Plan& plan, const TaskPlugins& plugins) {
+  std::vector<std::string> lines;
+  for (const PluginRecord& record : plan.plugins) {
+    const Plugin* used = record.kind == "robot"       ? static_cast<const Plugin*>(plugins.robot.get())
+                         : record.kind == "mechanics" ? plugins.mechanics.get()
+                         : record.kind == "task"      ? static_cast<const Plugin*>(plugins.task.get())
+                                                      : static_cast<const Plugin*>(plugins.optimizer.get());
+    if (used == nullptr || used->plugin_id() != record.id) {
+      lines.push_back("the plan was made with " + record.kind + " '" + record.id + "', the task now names " +
+                      (used != nullptr ? "'" + used->plugin_id() + "'" : std::string("none")));
+    }
+  }
+  return lines;
+}
+
+Plan PlanForTask(const Plan& plan, const TaskSpec& task, bool* differs) {
+  const double threshold = task.search.rrt.goal_threshold;
+  if (differs != nullptr) {
+    *differs = !(PoseDistance(plan.start, task.start, 1, 1) <= 1e-9 && PoseDistance(plan.goal, task.goal, 1, 1) <= 1e-9 &&
+                 std::abs(plan.goal_threshold - threshold) <= 1e-12);
+  }
+  Plan checked = plan;
+  checked.start = task.start;
+  checked.goal = task.goal;
+  checked.goal_threshold = threshold;
+  return checked;
 }
 
 }  // namespace dexplan

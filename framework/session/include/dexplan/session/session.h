@@ -40,7 +40,9 @@ class PlanningSetup {
   /// Searches within the task's time budget, builds the plan and, where the task names an optimizer, refines
   /// it (Level 3); an optimised plan that fails verification is dropped for the search's own, with a message.
   /// The plan's metadata (seed, budget, versions, the task file, the plugins with their configs) is filled in.
-  Plan MakePlan(const TaskSpec& task, const ProgressCallback& progress = {}) const;
+  /// `stop`, where given, ends the search early as its budget would when it expires or is cancelled from another
+  /// thread (an interrupt: the Python module's Ctrl-C); the plan is then the best found by then.
+  Plan MakePlan(const TaskSpec& task, const ProgressCallback& progress = {}, const Deadline* stop = nullptr) const;
 
   /// Checks a plan independently of the search, with tolerances from the task (VerifyOptions::ForTask: its contact
   /// threshold and its motion's step and penetration limit).
@@ -71,6 +73,14 @@ class PlanningSetup {
 
 /// What each plugin of a task is: kind, id, version and config (for plan.json and run records).
 std::vector<PluginRecord> PluginRecords(const TaskPlugins& plugins);
+
+/// Where the plugins a plan records differ from those it is checked with, one line each: "the plan was made with
+/// robot 'a', the task now names 'b'" (for `dexplan verify` and the Python module's verify, as warnings).
+std::vector<std::string> PluginMismatches(const Plan& plan, const TaskPlugins& plugins);
+
+/// `plan` to be checked against `task`: with the task's start, goal and goal threshold rather than those the plan
+/// records (which hold any overrides of its run). `differs` is set to whether they differed.
+Plan PlanForTask(const Plan& plan, const TaskSpec& task, bool* differs = nullptr);
 
 /// The generator the world of a task is built with: a stream of its own, apart from the search's.
 Rng WorldRng(std::uint64_t seed);
