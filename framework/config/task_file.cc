@@ -246,7 +246,10 @@ TaskSpec ReadTaskSpec(const Config& root, const std::string& file) {
     for (const auto& p : paths->AsList()) {
       if (!p.IsString()) throw ConfigError(p.location(), "'plugin_paths' entries must be paths (strings)");
       fs::path path(ExpandHome(p.AsString()));
-      if (path.is_relative()) path = fs::path(file).parent_path() / path;
+      // Relative to the file it was written in, as every path of a task is (ResolveFile): the task file, or for an
+      // override, the suite or manifest.
+      const std::string& source = p.location().file.empty() ? file : p.location().file;
+      if (path.is_relative()) path = fs::path(source).parent_path() / path;
       std::error_code ec;
       if (!fs::exists(path, ec)) {
         throw ConfigError(p.location(), "plugin path '" + p.AsString() + "' does not exist (" +

@@ -1,4 +1,5 @@
 #include "dexplan/config/task_file.h"
+#include "dexplan/config/task_source.h"
 
 #include <cstdlib>
 #include <filesystem>
@@ -234,6 +235,21 @@ TEST(TaskFile, AHomeFolderTildeIsExpanded) {
     unsetenv("HOME");
   }
   fs::remove_all(home);
+}
+
+// A plugin path given in an override (a suite's or manifest's `set:`, the Python module's overrides) is relative to
+// the file it was written in, as a mesh path there is, not to the task file.
+TEST(TaskFile, APluginPathOfAnOverrideIsRelativeToTheOverridesFile) {
+  const fs::path dir = fs::temp_directory_path() / "dexplan_task_file_override_paths";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "tasks");
+  fs::create_directories(dir / "suites" / "my_plugins");
+  std::ofstream(dir / "tasks" / "task.yaml") << kTask;
+  const Config set = ParseYaml("plugin_paths: [my_plugins]\n", (dir / "suites" / "suite.yaml").string());
+  const TaskSpec t = LoadTaskSource((dir / "tasks" / "task.yaml").string(), set);
+  ASSERT_EQ(t.plugin_paths.size(), 1u);
+  EXPECT_EQ(t.plugin_paths[0], fs::weakly_canonical(dir / "suites" / "my_plugins").string());
+  fs::remove_all(dir);
 }
 
 }  // namespace
