@@ -4,6 +4,7 @@ project(dexplan VERSION 0.1.0 DESCRIPTION "Dexterous manipulation planning by hi
 option(DEXPLAN_BUILD_TESTS "Build the unit, cross-module and conformance tests" ON)
 option(DEXPLAN_BUILD_PLUGINS "Build the plugins shipped with dexplan" ON)
 option(DEXPLAN_BUILD_VIEWER "Build the HTML plan viewer (plan.html; needs Node.js and the viewer's npm packages)" ON)
+option(DEXPLAN_BUILD_PYTHON "Build the Python module dexplan (pybind11), where Python 3 development files, pybind11 and NumPy are found" ON)
 option(DEXPLAN_BUILD_FUZZERS "Build the libFuzzer fuzzers of tests/fuzz (clang; the fuzz preset) instead of their replays" OFF)
 
 set(CMAKE_CXX_STANDARD 17)

@@ -79,6 +79,9 @@ set_target_properties(dexplan_framework PROPERTIES EXPORT_NAME framework)
 install(TARGETS dexplan_framework EXPORT dexplanTargets)
 
 add_subdirectory(cli)
+if(DEXPLAN_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # --- the package `dexplan`: find_package(dexplan) gives dexplan::framework and the modules, from an install or
 # from this build tree (<build>/lib/cmake/dexplan), as dexplan_sdk does for plugins.
