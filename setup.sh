@@ -31,6 +31,8 @@ packages=(
   libglpk-dev                             # LP reference in the solver property tests
   parallel                                # GNU parallel: the batch test spreads a manifest over it
   libbenchmark-dev                        # dexplan's micro-benchmarks
+  python3-dev pybind11-dev python3-numpy  # the Python module (import dexplan)
+  python3-pytest python3-matplotlib       # its tests, and the Python examples' plots
   chromium                                # the plan viewer's browser test (headless)
 )
 if $fuzz; then

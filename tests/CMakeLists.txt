@@ -60,7 +60,8 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/plugin_robustness.cmake)
 # with the installed dexplan-plugin-check, and loaded by name from a task file by the installed dexplan.
 add_test(NAME sdk_export.templates_build_and_load_out_of_tree
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sdk_export/run.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sdk_export
-                 "${CMAKE_CXX_FLAGS}" "${CMAKE_MODULE_LINKER_FLAGS}")
+                 "${CMAKE_CXX_FLAGS}" "${CMAKE_MODULE_LINKER_FLAGS}"
+                 "$<$<TARGET_EXISTS:dexplan_python>:${Python3_EXECUTABLE}>")
 set_tests_properties(sdk_export.templates_build_and_load_out_of_tree PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE
                      LABELS "e2e;slow")
 

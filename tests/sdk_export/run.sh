@@ -7,7 +7,9 @@
 #   SDK with find_package(dexplan_sdk), run the installed dexplan-plugin-check on it, and load all four by name from
 #   a task file with the installed dexplan; build examples/cpp_api out of tree against the installed framework
 #   (find_package(dexplan)) and plan a task with it.
-#   run.sh <dexplan build dir> <scratch dir> [<CXX flags> <module linker flags>]
+#   and, where the Python module is built, import the installed package with that Python, find the out-of-tree
+#   plugins from plugin_paths with it and plan with the template robot.
+#   run.sh <dexplan build dir> <scratch dir> [<CXX flags> <module linker flags> [<python>]]
 # The flags are the dexplan build's own: a plugin must be built like the host (a sanitizer build changes Eigen's
 # allocator, which the host's fingerprint check refuses). They reach the printed commands through CXXFLAGS and
 # LDFLAGS, which CMake reads when it configures a new build folder.
@@ -16,6 +18,7 @@ build=$1
 work=$2
 cxx_flags=${3:-}
 link_flags=${4:-}
+python=${5:-}
 source_dir=$(cd "$(dirname "$0")/../.." && pwd)
 rm -rf "$work"
 mkdir -p "$work"
@@ -92,4 +95,25 @@ test -f "$work/cpp_api/plan/plan.json"
 echo "== the installed dexplan lists them"
 DEXPLAN_PLUGIN_PATH="$(IFS=:; echo "${paths[*]}")" "$prefix/bin/dexplan" plugins | tee "$work/plugins.log"
 grep -q "robot      my_hand" "$work/plugins.log"
+if [ -n "$python" ]; then
+  echo "== the installed Python package, with the plugins from plugin_paths"
+  module=$(find "$prefix" -name "_dexplan*.so" | head -1)
+  test -n "$module" || { echo "the install put no Python module under $prefix" >&2; exit 1; }
+  grep -q "the Python package is in $(dirname "$module")" "$work/install.log"
+  (cd "$work" && PYTHONPATH="$(dirname "$(dirname "$module")")" "$python" - "$work/task.yaml" "${paths[0]}" <<'PY') \
+    | tee "$work/python.log"
+import sys
+import dexplan
+task_file, hand_dir = sys.argv[1], sys.argv[2]
+ids = {p["id"] for p in dexplan.plugins(plugin_paths=[hand_dir])}
+assert "my_hand" in ids, ids
+# The installed plugins and the out-of-tree template robot, chosen by overrides.
+task = dexplan.load_task(task_file, optimizer=None, mechanics={"plugin": "quasistatic"},
+                         task={"plugin": "extrinsic_dexterity"}, goal=[1.0, 0, 0.25, 0, 0, 0, 1])
+plan = dexplan.plan(task, threads=1, time_budget=20)
+print("python:", dexplan.__file__, plan, dexplan.verify(plan).summary() if plan.found else plan.diagnosis["cause"])
+assert plan.found and dexplan.verify(plan).ok
+PY
+  grep -q "python: $prefix.*ok: [0-9]* steps verified" "$work/python.log"
+fi
 echo "sdk_export: OK"
