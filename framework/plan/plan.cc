@@ -187,11 +187,39 @@ void RobotVisual::AddStep(const std::vector<VisualElement>& elements) {
     if (p == parts.size()) {
       parts.push_back(std::move(part));
       step.emplace_back();
-      for (auto& earlier : poses) earlier.emplace_back();
     }
     step[p] = e.pose;
   }
-  poses.push_back(std::move(step));
+  AddPoses(step);
+}
+
+namespace {
+
+bool SamePose(const std::optional<Pose>& a, const std::optional<Pose>& b) {
+  if (a.has_value() != b.has_value()) return false;
+  return !a || (a->position == b->position && a->orientation.coeffs() == b->orientation.coeffs());
+}
+
+}  // namespace
+
+void RobotVisual::AddPoses(const std::vector<std::optional<Pose>>& poses) {
+  if (last.size() < poses.size()) last.resize(poses.size());
+  std::vector<VisualChange> step;
+  for (std::size_t p = 0; p < last.size(); ++p) {
+    const std::optional<Pose> now = p < poses.size() ? poses[p] : std::nullopt;
+    if (SamePose(now, last[p])) continue;
+    step.push_back({static_cast<int>(p), now});
+    last[p] = now;
+  }
+  changes.push_back(std::move(step));
+}
+
+std::vector<std::optional<Pose>> RobotVisual::PosesAt(std::size_t step) const {
+  std::vector<std::optional<Pose>> poses(parts.size());
+  for (std::size_t s = 0; s <= step && s < changes.size(); ++s) {
+    for (const VisualChange& c : changes[s]) poses[static_cast<std::size_t>(c.part)] = c.pose;
+  }
+  return poses;
 }
 
 RobotVisual ExportVisual(const Robot& robot, const Plan& plan) {

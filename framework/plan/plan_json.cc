@@ -101,16 +101,18 @@ json VisualToJson(const RobotVisual& visual) {
   }
   json steps = json::array();
   std::vector<json> shown(visual.parts.size());  // what the page shows of each part so far (null: nothing)
-  for (const auto& step : visual.poses) {
+  for (const auto& step : visual.changes) {
     json changes = json::array();
-    for (std::size_t p = 0; p < step.size() && p < shown.size(); ++p) {
+    for (const VisualChange& change : step) {
+      const auto p = static_cast<std::size_t>(change.part);
+      if (p >= shown.size()) continue;
       json now = nullptr;
-      if (step[p]) {
+      if (change.pose) {
         now = json::array({p});
-        const Vector7 v = step[p]->ToVector();
+        const Vector7 v = change.pose->ToVector();
         for (int k = 0; k < 7; ++k) now.push_back(Rounded(v[k]));
       }
-      if (now == shown[p]) continue;
+      if (now == shown[p]) continue;  // a change the written digits do not show
       changes.push_back(now.is_null() ? json::array({p}) : now);
       shown[p] = std::move(now);
     }

@@ -465,7 +465,7 @@ RobotVisual VisualFrom(const Node& n, const Plan& plan) {
       const Eigen::Quaterniond q(v[6], v[3], v[4], v[5]);
       shown[p] = Pose(v.head<3>(), std::abs(norm - 1.0) > 1e-6 ? q.normalized() : q);
     }
-    visual.poses.push_back(shown);
+    visual.AddPoses(shown);
   }
   return visual;
 }

@@ -170,6 +170,37 @@ TEST_F(PlanFiles, PlanJsonReadsBackByteForByte) {
   EXPECT_EQ(back.execution.steps.size(), 3u);
 }
 
+TEST(RobotVisual, KeepsOnlyTheChangesAndReplaysThemStepByStep) {
+  RobotVisual visual;
+  const auto ball = [](double x) {
+    return VisualElement::Primitive("ball", 0, Shape::Sphere(0.1), Pose(Vector3(x, 0, 0), Eigen::Quaterniond::Identity()),
+                                    0x4a6fa5, 1.0);
+  };
+  const VisualElement base =
+      VisualElement::Primitive("base", -1, Shape::Box(Vector3(1, 1, 1)), Pose(), 0xabcdef, 1.0);
+  visual.AddStep({base});
+  visual.AddStep({base, ball(0.0)});  // a part first drawn at the second step
+  visual.AddStep({base, ball(0.5)});
+  visual.AddStep({ball(0.5)});        // the base is no longer drawn
+  ASSERT_EQ(visual.parts.size(), 2u);
+  ASSERT_EQ(visual.num_steps(), 4u);
+  EXPECT_EQ(visual.changes[0].size(), 1u);
+  EXPECT_EQ(visual.changes[1].size(), 1u) << "the base stays put: only the new ball is kept";
+  EXPECT_EQ(visual.changes[2].size(), 1u);
+  ASSERT_EQ(visual.changes[3].size(), 1u);
+  EXPECT_EQ(visual.changes[3][0].part, 0);
+  EXPECT_FALSE(visual.changes[3][0].pose.has_value());
+  const auto first = visual.PosesAt(0);
+  ASSERT_EQ(first.size(), 2u);
+  EXPECT_TRUE(first[0].has_value());
+  EXPECT_FALSE(first[1].has_value()) << "the ball is not drawn before its first step";
+  EXPECT_EQ(visual.PosesAt(1)[1]->position.x(), 0.0);
+  EXPECT_EQ(visual.PosesAt(2)[1]->position.x(), 0.5);
+  EXPECT_TRUE(visual.PosesAt(2)[0].has_value());
+  EXPECT_FALSE(visual.PosesAt(3)[0].has_value());
+  EXPECT_EQ(visual.PosesAt(3)[1]->position.x(), 0.5);
+}
+
 TEST_F(PlanFiles, TheRobotsVisualGeometryReadsBack) {
   const Plan plan = VisualPlan();
   ASSERT_EQ(plan.visual.meshes.size(), 2u) << "the plate's mesh once, the mesh file once";
@@ -178,7 +209,7 @@ TEST_F(PlanFiles, TheRobotsVisualGeometryReadsBack) {
   const Plan back = ReadPlanFile(Write("plan.json", text));
   EXPECT_EQ(PlanJsonText(back), text);
   ASSERT_EQ(back.visual.parts.size(), 5u);
-  ASSERT_EQ(back.visual.poses.size(), 3u);
+  ASSERT_EQ(back.visual.num_steps(), 3u);
   EXPECT_EQ(back.visual.meshes[1].file, "/hands/palm.stl");
   EXPECT_EQ(back.visual.meshes[1].scale, Vector3(0.001, 0.001, 0.002));
   EXPECT_EQ(back.visual.parts[0].mesh, 0);
@@ -188,16 +219,22 @@ TEST_F(PlanFiles, TheRobotsVisualGeometryReadsBack) {
   EXPECT_EQ(back.visual.parts[3].finger, 0);
   EXPECT_EQ(back.visual.parts[4].opacity, 0.1);
   for (std::size_t s = 0; s < 3; ++s) {
+    const auto poses_before = plan.visual.PosesAt(s);
+    const auto poses_after = back.visual.PosesAt(s);
     for (std::size_t p = 0; p < 5; ++p) {
-      const auto& before = plan.visual.poses[s][p];
-      const auto& after = back.visual.poses[s][p];
+      const auto& before = poses_before[p];
+      const auto& after = poses_after[p];
       ASSERT_EQ(before.has_value(), after.has_value()) << "step " << s << " part " << p;
       if (!before) continue;
       EXPECT_LT((before->position - after->position).norm(), 1e-6);
       EXPECT_LT(before->orientation.angularDistance(after->orientation), 1e-6);
     }
   }
-  EXPECT_FALSE(back.visual.poses[2][4].has_value()) << "the box is gone at the last step";
+  EXPECT_FALSE(back.visual.PosesAt(2)[4].has_value()) << "the box is gone at the last step";
+  // Stored as changes too: the parts that stay put are kept once.
+  EXPECT_EQ(back.visual.changes[0].size(), 5u);
+  EXPECT_EQ(back.visual.changes[1].size(), 1u);
+  EXPECT_EQ(back.visual.changes[2].size(), 2u);
   // Compact: parts that stay put are not repeated; the capsule moves, the box is removed at the last step.
   const json j = PlanToJson(plan);
   EXPECT_EQ(j["robot_visual"]["steps"][0].size(), 5u);

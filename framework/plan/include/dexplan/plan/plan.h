@@ -128,16 +128,33 @@ struct VisualPart {
   bool Matches(const VisualPart& other) const;
 };
 
+/// A part's pose from one step on: where it is drawn, or nothing (no longer drawn).
+struct VisualChange {
+  int part = -1;
+  std::optional<Pose> pose;
+};
+
 /// The robot's visual geometry over a plan (robots with Capabilities::visual_geometry), for the plan viewer:
-/// every mesh once, every part once, and each part's world pose per step (nothing where it is not drawn).
+/// every mesh once, every part once, and per step the parts whose pose changed since the step before. Stored as
+/// changes because most parts of a large robot stay put from step to step (a 64-robot delta array's 768 parts over
+/// 1000 steps would take 60 MB as a full table).
 struct RobotVisual {
   std::vector<VisualMesh> meshes;
   std::vector<VisualPart> parts;
-  std::vector<std::vector<std::optional<Pose>>> poses;  ///< per step, one per part
-  bool empty() const { return poses.empty(); }
+  /// Per step, the parts that changed, in increasing part order (a part not drawn before the step of its first
+  /// change).
+  std::vector<std::vector<VisualChange>> changes;
+  /// Each part's pose at the last step added (nothing where it is not drawn).
+  std::vector<std::optional<Pose>> last;
+  std::size_t num_steps() const { return changes.size(); }
+  bool empty() const { return changes.empty(); }
+  /// Every part's pose at `step` (replays the changes up to it).
+  std::vector<std::optional<Pose>> PosesAt(std::size_t step) const;
   /// Adds one step drawn with these elements: each is matched to the first part it Matches not yet used in the
   /// step, or becomes a new part; meshes are shared.
   void AddStep(const std::vector<VisualElement>& elements);
+  /// Adds one step with every part's pose (one per part; nothing where it is not drawn).
+  void AddPoses(const std::vector<std::optional<Pose>>& poses);
 };
 
 /// How executable a plan is (dexplan/plan/plan_metrics.h): its duration, how hard it accelerates, how far its
