@@ -23,11 +23,15 @@ task.threads = 1
 dexplan.plan(task)  # loads the plugin libraries once, outside the timing
 python, cpp = [], []
 for _ in range(args.rounds):
-    for _ in range(args.plans):
+    for i in range(args.plans):
+        # Each pair in turn starts with the other, so that neither gains from going first (warm caches).
+        if i % 2:
+            cpp.append(dexplan._dexplan._plan_many_in_cpp(task, 1))
         started = time.perf_counter()
         plan = dexplan.plan(task)
         python.append(time.perf_counter() - started)
-        cpp.append(dexplan._dexplan._plan_many_in_cpp(task, 1))
+        if not i % 2:
+            cpp.append(dexplan._dexplan._plan_many_in_cpp(task, 1))
 n = len(python)
 diffs = sorted(p - c for p, c in zip(python, cpp))
 ms = lambda seconds: f"{seconds * 1e3:.3f} ms"
@@ -35,4 +39,5 @@ print(f"{args.task}: {plan.steps} steps, {n} plans of each, in pairs, 1 thread")
 print(f"  through Python: median {ms(statistics.median(python))} per plan")
 print(f"  C++ API:        median {ms(statistics.median(cpp))} per plan")
 print(f"  Python's overhead per plan (the pairs' differences): median {ms(statistics.median(diffs))}, "
-      f"quartiles {ms(diffs[n // 4])} to {ms(diffs[3 * n // 4])}")
+      f"quartiles {ms(diffs[n // 4])} to {ms(diffs[3 * n // 4])}; difference of the medians "
+      f"{ms(statistics.median(python) - statistics.median(cpp))}")

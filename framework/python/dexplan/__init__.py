@@ -1,7 +1,7 @@
 """dexplan from Python: plan how a robot moves an object with its fingertips and the environment.
 
     import dexplan
-    task = dexplan.load_task("configs/pushing.yaml", seed=3)
+    task = dexplan.load_task("configs/pushing.yaml", **{"search.seed": 3})
     plan = dexplan.plan(task, time_budget=5)
     if plan.found:
         print(plan.steps, plan.object_poses[-1])   # NumPy arrays, one row per step
