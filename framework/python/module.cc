@@ -7,9 +7,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstdint>
 #include <exception>
 #include <filesystem>
+#include <functional>
 #include <future>
 #include <limits>
 #include <memory>
@@ -19,6 +21,8 @@
 #include <thread>
 #include <utility>
 #include <vector>
+
+#include <unistd.h>
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -189,9 +193,79 @@ Pose PoseFromPython(py::handle value, const char* name) {
 
 // ---- running the planner with the GIL released, interruptible ----
 
-// Runs `work` on a thread of its own while this thread, without the GIL, waits for it, every 20 ms letting Python
-// run its signal handlers. When one raises (Ctrl-C: KeyboardInterrupt), `stop` is cancelled, the work is waited
-// for, and the handler's exception is raised here. The work's own exception is rethrown here.
+// The threads plans run on, kept for the next plan: a new thread per plan cost about 0.5 ms of a 30 ms plan (its
+// stack and allocator arena start cold), a kept one nothing. A plan takes an idle one, or starts one when all are
+// busy (plans from several Python threads at once). They are never ended or freed (the process's end ends them,
+// idle); a child process forked from this one starts its own.
+class PlanThread {
+ public:
+  // An idle thread, this caller's until Release.
+  static PlanThread& Acquire() {
+    std::lock_guard<std::mutex> lock(PoolMutex());
+    std::vector<PlanThread*>& idle = Idle();
+    if (idle.empty()) return *new PlanThread();  // never freed: a detached thread serves it
+    PlanThread* thread = idle.back();
+    idle.pop_back();
+    return *thread;
+  }
+  void Release() {
+    std::lock_guard<std::mutex> lock(PoolMutex());
+    if (pid_ == getpid()) Idle().push_back(this);
+  }
+  // Runs `job` on this thread (one job at a time); `job` must not throw.
+  void Start(std::function<void()> job) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    job_ = std::move(job);
+    done_ = false;
+    changed_.notify_all();
+  }
+  // Whether the job has returned, waiting for it up to `timeout`.
+  bool WaitFor(std::chrono::milliseconds timeout) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    return changed_.wait_for(lock, timeout, [this] { return done_; });
+  }
+
+ private:
+  PlanThread() : pid_(getpid()) { std::thread([this] { Serve(); }).detach(); }
+  void Serve() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    for (;;) {
+      changed_.wait(lock, [this] { return static_cast<bool>(job_); });
+      std::function<void()> job = std::move(job_);
+      job_ = nullptr;
+      lock.unlock();
+      job();
+      job = nullptr;  // destroyed before the caller is told, so that it holds nothing of the caller's
+      lock.lock();
+      done_ = true;
+      changed_.notify_all();
+    }
+  }
+  // The pool, per process: a fork's child has none of its parent's threads, so the idle list starts again there.
+  static std::mutex& PoolMutex() {
+    static auto* mutex = new std::mutex();
+    return *mutex;
+  }
+  static std::vector<PlanThread*>& Idle() {
+    static auto* idle = new std::vector<PlanThread*>();
+    static pid_t owner = getpid();
+    if (owner != getpid()) {
+      idle = new std::vector<PlanThread*>();  // the parent's threads are not in this process (their list is left)
+      owner = getpid();
+    }
+    return *idle;
+  }
+
+  const pid_t pid_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::function<void()> job_;
+  bool done_ = true;
+};
+
+// Runs `work` on a plan thread while this thread, without the GIL, waits for it, every 20 ms letting Python run its
+// signal handlers. When one raises (Ctrl-C: KeyboardInterrupt), `stop` is cancelled, the work is waited for, and
+// the handler's exception is raised here. The work's own exception is rethrown here.
 // The task stays in this frame, so that what `work` holds is destroyed here, with the GIL.
 template <class Result, class Work>
 Result RunInterruptibly(Work work, const Deadline& stop) {
@@ -200,8 +274,9 @@ Result RunInterruptibly(Work work, const Deadline& stop) {
   std::optional<py::error_already_set> interrupt;
   {
     py::gil_scoped_release release;
-    std::thread worker([&task] { task(); });
-    while (result.wait_for(std::chrono::milliseconds(20)) != std::future_status::ready) {
+    PlanThread& thread = PlanThread::Acquire();
+    thread.Start([&task] { task(); });
+    while (!thread.WaitFor(std::chrono::milliseconds(20))) {
       py::gil_scoped_acquire acquire;
       if (PyErr_CheckSignals() != 0) {
         interrupt.emplace();  // takes the exception the handler raised
@@ -209,7 +284,9 @@ Result RunInterruptibly(Work work, const Deadline& stop) {
         break;
       }
     }
-    worker.join();
+    while (!thread.WaitFor(std::chrono::milliseconds(1000))) {
+    }
+    thread.Release();
   }
   if (interrupt) throw *interrupt;
   return result.get();

@@ -120,6 +120,21 @@ def test_plans_from_several_python_threads_are_those_of_one_thread():
     assert results == serial
 
 
+def _plan_in_child(path):
+    return dexplan.plan(dexplan.load_task(path), threads=1).to_json(timings=False)
+
+
+def test_a_process_forked_after_planning_plans_too():
+    # Plans run on threads the module keeps; a child forked from a process that has planned (multiprocessing's
+    # default on Linux) has none of them and must start its own.
+    import multiprocessing
+    path = str(CONFIGS / "pushing.yaml")
+    here = _plan_in_child(path)
+    with multiprocessing.get_context("fork").Pool(2) as pool:
+        children = pool.map_async(_plan_in_child, [path, path], chunksize=1).get(timeout=60)
+    assert children == [here, here]
+
+
 def test_a_plugin_from_plugin_paths_plans(tmp_path):
     folder = test_plugins("good")
     listed = {(p["kind"], p["id"]) for p in dexplan.plugins(plugin_paths=[folder])}
