@@ -425,32 +425,26 @@ py::array_t<double> Rows(const std::vector<Vector3>& v) {
   return a;
 }
 
+// The page plan.save writes as plan.html.
 std::string HtmlPage(PyPlan& p) {
 #if DEXPLAN_HAVE_VIEWER
   Session& s = p.EnsureSession();
   std::lock_guard<std::mutex> lock(s.mutex);
-  const std::string title = p.plan.task_file.empty() ? std::string("dexplan plan")
-                                                      : fs::path(p.plan.task_file).filename().string();
-  return PlanHtml(p.plan, s.setup->world(), title);
+  return PlanHtmlFile(p.plan, s.setup->world()).text;
 #else
   (void)p;
   throw InputError("this dexplan was built without the viewer (DEXPLAN_BUILD_VIEWER=OFF): no plan page");
 #endif
 }
 
-std::string HtmlEscape(const std::string& text) {
-  std::string out;
-  out.reserve(text.size() + text.size() / 8);
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      default: out += c;
-    }
-  }
-  return out;
+// The page in an iframe, as a notebook shows it (_repr_html_).
+std::string PageInFrame(PyPlan& p) {
+#if DEXPLAN_HAVE_VIEWER
+  return "<iframe style=\"width: 100%; height: 640px; border: 0\" srcdoc=\"" + EscapeHtml(HtmlPage(p)) +
+         "\"></iframe>";
+#else
+  return HtmlPage(p);  // raises: this dexplan has no viewer
+#endif
 }
 
 // ---- the module's functions ----
@@ -890,8 +884,7 @@ with no steps writes no-plan.json, the search's diagnosis. Returns the paths wri
       .def("html", &HtmlPage, "The plan viewer's page (plan.html) as a string: self-contained, no network needed.")
       .def("_repr_html_", [](PyPlan& p) -> py::object {
             if (!p.plan.found) return py::none();
-            return py::str("<iframe style=\"width: 100%; height: 640px; border: 0\" srcdoc=\"" +
-                           HtmlEscape(HtmlPage(p)) + "\"></iframe>");
+            return py::str(PageInFrame(p));
           })
       .def("__repr__", [](const PyPlan& p) {
         if (!p.plan.found) {

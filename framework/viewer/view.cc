@@ -74,6 +74,21 @@ json ViewData(const Plan& plan, const World& world, const std::string& title) {
   return j;
 }
 
+std::string EscapeHtml(const std::string& text) {
+  std::string out;
+  out.reserve(text.size() + text.size() / 8);
+  for (const char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '"': out += "&quot;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
 std::string PlanHtml(const Plan& plan, const World& world, const std::string& title) {
   std::string data = ViewData(plan, world, title).dump();
   // Inside <script>, "</" could end the element: JSON allows "<\/" for it.
@@ -87,15 +102,7 @@ std::string PlanHtml(const Plan& plan, const World& world, const std::string& ti
       escaped += data[i];
     }
   }
-  std::string safe_title;
-  for (char c : title) {
-    switch (c) {
-      case '<': safe_title += "&lt;"; break;
-      case '>': safe_title += "&gt;"; break;
-      case '&': safe_title += "&amp;"; break;
-      default: safe_title += c;
-    }
-  }
+  const std::string safe_title = EscapeHtml(title);
   std::string html;
   html += "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>dexplan plan: " + safe_title +
           "</title>\n<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\"></head>\n"

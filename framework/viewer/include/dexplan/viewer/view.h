@@ -20,6 +20,9 @@ namespace dexplan {
 /// embedded as vertices and triangles (a file that cannot be read is an InputError).
 nlohmann::json ViewData(const Plan& plan, const World& world, const std::string& title);
 
+/// `text` with &, <, > and " as HTML entities: safe in an element's text and in a double-quoted attribute.
+std::string EscapeHtml(const std::string& text);
+
 /// The whole page.
 std::string PlanHtml(const Plan& plan, const World& world, const std::string& title);
 
